@@ -1,0 +1,140 @@
+//! `check_env`: the conformance test every registered environment passes, as a library
+//! function so that new environments (and the real robot's) can run it too.
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+use crate::env::Env;
+use crate::error::{EnvError, Result};
+use crate::obs::Observation;
+use crate::pickpull::PickPull;
+use crate::space::Space;
+
+/// What `check_env` should check.
+#[derive(Debug, Clone)]
+pub struct CheckOptions {
+    /// Seed of the first episode.
+    pub seed: u64,
+    /// Actions per determinism run.
+    pub steps: usize,
+    /// Whether different seeds must give different initial states (false for fixed-start tasks).
+    pub random_start: bool,
+    /// The expected episode length, to check that `TimeLimit` truncates there and only there.
+    pub horizon: Option<usize>,
+}
+
+impl Default for CheckOptions {
+    fn default() -> Self {
+        Self { seed: 0, steps: 3, random_start: true, horizon: None }
+    }
+}
+
+fn fail(msg: String) -> EnvError {
+    EnvError::Check(msg)
+}
+
+/// Random actions with picks on the object mask, so that steps change the scene.
+fn on_mask_action(obs: &Observation, rng: &mut ChaCha8Rng) -> PickPull {
+    let mut a = crate::space::PickPullSpace.sample(rng);
+    let on: Vec<(usize, usize)> = obs.mask.indexed_iter().filter(|(_, m)| **m != 0).map(|((r, c), _)| (c, r)).collect();
+    if !on.is_empty() {
+        let (c, r) = on[rand::Rng::random_range(rng, 0..on.len())];
+        let (u, v) = PickPull::normalised_pixel(c, r, obs.width(), obs.height());
+        a.0[0] = u;
+        a.0[1] = v;
+    }
+    a
+}
+
+fn rollout<E: Env<Obs = Observation, Act = PickPull>>(env: &mut E, seed: u64, steps: usize) -> Result<Vec<(Observation, f64, bool)>> {
+    let (obs, _) = env.reset(Some(seed), None)?;
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut out = vec![(obs.clone(), 0.0, false)];
+    let mut last = obs;
+    for _ in 0..steps {
+        let a = on_mask_action(&last, &mut rng);
+        let s = env.step(&a)?;
+        out.push((s.obs.clone(), s.reward, s.terminated));
+        let done = s.done();
+        last = s.obs;
+        if done {
+            break;
+        }
+    }
+    Ok(out)
+}
+
+/// Checks the `Env` contract on `env`: determinism under a seed, observations inside their
+/// space, non-constant observations, randomised initial states, rejection of bad actions without
+/// a state change, exact state save/restore, and `TimeLimit` truncation.
+pub fn check_env<E: Env<Obs = Observation, Act = PickPull>>(env: &mut E, opts: &CheckOptions) -> Result<()> {
+    let space = env.observation_space();
+    // determinism under a seed
+    let a = rollout(env, opts.seed, opts.steps)?;
+    let b = rollout(env, opts.seed, opts.steps)?;
+    if a != b {
+        return Err(fail(format!("two runs with seed {} and the same actions differ", opts.seed)));
+    }
+    for (t, (obs, reward, _)) in a.iter().enumerate() {
+        if !space.contains(obs) {
+            return Err(fail(format!("observation {t} is outside the observation space")));
+        }
+        if !reward.is_finite() {
+            return Err(fail(format!("reward {t} is {reward}")));
+        }
+    }
+    let first = &a[0].0;
+    if first.rgb.iter().all(|&x| x == first.rgb[[0, 0, 0]]) || first.depth.iter().all(|&x| x == first.depth[[0, 0]]) {
+        return Err(fail("the reset observation is constant".into()));
+    }
+    if first.mask_area() == 0 {
+        return Err(fail("the object is not visible after reset".into()));
+    }
+    if a.len() > 1 && a.windows(2).all(|w| w[0].0 == w[1].0) {
+        return Err(fail(format!("{} actions on the object left every observation unchanged", a.len() - 1)));
+    }
+    // randomised (or fixed) initial states
+    let (other, _) = env.reset(Some(opts.seed + 1), None)?;
+    if opts.random_start && other == *first {
+        return Err(fail(format!("seeds {} and {} gave the same initial observation", opts.seed, opts.seed + 1)));
+    }
+    if !opts.random_start && other.mask != first.mask {
+        return Err(fail("a fixed-start task gave different initial states for different seeds".into()));
+    }
+    // bad actions are rejected and change nothing
+    let before = env.get_state()?;
+    for bad in [[f32::NAN, 0.0, 0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0, 2.0, 0.0]] {
+        if env.step(&PickPull(bad)).is_ok() {
+            return Err(fail(format!("the action {bad:?} was accepted")));
+        }
+    }
+    if env.get_state()? != before {
+        return Err(fail("a rejected action changed the state".into()));
+    }
+    // save / restore gives bit-identical continuations
+    let mut rng = ChaCha8Rng::seed_from_u64(opts.seed + 7);
+    let actions: Vec<PickPull> = (0..2).map(|_| on_mask_action(&other, &mut rng)).collect();
+    let run = |env: &mut E| -> Result<Vec<Observation>> { actions.iter().map(|a| env.step(a).map(|s| s.obs)).collect() };
+    let first_run = run(env)?;
+    env.set_state(&before)?;
+    if run(env)? != first_run {
+        return Err(fail("replaying the same actions from a restored state gave different observations".into()));
+    }
+    // TimeLimit truncates exactly at the horizon
+    if let Some(h) = opts.horizon {
+        env.reset(Some(opts.seed), None)?;
+        for t in 1..=h {
+            let s = env.step(&PickPull([0.0; 6]))?;
+            if s.terminated {
+                return Ok(()); // a terminal state ended it first; nothing to say about truncation
+            }
+            if s.truncated != (t == h) {
+                return Err(fail(format!("step {t} of a {h}-step episode has truncated = {}", s.truncated)));
+            }
+        }
+        if env.step(&PickPull([0.0; 6])).is_ok() {
+            return Err(fail("step() after truncation was accepted; it must ask for reset()".into()));
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,75 @@
+//! Typed errors of the environment crate.
+//!
+//! Every error says what was wrong and what is allowed, so a user can fix the call without
+//! reading the source.
+
+use std::path::PathBuf;
+
+/// The error type of every fallible operation in `drape-envs`.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum EnvError {
+    /// `make` was given an id that is not registered.
+    #[error("unknown environment id '{id}'; registered ids are: {known}")]
+    UnknownEnvId {
+        /// The id that was asked for.
+        id: String,
+        /// Comma-separated list of the registered ids.
+        known: String,
+    },
+    /// An action component is NaN, infinite or outside its bounds.
+    #[error("invalid action component {index} ('{name}') = {value}: {reason}; every component must be a finite number in [-1, 1]")]
+    InvalidAction {
+        /// Position of the offending component in the action vector.
+        index: usize,
+        /// Name of the component (`u`, `v`, `d`, `dv`, `du`, `dd`).
+        name: &'static str,
+        /// The rejected value.
+        value: f32,
+        /// Why it was rejected.
+        reason: &'static str,
+    },
+    /// An action vector of the wrong length.
+    #[error("action has {got} components, expected {expected} ([u, v, d, dv, du, dd])")]
+    ActionLength {
+        /// Number of components given.
+        got: usize,
+        /// Number of components expected.
+        expected: usize,
+    },
+    /// `step` was called before the first `reset`, or after the episode ended.
+    #[error("{0}; call reset() first")]
+    NeedsReset(&'static str),
+    /// MuJoCo rejected the model.
+    #[error("MuJoCo could not load the {scene} scene: {message}")]
+    Model {
+        /// The scene being built.
+        scene: String,
+        /// MuJoCo's message.
+        message: String,
+    },
+    /// A saved state does not fit this environment.
+    #[error("state does not fit this environment: {0}")]
+    StateMismatch(String),
+    /// A configuration value or key is not allowed.
+    #[error("invalid configuration: {0}")]
+    Config(String),
+    /// Reading or writing a file failed.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file involved.
+        path: PathBuf,
+        /// The underlying error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// A worker thread of a vector environment stopped.
+    #[error("vector env worker {0} stopped unexpectedly (it panicked or its channel closed)")]
+    WorkerLost(usize),
+    /// The environment checker found a violation of the `Env` contract.
+    #[error("check_env: {0}")]
+    Check(String),
+}
+
+/// Result alias for this crate.
+pub type Result<T, E = EnvError> = std::result::Result<T, E>;

@@ -1,0 +1,46 @@
+//! Rope and cloth manipulation environments on MuJoCo 3, with Gymnasium 1.x semantics.
+//!
+//! ```no_run
+//! use drape_envs::{make, EnvConfig, Env, PickPull};
+//! let mut env = make("drape/SmoothCloth-v0", &EnvConfig::default())?;
+//! let (obs, info) = env.reset(Some(42), None)?;
+//! println!("IoU to the flat goal: {}", info["iou"]);
+//! let step = env.step(&PickPull::new(0.0, 0.0, -1.0, 0.3, 0.3, 0.0))?;
+//! println!("grasped: {}, IoU now {}", step.info["grasped"], step.info["iou"]);
+//! # Ok::<(), drape_envs::EnvError>(())
+//! ```
+//!
+//! Layout (one concept per module): [`env`] (the trait), [`space`], [`registry`] (`make`),
+//! [`wrappers`], [`vector`], [`checker`]; the simulation: [`scenes`], [`physics`],
+//! [`pickpull`], [`domain`], [`tasks`], [`manipulation`] (the environment itself); the camera
+//! and pictures: [`camera`], [`render`], [`obs`]; scores: [`metrics`].
+#![deny(missing_docs)]
+
+pub mod camera;
+pub mod checker;
+pub mod domain;
+pub mod env;
+pub mod error;
+pub mod manipulation;
+pub mod metrics;
+pub mod obs;
+pub mod physics;
+pub mod pickpull;
+pub mod registry;
+pub mod render;
+pub mod scenes;
+pub mod space;
+pub mod tasks;
+pub mod vector;
+pub mod wrappers;
+
+pub use camera::Camera;
+pub use checker::{check_env, CheckOptions};
+pub use env::{Env, Info, ResetOptions, Step};
+pub use error::{EnvError, Result};
+pub use manipulation::{EnvConfig, EnvState, ManipulationEnv};
+pub use obs::Observation;
+pub use pickpull::PickPull;
+pub use registry::{make, registry, EnvSpec, ManipEnv};
+pub use space::{BoxSpace, ObservationSpace, PickPullSpace, Space};
+pub use vector::{AutoReset, VectorEnv, VectorStep};

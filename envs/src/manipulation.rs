@@ -1,0 +1,329 @@
+//! `ManipulationEnv`: the Environment layer that joins a scene's physics, a task, the camera
+//! and the renderer into an [`Env`].
+//!
+//! Reward is the mask IoU to the goal after the action (the thesis's score, dense). An episode
+//! terminates when the object has left the camera's view or the simulation diverged; only the
+//! [`TimeLimit`](crate::wrappers::TimeLimit) wrapper truncates.
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use serde_json::json;
+
+use crate::camera::{Camera, Vec3};
+use crate::domain::DomainParams;
+use crate::env::{Env, Info, ResetOptions, Step};
+use crate::error::{EnvError, Result};
+use crate::metrics::{iou, shape_distance};
+use crate::obs::Observation;
+use crate::physics::{Physics, PhysicsState};
+use crate::pickpull::{self, PickPull};
+use crate::registry::EnvSpec;
+use crate::render::{Geometry, Renderer, Shape, OBJECT_ID};
+use crate::scenes::SceneSpec;
+use crate::space::{ObservationSpace, PickPullSpace};
+use crate::tasks::{initial, Goal, Start, TaskSpec};
+
+/// Options of an environment, given to [`make`](crate::make). Unknown keys are rejected.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct EnvConfig {
+    /// Randomise lighting, colours, mass, friction and damping per episode.
+    pub domain_randomization: bool,
+    /// Observation size in pixels (square); the thesis uses 64.
+    pub image_size: usize,
+    /// Episode length in actions; `None` uses the task's horizon (rope 20, cloth 40).
+    pub max_episode_steps: Option<usize>,
+}
+
+impl Default for EnvConfig {
+    fn default() -> Self {
+        Self { domain_randomization: false, image_size: 64, max_episode_steps: None }
+    }
+}
+
+impl EnvConfig {
+    /// Parses a TOML configuration, naming the bad key or value on error.
+    pub fn from_toml(text: &str) -> Result<Self> {
+        let c: Self = toml::from_str(text).map_err(|e| EnvError::Config(e.to_string()))?;
+        c.validate()?;
+        Ok(c)
+    }
+
+    /// Checks the values.
+    pub fn validate(&self) -> Result<()> {
+        if !(16..=1024).contains(&self.image_size) {
+            return Err(EnvError::Config(format!("image_size = {} is not allowed; use 16 to 1024 pixels (64 is the thesis's size)", self.image_size)));
+        }
+        if self.max_episode_steps == Some(0) {
+            return Err(EnvError::Config("max_episode_steps = 0 is not allowed; use at least 1 or leave it unset for the task's horizon".into()));
+        }
+        Ok(())
+    }
+}
+
+/// The complete state of an episode: simulator, randomised domain, goal and step count.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EnvState {
+    /// Simulator state.
+    pub physics: PhysicsState,
+    /// Domain parameters of the episode.
+    pub domain: DomainParams,
+    /// Goal vertex positions.
+    pub goal_vertices: Vec<Vec3>,
+    /// Goal observation.
+    pub goal: Observation,
+    /// Actions taken so far in the episode.
+    pub elapsed_steps: usize,
+}
+
+/// A rope or cloth manipulation environment.
+pub struct ManipulationEnv {
+    task: TaskSpec,
+    config: EnvConfig,
+    spec: Option<EnvSpec>,
+    physics: Physics,
+    camera: Camera,
+    renderer: Renderer,
+    rng: ChaCha8Rng,
+    seeded: bool,
+    domain: DomainParams,
+    goal: Option<(Observation, Vec<Vec3>)>,
+    obs: Option<Observation>,
+    elapsed: usize,
+    needs_reset: bool,
+}
+
+impl std::fmt::Debug for ManipulationEnv {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ManipulationEnv").field("task", &self.task).field("config", &self.config).field("elapsed", &self.elapsed).finish()
+    }
+}
+
+impl ManipulationEnv {
+    /// Builds the environment of `task` (compiles its MuJoCo scene).
+    pub fn new(task: TaskSpec, config: EnvConfig) -> Result<Self> {
+        config.validate()?;
+        let scene = task.scene.spec();
+        let camera = scene.camera(config.image_size);
+        let domain = DomainParams::nominal(&scene);
+        let physics = Physics::new(scene)?;
+        Ok(Self {
+            task,
+            config,
+            spec: None,
+            physics,
+            camera,
+            renderer: Renderer::new(),
+            rng: ChaCha8Rng::seed_from_u64(0),
+            seeded: false,
+            domain,
+            goal: None,
+            obs: None,
+            elapsed: 0,
+            needs_reset: true,
+        })
+    }
+
+    /// Attaches the registry entry the env was made from.
+    pub fn with_spec(mut self, spec: EnvSpec) -> Self {
+        self.spec = Some(spec);
+        self
+    }
+
+    /// The task.
+    pub fn task(&self) -> &TaskSpec {
+        &self.task
+    }
+
+    /// The scene parameters.
+    pub fn scene(&self) -> &SceneSpec {
+        self.physics.spec()
+    }
+
+    /// The observation camera.
+    pub fn camera(&self) -> &Camera {
+        &self.camera
+    }
+
+    /// The simulator (read-only; agents must not use it unless they are privileged).
+    pub fn physics(&self) -> &Physics {
+        &self.physics
+    }
+
+    /// Current vertex positions (ground truth).
+    pub fn vertices(&self) -> Vec<Vec3> {
+        self.physics.vertices()
+    }
+
+    /// Goal vertex positions (ground truth) of the current episode.
+    pub fn goal_vertices(&self) -> Option<&[Vec3]> {
+        self.goal.as_ref().map(|g| g.1.as_slice())
+    }
+
+    /// The shapes that make up the current scene.
+    fn shapes(&self) -> Vec<Shape> {
+        let spec = self.physics.spec();
+        let d = &self.domain;
+        let mut shapes = vec![Shape { geometry: Geometry::Floor { half: [0.6, 0.6], z: 0.0 }, color: d.table_color, object: 0 }];
+        let (h, t, z) = (spec.wall_half, 0.01, spec.wall_height / 2.0);
+        for (x, y, sx, sy) in [(h + t, 0.0, t, h + 2.0 * t), (-h - t, 0.0, t, h + 2.0 * t), (0.0, h + t, h, t), (0.0, -h - t, h, t)] {
+            shapes.push(Shape { geometry: Geometry::Cuboid { center: [x, y, z], half: [sx, sy, z] }, color: d.wall_color, object: 2 });
+        }
+        let vertices = self.physics.vertices();
+        let geometry = if spec.dim == 1 {
+            Geometry::Tube { points: vertices, radius: spec.radius }
+        } else {
+            // the visible surface is the top of the cloth's collision thickness
+            let lifted = vertices.iter().map(|p| [p[0], p[1], p[2] + spec.radius]).collect();
+            let triangles = spec.elements.iter().map(|e| [e[0], e[1], e[2]]).collect();
+            Geometry::Mesh { vertices: lifted, triangles }
+        };
+        shapes.push(Shape { geometry, color: d.object_color, object: OBJECT_ID });
+        shapes
+    }
+
+    fn render_with(&mut self, camera: &Camera) -> Observation {
+        let shapes = self.shapes();
+        self.renderer.render(camera, &shapes, &self.domain.lighting)
+    }
+
+    fn metrics_info(&self, obs: &Observation, info: &mut Info) -> f64 {
+        let (goal_obs, goal_vertices) = self.goal.as_ref().expect("goal exists after reset");
+        let score = iou(&obs.mask, &goal_obs.mask);
+        info.insert("iou".into(), json!(score));
+        info.insert("shape_distance".into(), json!(shape_distance(self.task.scene, &self.physics.vertices(), goal_vertices)));
+        info.insert("mask_area".into(), json!(obs.mask_area()));
+        score
+    }
+
+    fn draw_configuration(&mut self, source: Start) {
+        match source {
+            Start::Random => initial::randomize(&mut self.physics, &mut self.rng),
+            Start::Fixed(seed) => initial::randomize(&mut self.physics, &mut ChaCha8Rng::seed_from_u64(seed)),
+        }
+    }
+}
+
+impl Env for ManipulationEnv {
+    type Obs = Observation;
+    type Act = PickPull;
+    type ObsSpace = ObservationSpace;
+    type ActSpace = PickPullSpace;
+
+    fn reset(&mut self, seed: Option<u64>, options: Option<&ResetOptions>) -> Result<(Observation, Info)> {
+        match seed {
+            Some(s) => self.rng = ChaCha8Rng::seed_from_u64(s),
+            None if !self.seeded => self.rng = ChaCha8Rng::seed_from_u64(rand::rng().random()),
+            None => {}
+        }
+        self.seeded = true;
+        if let Some(state) = options.and_then(|o| o.state.as_ref()) {
+            self.set_state(state)?;
+        } else {
+            let scene = self.physics.spec().clone();
+            self.domain = if self.config.domain_randomization { DomainParams::sample(&scene, &mut self.rng) } else { DomainParams::nominal(&scene) };
+            self.physics.set_scales(self.domain.physics);
+            match self.task.goal {
+                Goal::Flat => self.physics.reset_flat(),
+                Goal::Random => self.draw_configuration(Start::Random),
+            }
+            let camera = self.camera.clone();
+            let goal_obs = self.render_with(&camera);
+            self.goal = Some((goal_obs, self.physics.vertices()));
+            self.draw_configuration(self.task.start);
+            self.elapsed = 0;
+        }
+        self.needs_reset = false;
+        let camera = self.camera.clone();
+        let obs = self.render_with(&camera);
+        let mut info = Info::new();
+        self.metrics_info(&obs, &mut info);
+        self.obs = Some(obs.clone());
+        Ok((obs, info))
+    }
+
+    fn step(&mut self, action: &PickPull) -> Result<Step<Observation>> {
+        if self.needs_reset {
+            return Err(EnvError::NeedsReset(if self.obs.is_none() { "step() before the first reset()" } else { "step() after the episode terminated" }));
+        }
+        action.validate()?;
+        let before = self.obs.as_ref().expect("observation exists after reset");
+        let outcome = pickpull::execute(&mut self.physics, &self.camera, before, action);
+        self.elapsed += 1;
+        let mut info = Info::new();
+        let diverged = self.physics.diverged();
+        if diverged {
+            // keep the episode's goal but bring the simulator back to a valid state
+            self.physics.reset_flat();
+        }
+        let camera = self.camera.clone();
+        let obs = self.render_with(&camera);
+        let reward = self.metrics_info(&obs, &mut info);
+        info.insert("grasped".into(), json!(outcome.grasped.is_some()));
+        info.insert("grasped_vertex".into(), json!(outcome.grasped));
+        if let Some(r) = &outcome.miss_reason {
+            info.insert("miss_reason".into(), json!(r));
+        }
+        info.insert("pick".into(), json!(outcome.pick));
+        info.insert("place".into(), json!(outcome.place));
+        info.insert("physics_steps".into(), json!(outcome.physics_steps));
+        info.insert("diverged".into(), json!(diverged));
+        let out_of_view = obs.mask_area() == 0;
+        let terminated = diverged || out_of_view;
+        self.needs_reset = terminated;
+        self.obs = Some(obs.clone());
+        Ok(Step { obs, reward, terminated, truncated: false, info })
+    }
+
+    fn observation_space(&self) -> ObservationSpace {
+        ObservationSpace { height: self.config.image_size, width: self.config.image_size, max_depth: self.physics.spec().camera_height as f32 + 0.1 }
+    }
+
+    fn action_space(&self) -> PickPullSpace {
+        PickPullSpace
+    }
+
+    fn render(&mut self, size: usize) -> Result<Observation> {
+        if !(16..=4096).contains(&size) {
+            return Err(EnvError::Config(format!("render size {size} is not allowed; use 16 to 4096 pixels")));
+        }
+        let camera = self.camera.resized(size, size);
+        Ok(self.render_with(&camera))
+    }
+
+    fn goal(&self) -> Option<&Observation> {
+        self.goal.as_ref().map(|g| &g.0)
+    }
+
+    fn spec(&self) -> Option<&EnvSpec> {
+        self.spec.as_ref()
+    }
+
+    fn get_state(&self) -> Result<EnvState> {
+        let (goal, goal_vertices) = self.goal.clone().ok_or(EnvError::NeedsReset("get_state() before the first reset()"))?;
+        Ok(EnvState { physics: self.physics.get_state(), domain: self.domain.clone(), goal_vertices, goal, elapsed_steps: self.elapsed })
+    }
+
+    fn set_state(&mut self, state: &EnvState) -> Result<()> {
+        let n = self.physics.spec().n_vertices();
+        if state.goal_vertices.len() != n {
+            return Err(EnvError::StateMismatch(format!("the state has {} goal vertices, this {} scene has {n}", state.goal_vertices.len(), self.physics.spec().kind.name())));
+        }
+        if state.goal.height() != self.config.image_size || state.goal.width() != self.config.image_size {
+            return Err(EnvError::StateMismatch(format!("the state's goal image is {}×{}, this env renders {}×{}", state.goal.height(), state.goal.width(), self.config.image_size, self.config.image_size)));
+        }
+        self.physics.set_state(&state.physics)?;
+        self.domain = state.domain.clone();
+        self.goal = Some((state.goal.clone(), state.goal_vertices.clone()));
+        self.elapsed = state.elapsed_steps;
+        let camera = self.camera.clone();
+        self.obs = Some(self.render_with(&camera));
+        self.needs_reset = false;
+        Ok(())
+    }
+
+    fn elapsed_steps(&self) -> usize {
+        self.elapsed
+    }
+}

@@ -1,0 +1,229 @@
+//! MuJoCo physics of one scene: the model and data, vertex look-ups, the gripper constraint
+//! and exact state save/restore.
+//!
+//! This is the Physics layer of the Physics / Task / Environment split: it knows bodies,
+//! vertices and constraints, nothing about goals or rewards.
+
+use mujoco_rs::mujoco_c::mjtState;
+use mujoco_rs::prelude::{MjData, MjModel, MjtObjBase};
+use serde::{Deserialize, Serialize};
+
+use crate::camera::Vec3;
+use crate::error::{EnvError, Result};
+use crate::scenes::SceneSpec;
+
+/// The MuJoCo state components that `get_state`/`set_state` save: everything MuJoCo integrates
+/// (time, positions, velocities, warm-start accelerations, applied forces, mocap poses and the
+/// active flags of the grasp constraints), so a restored simulation continues bit for bit.
+const STATE_SPEC: u32 = mjtState::mjSTATE_INTEGRATION as u32;
+
+/// Physical parameters that domain randomisation scales, at their nominal values.
+#[derive(Debug, Clone)]
+struct Nominal {
+    body_mass: Vec<f64>,
+    dof_damping: Vec<f64>,
+    flex_friction: Vec<[f64; 3]>,
+}
+
+/// Multipliers that domain randomisation applies to the nominal physics.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PhysicsScales {
+    /// Multiplier of every vertex mass.
+    pub mass: f64,
+    /// Multiplier of the object's sliding friction.
+    pub friction: f64,
+    /// Extra joint damping added to every vertex degree of freedom.
+    pub damping: f64,
+}
+
+impl Default for PhysicsScales {
+    fn default() -> Self {
+        Self { mass: 1.0, friction: 1.0, damping: 0.0 }
+    }
+}
+
+/// A saved simulator state (see [`Physics::get_state`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PhysicsState {
+    /// `mj_getState(mjSTATE_INTEGRATION)`.
+    pub values: Vec<f64>,
+    /// The physics parameters in force.
+    pub scales: PhysicsScales,
+}
+
+/// One MuJoCo scene ready to simulate.
+#[derive(Debug)]
+pub struct Physics {
+    data: MjData<Box<MjModel>>,
+    spec: SceneSpec,
+    vertex_dof: Vec<usize>,
+    grasp_eq: Vec<usize>,
+    nominal: Nominal,
+    scales: PhysicsScales,
+    steps: u64,
+    step_time: std::time::Duration,
+}
+
+impl Physics {
+    /// Compiles the scene's model and places the object at rest in its flat configuration.
+    pub fn new(spec: SceneSpec) -> Result<Self> {
+        let model_err = |message: String| EnvError::Model { scene: spec.kind.name().into(), message };
+        let model = MjModel::from_xml_string(&spec.to_mjcf()).map_err(|e| model_err(e.to_string()))?;
+        let name = spec.kind.name();
+        let mut vertex_dof = Vec::with_capacity(spec.n_vertices());
+        let mut grasp_eq = Vec::with_capacity(spec.n_vertices());
+        for i in 0..spec.n_vertices() {
+            let body = model
+                .name_to_id(MjtObjBase::mjOBJ_BODY, &format!("{name}_{i}"))
+                .ok_or_else(|| model_err(format!("vertex body {name}_{i} missing")))?;
+            vertex_dof.push(model.body_dofadr()[body] as usize);
+            let eq = model
+                .name_to_id(MjtObjBase::mjOBJ_EQUALITY, &format!("grasp_{i}"))
+                .ok_or_else(|| model_err(format!("grasp constraint grasp_{i} missing")))?;
+            grasp_eq.push(eq);
+        }
+        let nominal = Nominal {
+            body_mass: model.body_mass().to_vec(),
+            dof_damping: model.dof_damping().to_vec(),
+            flex_friction: model.flex_friction().to_vec(),
+        };
+        let mut data = MjData::new(Box::new(model));
+        data.forward();
+        Ok(Self { data, spec, vertex_dof, grasp_eq, nominal, scales: PhysicsScales::default(), steps: 0, step_time: std::time::Duration::ZERO })
+    }
+
+    /// The scene this physics simulates.
+    pub fn spec(&self) -> &SceneSpec {
+        &self.spec
+    }
+
+    /// Resets time, positions and velocities to the flat rest configuration.
+    pub fn reset_flat(&mut self) {
+        self.data.reset();
+        self.data.forward();
+    }
+
+    /// Advances the simulation by `n` physics steps. Positions read afterwards (vertices,
+    /// pictures) need a [`Physics::sync`] first; velocities do not.
+    pub fn step(&mut self, n: usize) {
+        let t = std::time::Instant::now();
+        for _ in 0..n {
+            self.data.step();
+        }
+        self.step_time += t.elapsed();
+        self.steps += n as u64;
+    }
+
+    /// Recomputes positions and other derived quantities for the current state (`mj_forward`);
+    /// it does not change the state.
+    pub fn sync(&mut self) {
+        self.data.forward();
+    }
+
+    /// Wall time spent inside `mj_step` since construction.
+    pub fn step_time(&self) -> std::time::Duration {
+        self.step_time
+    }
+
+    /// Total physics steps taken since construction (for throughput measurements).
+    pub fn total_steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Vertex positions (world, metres) as of the last [`Physics::sync`].
+    pub fn vertices(&self) -> Vec<Vec3> {
+        self.data.flexvert_xpos().to_vec()
+    }
+
+    /// Largest vertex speed (m/s).
+    pub fn max_vertex_speed(&self) -> f64 {
+        let qvel = self.data.qvel();
+        self.vertex_dof
+            .iter()
+            .map(|&a| (qvel[a] * qvel[a] + qvel[a + 1] * qvel[a + 1] + qvel[a + 2] * qvel[a + 2]).sqrt())
+            .fold(0.0, f64::max)
+    }
+
+    /// Whether the simulation has diverged (non-finite or runaway positions or velocities).
+    pub fn diverged(&self) -> bool {
+        self.data.qpos().iter().chain(self.data.qvel()).any(|x| !x.is_finite() || x.abs() > 1e3)
+    }
+
+    /// Sets an external force (N, world frame) on vertex `i`; zero to clear.
+    pub fn set_vertex_force(&mut self, i: usize, force: Vec3) {
+        let dof = self.vertex_dof[i];
+        let qfrc = self.data.qfrc_applied_mut();
+        qfrc[dof..dof + 3].copy_from_slice(&force);
+    }
+
+    /// Clears every applied force.
+    pub fn clear_forces(&mut self) {
+        self.data.qfrc_applied_mut().iter_mut().for_each(|f| *f = 0.0);
+    }
+
+    /// Moves the gripper point to `p` (it is massless: it goes exactly there).
+    pub fn set_gripper(&mut self, p: Vec3) {
+        self.data.mocap_pos_mut()[0] = p;
+    }
+
+    /// Grasps vertex `i`: puts the gripper on it and switches its constraint on.
+    pub fn grasp(&mut self, i: usize) {
+        let p = self.data.flexvert_xpos()[i];
+        self.set_gripper(p);
+        let eq = self.grasp_eq[i];
+        // SAFETY: only the constraint's anchor values change; no size or index does.
+        unsafe { self.data.model_mut().eq_data_mut()[eq][..6].iter_mut().for_each(|x| *x = 0.0) };
+        self.data.eq_active_mut()[eq] = true;
+    }
+
+    /// Releases whatever the gripper holds.
+    pub fn release(&mut self) {
+        for &eq in &self.grasp_eq {
+            self.data.eq_active_mut()[eq] = false;
+        }
+    }
+
+    /// Applies physics multipliers to the nominal parameters (domain randomisation).
+    pub fn set_scales(&mut self, scales: PhysicsScales) {
+        self.scales = scales;
+        let vertex_dof = self.vertex_dof.clone();
+        // SAFETY: only parameter values change, never sizes or indices.
+        let model = unsafe { self.data.model_mut() };
+        for (m, &m0) in model.body_mass_mut().iter_mut().zip(&self.nominal.body_mass) {
+            *m = m0 * scales.mass;
+        }
+        let damping = model.dof_damping_mut();
+        damping.copy_from_slice(&self.nominal.dof_damping);
+        for a in vertex_dof {
+            for d in &mut damping[a..a + 3] {
+                *d += scales.damping;
+            }
+        }
+        for (f, f0) in model.flex_friction_mut().iter_mut().zip(&self.nominal.flex_friction) {
+            f[0] = f0[0] * scales.friction;
+        }
+        // body inertias follow the masses (vertex bodies are points, so this is exact)
+        self.data.forward();
+    }
+
+    /// Saves the complete simulator state.
+    pub fn get_state(&self) -> PhysicsState {
+        PhysicsState { values: self.data.state(STATE_SPEC).into_vec(), scales: self.scales }
+    }
+
+    /// Restores a state saved by [`Physics::get_state`] on the same scene.
+    pub fn set_state(&mut self, state: &PhysicsState) -> Result<()> {
+        let need = self.data.model().state_size(STATE_SPEC);
+        if state.values.len() != need {
+            return Err(EnvError::StateMismatch(format!(
+                "the {} scene's state has {need} values, the given state has {}",
+                self.spec.kind.name(),
+                state.values.len()
+            )));
+        }
+        self.set_scales(state.scales);
+        self.data.set_state(&state.values, STATE_SPEC).map_err(|e| EnvError::StateMismatch(e.to_string()))?;
+        self.data.forward();
+        Ok(())
+    }
+}

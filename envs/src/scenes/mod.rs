@@ -1,0 +1,170 @@
+//! The MuJoCo scenes: a deformable object (a 1-D or 2-D `flexcomp`) on a table with low walls,
+//! watched by a top-down camera and handled by a massless gripper point.
+//!
+//! MuJoCo 3 no longer loads the MuJoCo 2 `rope`/`cloth` composites the original environments
+//! used, so both objects are `flexcomp type="direct"` elements with inextensible edges
+//! (`edge equality`) and self-collision. Every flex vertex is a body, so the gripper grasps a
+//! vertex through a `connect` equality to a mocap body: one inactive constraint per vertex,
+//! switched on at the pick and off at the release.
+//!
+//! Solver: conjugate gradient with at most 30 iterations. On a folded cloth it gives the same
+//! fold (area and layer heights within 1 %) as the default Newton solver at 3× the speed
+//! (measured 1,180 vs 370 physics steps/s during a corner-to-corner fold).
+
+pub mod cloth;
+pub mod rope;
+
+use std::fmt::Write as _;
+
+use serde::{Deserialize, Serialize};
+
+use crate::camera::Camera;
+
+/// Which deformable object a scene holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SceneKind {
+    /// A 0.5 m rope of 25 segments.
+    Rope,
+    /// A 0.24 m square cloth on a 9×9 vertex grid.
+    Cloth,
+}
+
+impl SceneKind {
+    /// The scene's parameters.
+    pub fn spec(self) -> SceneSpec {
+        match self {
+            SceneKind::Rope => rope::spec(),
+            SceneKind::Cloth => cloth::spec(),
+        }
+    }
+
+    /// Lower-case name (`rope` or `cloth`).
+    pub fn name(self) -> &'static str {
+        match self {
+            SceneKind::Rope => "rope",
+            SceneKind::Cloth => "cloth",
+        }
+    }
+}
+
+/// How a pick-and-pull action is carried out in a scene.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PullParams {
+    /// γ: world displacement (metres) of a full-scale `Δu` or `Δv` of ±1.
+    pub gamma: f64,
+    /// Lift height above the pick point for `Δd = -1` (metres).
+    pub lift_min: f64,
+    /// Lift height above the pick point for `Δd = +1` (metres).
+    pub lift_max: f64,
+    /// How far below the visible surface the gripper reaches for `d = +1` (metres); `d = -1`
+    /// grasps at the surface.
+    pub reach: f64,
+    /// Half side of the square that place points are clamped to (metres).
+    pub workspace_half: f64,
+    /// Largest distance from the pick point to the grasped vertex (metres).
+    pub grasp_radius: f64,
+    /// Gripper speed along the path (m/s).
+    pub speed: f64,
+    /// Settling: stop once every vertex is slower than this (m/s) ...
+    pub settle_speed: f64,
+    /// ... but run at least this many physics steps after the release ...
+    pub settle_min_steps: usize,
+    /// ... and at most this many.
+    pub settle_max_steps: usize,
+}
+
+/// Everything that defines a scene: geometry, physics and camera.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SceneSpec {
+    /// Which object.
+    pub kind: SceneKind,
+    /// Flex dimension: 1 for the rope (edges), 2 for the cloth (triangles).
+    pub dim: usize,
+    /// Rest positions of the vertices (metres, on the table).
+    pub points: Vec<[f64; 3]>,
+    /// Vertex indices of each element (pairs for dim 1, triples for dim 2).
+    pub elements: Vec<Vec<usize>>,
+    /// Collision and rendering radius around the elements (metres).
+    pub radius: f64,
+    /// Total mass of the object (kg).
+    pub mass: f64,
+    /// Edge damping.
+    pub edge_damping: f64,
+    /// Sliding friction of the object.
+    pub friction: f64,
+    /// Physics timestep (s).
+    pub timestep: f64,
+    /// Half side of the square region enclosed by the walls (metres).
+    pub wall_half: f64,
+    /// Height of the walls (metres).
+    pub wall_height: f64,
+    /// Camera height above the table (metres).
+    pub camera_height: f64,
+    /// Camera vertical field of view (degrees).
+    pub camera_fovy: f64,
+    /// Base colour of the object (linear RGB).
+    pub object_color: [f32; 3],
+    /// How actions are executed.
+    pub pull: PullParams,
+}
+
+/// Colour of the table.
+pub const TABLE_COLOR: [f32; 3] = [0.18, 0.545, 0.341];
+/// Colour of the walls.
+pub const WALL_COLOR: [f32; 3] = [0.9, 0.9, 0.9];
+
+impl SceneSpec {
+    /// Number of vertices of the object.
+    pub fn n_vertices(&self) -> usize {
+        self.points.len()
+    }
+
+    /// The top-down camera of this scene at `size`×`size` pixels.
+    pub fn camera(&self, size: usize) -> Camera {
+        Camera::top_down(self.camera_height, self.camera_fovy, size, size)
+    }
+
+    /// The MJCF model of this scene.
+    pub fn to_mjcf(&self) -> String {
+        let name = self.kind.name();
+        let mut points = String::new();
+        for p in &self.points {
+            let _ = write!(points, "{:.6} {:.6} {:.6} ", p[0], p[1], p[2]);
+        }
+        let elements: Vec<String> = self.elements.iter().flatten().map(|i| i.to_string()).collect();
+        let mut walls = String::new();
+        let (h, t) = (self.wall_half, 0.01);
+        for (n, x, y, sx, sy) in [("east", h + t, 0.0, t, h + 2.0 * t), ("west", -h - t, 0.0, t, h + 2.0 * t), ("north", 0.0, h + t, h, t), ("south", 0.0, -h - t, h, t)] {
+            let _ = writeln!(walls, r#"    <geom name="wall_{n}" type="box" pos="{x} {y} {z}" size="{sx} {sy} {z}" rgba=".9 .9 .9 1"/>"#, z = self.wall_height / 2.0);
+        }
+        let mut grasps = String::new();
+        for i in 0..self.n_vertices() {
+            let _ = writeln!(grasps, r#"    <connect name="grasp_{i}" body1="{name}_{i}" body2="gripper" anchor="0 0 0" active="false" solref="0.01 1"/>"#);
+        }
+        format!(
+            r#"<mujoco model="drape_{name}">
+  <option timestep="{ts}" integrator="implicitfast" solver="CG" iterations="30"/>
+  <size memory="32M"/>
+  <worldbody>
+    <geom name="table" type="plane" size="0.6 0.6 0.05" rgba=".18 .545 .341 1" friction="1 0.005 0.001"/>
+{walls}    <body name="gripper" mocap="true" pos="0 0 0.4"/>
+    <flexcomp name="{name}" type="direct" dim="{dim}" point="{points}" element="{elements}" radius="{r}" mass="{mass}">
+      <edge equality="true" damping="{damp}"/>
+      <contact selfcollide="auto" condim="3" friction="{mu} 0.005 0.001"/>
+    </flexcomp>
+  </worldbody>
+  <equality>
+{grasps}  </equality>
+</mujoco>
+"#,
+            ts = self.timestep,
+            dim = self.dim,
+            elements = elements.join(" "),
+            r = self.radius,
+            mass = self.mass,
+            damp = self.edge_damping,
+            mu = self.friction,
+        )
+    }
+}

@@ -1,0 +1,54 @@
+//! Tasks: how an episode starts, what its goal is, and how long it lasts.
+//!
+//! The short-horizon tasks of the thesis are all "reach a goal shape from a start shape" and
+//! differ only in where start and goal come from, so one [`TaskSpec`] describes them all.
+
+pub mod initial;
+
+use serde::{Deserialize, Serialize};
+
+use crate::scenes::SceneKind;
+
+/// Where the start configuration comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Start {
+    /// A random perturbation of the flat object, drawn from the episode RNG.
+    Random,
+    /// The perturbation drawn from this fixed seed, the same every episode.
+    Fixed(u64),
+}
+
+/// Where the goal configuration comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Goal {
+    /// The flat object (the rope straight, the cloth smooth).
+    Flat,
+    /// A random perturbation of the flat object, drawn from the episode RNG.
+    Random,
+}
+
+/// One short-horizon task.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct TaskSpec {
+    /// The object.
+    pub scene: SceneKind,
+    /// Start configuration.
+    pub start: Start,
+    /// Goal configuration.
+    pub goal: Goal,
+    /// Episode length in actions (rope 20, cloth 40).
+    pub horizon: usize,
+}
+
+/// Episode length of rope tasks (actions).
+pub const ROPE_HORIZON: usize = 20;
+/// Episode length of cloth tasks (actions).
+pub const CLOTH_HORIZON: usize = 40;
+
+/// The horizon of a scene's tasks.
+pub fn horizon(scene: SceneKind) -> usize {
+    match scene {
+        SceneKind::Rope => ROPE_HORIZON,
+        SceneKind::Cloth => CLOTH_HORIZON,
+    }
+}

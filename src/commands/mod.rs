@@ -1,0 +1,5 @@
+//! The `drape` subcommands, one file each.
+
+pub mod envs;
+pub mod perf;
+pub mod rollout;

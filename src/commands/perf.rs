@@ -1,0 +1,102 @@
+//! `drape perf env`: environment throughput against raw MuJoCo stepping of the same model.
+
+use std::time::{Duration, Instant};
+
+use anyhow::Result;
+use clap::Args;
+use drape_envs::physics::Physics;
+use drape_envs::scenes::SceneKind;
+use drape_envs::tasks::{horizon, Goal, Start, TaskSpec};
+use drape_envs::{Env, EnvConfig, ManipulationEnv, PickPull, Space};
+use rand::{Rng, SeedableRng};
+use serde_json::json;
+
+/// Options of `drape perf env`.
+#[derive(Debug, Args)]
+pub struct PerfEnvArgs {
+    /// Pick-pull actions per scene (picks on the object mask, uniform pulls).
+    #[arg(long, default_value_t = 100)]
+    pub actions: usize,
+    /// Renders timed per scene.
+    #[arg(long, default_value_t = 200)]
+    pub renders: usize,
+    /// Raw `mj_step` calls timed per scene on the resting object.
+    #[arg(long, default_value_t = 5000)]
+    pub raw_steps: usize,
+    /// Write the results as JSON to this file too.
+    #[arg(long)]
+    pub json: Option<std::path::PathBuf>,
+}
+
+/// Measures and prints one table row per scene.
+pub fn run(args: &PerfEnvArgs) -> Result<()> {
+    let mut rows = vec![];
+    println!("one core, {} actions per scene; env overhead = env wall time / time inside mj_step for the same steps", args.actions);
+    println!("{:<6} {:>10} {:>12} {:>13} {:>12} {:>12} {:>11} {:>10}", "scene", "pulls/s", "steps/pull", "env steps/s", "mj_step/s", "raw rest/s", "overhead", "render%");
+    for scene in [SceneKind::Rope, SceneKind::Cloth] {
+        let task = TaskSpec { scene, start: Start::Random, goal: Goal::Flat, horizon: horizon(scene) };
+        let mut env = ManipulationEnv::new(task, EnvConfig { max_episode_steps: None, ..EnvConfig::default() })?;
+        let (mut obs, _) = env.reset(Some(0), None)?;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+        let (steps0, mj0) = (env.physics().total_steps(), env.physics().step_time());
+        let bar = indicatif::ProgressBar::new(args.actions as u64).with_message(scene.name());
+        let mut env_time = Duration::ZERO;
+        for _ in 0..args.actions {
+            let mut a = drape_envs::PickPullSpace.sample(&mut rng);
+            let on: Vec<_> = obs.mask.indexed_iter().filter(|(_, m)| **m != 0).map(|(ix, _)| ix).collect();
+            if !on.is_empty() {
+                let (r, c) = on[rng.random_range(0..on.len())];
+                (a.0[0], a.0[1]) = PickPull::normalised_pixel(c, r, 64, 64);
+            }
+            let t = Instant::now();
+            let step = env.step(&a)?;
+            env_time += t.elapsed();
+            obs = step.obs;
+            if step.terminated {
+                env.reset(None, None)?;
+            }
+            bar.inc(1);
+        }
+        bar.finish_and_clear();
+        let steps = env.physics().total_steps() - steps0;
+        let mj = env.physics().step_time() - mj0;
+        let t = Instant::now();
+        for _ in 0..args.renders {
+            std::hint::black_box(env.render(64)?);
+        }
+        let render = t.elapsed().as_secs_f64() / args.renders as f64;
+        let mut raw = Physics::new(scene.spec())?;
+        let t = Instant::now();
+        raw.step(args.raw_steps);
+        let raw_rate = args.raw_steps as f64 / t.elapsed().as_secs_f64();
+        let pull_time = env_time.as_secs_f64() / args.actions as f64;
+        let row = json!({
+            "scene": scene.name(),
+            "pulls_per_s": 1.0 / pull_time,
+            "physics_steps_per_pull": steps as f64 / args.actions as f64,
+            "env_physics_steps_per_s": steps as f64 / env_time.as_secs_f64(),
+            "mj_step_per_s_same_steps": steps as f64 / mj.as_secs_f64(),
+            "raw_mj_step_per_s_resting": raw_rate,
+            "env_overhead": env_time.as_secs_f64() / mj.as_secs_f64(),
+            "render_ms_64": render * 1e3,
+            "render_fraction_of_pull": render / pull_time,
+        });
+        println!(
+            "{:<6} {:>10.2} {:>12.0} {:>13.0} {:>12.0} {:>12.0} {:>10.3}x {:>9.2}%",
+            scene.name(),
+            1.0 / pull_time,
+            steps as f64 / args.actions as f64,
+            steps as f64 / env_time.as_secs_f64(),
+            steps as f64 / mj.as_secs_f64(),
+            raw_rate,
+            env_time.as_secs_f64() / mj.as_secs_f64(),
+            100.0 * render / pull_time
+        );
+        println!("       render 64x64: {:.3} ms", render * 1e3);
+        rows.push(row);
+    }
+    if let Some(p) = &args.json {
+        std::fs::write(p, serde_json::to_string_pretty(&rows)?)?;
+    }
+    Ok(())
+}

@@ -1,0 +1,51 @@
+//! `drape`: the command line of the drape workspace.
+//!
+//! Run `drape --help` for the commands; every command has its own `--help`.
+
+mod commands;
+mod pictures;
+
+use anyhow::Result;
+use clap::{Parser, Subcommand};
+
+/// drape: benchmark and deploy robot manipulation of deformable objects (rope, cloth).
+///
+/// Examples:
+///   drape envs
+///   drape rollout --env drape/SmoothCloth-v0 --agent random --seed 0 --out out/cloth
+///   drape perf env --actions 100
+#[derive(Debug, Parser)]
+#[command(name = "drape", version, verbatim_doc_comment)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// List the registered environment ids with their horizons and one-line descriptions.
+    Envs,
+    /// Run one episode with a simple agent and save episode.gif, frames.png and summary.json
+    /// (per-step IoU and shape distance, final IoU).
+    Rollout(commands::rollout::RolloutArgs),
+    /// Performance benchmarks.
+    #[command(subcommand)]
+    Perf(PerfCommand),
+}
+
+#[derive(Debug, Subcommand)]
+enum PerfCommand {
+    /// Pick-pulls/s, physics steps/s, env overhead over raw mj_step and 64x64 render time, for
+    /// rope and cloth on one core.
+    Env(commands::perf::PerfEnvArgs),
+}
+
+fn main() -> Result<()> {
+    let cli = Cli::parse();
+    match cli.command {
+        Command::Envs => commands::envs::run(),
+        Command::Rollout(a) => commands::rollout::run(&a)?,
+        Command::Perf(PerfCommand::Env(a)) => commands::perf::run(&a)?,
+    }
+    Ok(())
+}
