@@ -199,6 +199,7 @@ impl ManipulationEnv {
 
     fn draw_configuration(&mut self, source: Start) {
         match source {
+            Start::Flat => self.physics.reset_flat(),
             Start::Random => initial::randomize(&mut self.physics, &mut self.rng),
             Start::Fixed(seed) => initial::randomize(&mut self.physics, &mut ChaCha8Rng::seed_from_u64(seed)),
         }

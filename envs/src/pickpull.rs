@@ -17,8 +17,9 @@
 //! [`Camera`] the real robot uses. If the pick pixel is not on the object mask, or no vertex lies
 //! within [`PullParams::grasp_radius`] of the pick point, nothing is grasped, no physics step is
 //! taken and the outcome says so. Otherwise a massless gripper point grasps the nearest vertex
-//! (a `connect` constraint), rises by the lift height, travels to above the place point, lowers to
-//! the height it grasped at, and releases; it moves in straight segments at
+//! (a `connect` constraint), rises by the lift height, travels at that height to above the
+//! midpoint of pick and place, descends on a straight line to the place point at the height it
+//! grasped at, and releases; it moves in straight segments at
 //! [`PullParams::speed`], one position update per physics step. After the release the scene
 //! settles: physics steps run until every vertex is slower than [`PullParams::settle_speed`]
 //! (checked every 10 steps), at least [`PullParams::settle_min_steps`] and at most
@@ -164,17 +165,20 @@ pub fn execute(physics: &mut Physics, camera: &Camera, obs: &Observation, action
     }
 }
 
-/// Grasps vertex `i`, lifts it by `lift`, carries it to above `place`, lowers it to the height
-/// it was grasped at, releases it and lets the scene settle.
+/// Grasps vertex `i`, lifts it by `lift`, carries it at that height to above the midpoint
+/// between pick and place, then descends on a straight line to the place point at the height it
+/// was grasped at, releases it and lets the scene settle. The descent during the second half
+/// lays the held part down as it goes, so a fold does not drag the rest of the cloth along (a
+/// path that stays high until above the place point pulls the cloth about 5 cm with it).
 pub fn pull_vertex(physics: &mut Physics, i: usize, place: Vec3, lift: f64) {
     let p = physics.spec().pull.clone();
     let grasp_at = physics.vertices()[i];
     physics.grasp(i);
     let up = [grasp_at[0], grasp_at[1], grasp_at[2] + lift];
-    let over = [place[0], place[1], grasp_at[2] + lift];
+    let mid = [(grasp_at[0] + place[0]) / 2.0, (grasp_at[1] + place[1]) / 2.0, grasp_at[2] + lift];
     let down = [place[0], place[1], grasp_at[2]];
     let mut at = grasp_at;
-    for target in [up, over, down] {
+    for target in [up, mid, down] {
         move_gripper(physics, &mut at, target, p.speed);
     }
     physics.release();

@@ -12,6 +12,8 @@ use crate::scenes::SceneKind;
 /// Where the start configuration comes from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Start {
+    /// The flat object at rest (the rope straight along x, the cloth smooth and centred).
+    Flat,
     /// A random perturbation of the flat object, drawn from the episode RNG.
     Random,
     /// The perturbation drawn from this fixed seed, the same every episode.

@@ -1,0 +1,61 @@
+//! Every registered environment passes `check_env`: determinism under a seed, observations in
+//! their space, non-constant observations, randomised (or fixed) initial states, rejected bad
+//! actions, exact state restore, and `TimeLimit` truncation at the task's horizon.
+
+use drape_envs::tasks::Start;
+use drape_envs::{check_env, make, registry, CheckOptions, EnvConfig};
+
+fn conform(id: &str) {
+    let spec = registry().into_iter().find(|s| s.id == id).expect("registered");
+    let mut env = make(id, &EnvConfig::default()).expect("makes");
+    let opts = CheckOptions { seed: 11, steps: 3, random_start: spec.task.start == Start::Random, horizon: Some(spec.task.horizon) };
+    check_env(&mut env, &opts).unwrap_or_else(|e| panic!("{id}: {e}"));
+}
+
+#[test]
+fn flatten_rope_conforms() {
+    conform("drape/FlattenRope-v0");
+}
+#[test]
+fn random_rope_conforms() {
+    conform("drape/RandomRope-v0");
+}
+#[test]
+fn flatten_rope_x_conforms() {
+    conform("drape/FlattenRopeX-v0");
+}
+#[test]
+fn smooth_cloth_conforms() {
+    conform("drape/SmoothCloth-v0");
+}
+#[test]
+fn random_cloth_conforms() {
+    conform("drape/RandomCloth-v0");
+}
+#[test]
+fn smooth_cloth_x_conforms() {
+    conform("drape/SmoothClothX-v0");
+}
+
+#[test]
+fn every_registered_id_has_a_conformance_test() {
+    let src = include_str!("conformance.rs");
+    for s in registry() {
+        assert!(src.contains(&format!("conform(\"{}\")", s.id)), "{} has no conformance test", s.id);
+    }
+}
+
+#[test]
+fn domain_randomisation_changes_pictures_but_not_the_mask_semantics() {
+    let config = EnvConfig { domain_randomization: true, ..EnvConfig::default() };
+    let mut env = make("drape/FlattenRopeX-v0", &config).unwrap();
+    let (a, _) = env.reset(Some(1), None).unwrap();
+    let (b, _) = env.reset(Some(2), None).unwrap();
+    assert_ne!(a.rgb, b.rgb, "different seeds draw different lighting and colours");
+    let (a2, _) = env.reset(Some(1), None).unwrap();
+    assert_eq!(a, a2, "the same seed draws the same domain");
+    let mut plain = make("drape/FlattenRopeX-v0", &EnvConfig::default()).unwrap();
+    let (p, _) = plain.reset(Some(1), None).unwrap();
+    assert_ne!(p.rgb, a.rgb);
+    assert!(a.mask_area() > 0 && b.mask_area() > 0);
+}

@@ -1,0 +1,39 @@
+//! Long random runs stay finite (slow: ignored by default, run by CI with `--ignored`).
+//! `DRAPE_STABILITY_ACTIONS` sets the number of actions per scene (default 10,000).
+
+use drape_envs::{make, Env, EnvConfig, PickPull, Space};
+use rand::{Rng, SeedableRng};
+
+fn long_run(id: &str) {
+    let n: usize = std::env::var("DRAPE_STABILITY_ACTIONS").ok().and_then(|s| s.parse().ok()).unwrap_or(10_000);
+    let mut env = make(id, &EnvConfig { max_episode_steps: Some(usize::MAX), ..EnvConfig::default() }).unwrap();
+    let (mut obs, _) = env.reset(Some(0), None).unwrap();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
+    for t in 0..n {
+        let mut a = drape_envs::PickPullSpace.sample(&mut rng);
+        let on: Vec<_> = obs.mask.indexed_iter().filter(|(_, m)| **m != 0).map(|(ix, _)| ix).collect();
+        if !on.is_empty() && rng.random_bool(0.9) {
+            let (r, c) = on[rng.random_range(0..on.len())];
+            (a.0[0], a.0[1]) = PickPull::normalised_pixel(c, r, 64, 64);
+        }
+        let step = env.step(&a).unwrap();
+        assert_eq!(step.info["diverged"], false, "{id}: diverged at action {t}");
+        assert!(step.obs.depth.iter().all(|d| d.is_finite()));
+        obs = step.obs;
+        if step.terminated {
+            obs = env.reset(None, None).unwrap().0;
+        }
+    }
+}
+
+#[test]
+#[ignore = "slow: run with --ignored"]
+fn rope_survives_a_long_random_run() {
+    long_run("drape/RandomRope-v0");
+}
+
+#[test]
+#[ignore = "slow: run with --ignored"]
+fn cloth_survives_a_long_random_run() {
+    long_run("drape/RandomCloth-v0");
+}

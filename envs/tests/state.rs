@@ -1,0 +1,83 @@
+//! Exact state save/restore and reset-from-state.
+
+mod common;
+
+use drape_envs::{make, Env, EnvConfig, PickPull, ResetOptions, Space};
+use rand::SeedableRng;
+
+fn actions(n: usize, seed: u64) -> Vec<PickPull> {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    (0..n).map(|_| drape_envs::PickPullSpace.sample(&mut rng)).collect()
+}
+
+fn on_object(obs: &drape_envs::Observation, a: PickPull) -> PickPull {
+    let on: Vec<_> = obs.mask.indexed_iter().filter(|(_, m)| **m != 0).map(|(ix, _)| ix).collect();
+    let (r, c) = on[(a.0[0].abs() * 1000.0) as usize % on.len()];
+    let (u, v) = PickPull::normalised_pixel(c, r, obs.width(), obs.height());
+    PickPull([u, v, a.0[2], a.0[3], a.0[4], a.0[5]])
+}
+
+fn replay_is_bit_identical(id: &str) {
+    let mut env = make(id, &EnvConfig::default()).unwrap();
+    let (mut obs, _) = env.reset(Some(5), None).unwrap();
+    for a in actions(2, 1) {
+        obs = env.step(&on_object(&obs, a)).unwrap().obs;
+    }
+    let saved = env.get_state().unwrap();
+    let saved_obs = obs.clone();
+    let run = |env: &mut drape_envs::ManipEnv, mut obs: drape_envs::Observation| {
+        let mut out = vec![];
+        for a in actions(3, 2) {
+            let s = env.step(&on_object(&obs, a)).unwrap();
+            obs = s.obs.clone();
+            out.push((s.obs, s.reward.to_bits(), s.info));
+        }
+        out
+    };
+    let first = run(&mut env, saved_obs.clone());
+    // through JSON, as a state saved to disk would travel
+    let text = serde_json::to_string(&saved).unwrap();
+    let restored: drape_envs::EnvState = serde_json::from_str(&text).unwrap();
+    env.set_state(&restored).unwrap();
+    assert_eq!(env.render(64).unwrap(), saved_obs, "restored state renders the saved observation");
+    assert_eq!(run(&mut env, saved_obs.clone()), first, "{id}: replay after set_state differs");
+    // a fresh env reset from the state continues identically too
+    let mut other = make(id, &EnvConfig::default()).unwrap();
+    let (o, _) = other.reset(None, Some(&ResetOptions { state: Some(restored) })).unwrap();
+    assert_eq!(o, saved_obs);
+    assert_eq!(run(&mut other, saved_obs), first, "{id}: replay in a new env differs");
+}
+
+#[test]
+fn rope_state_restore_is_exact() {
+    replay_is_bit_identical("drape/FlattenRope-v0");
+}
+
+#[test]
+fn cloth_state_restore_is_exact() {
+    replay_is_bit_identical("drape/SmoothCloth-v0");
+}
+
+#[test]
+fn a_rope_state_does_not_fit_the_cloth() {
+    let mut rope = make("drape/FlattenRope-v0", &EnvConfig::default()).unwrap();
+    rope.reset(Some(0), None).unwrap();
+    let state = rope.get_state().unwrap();
+    let mut cloth = make("drape/SmoothCloth-v0", &EnvConfig::default()).unwrap();
+    let err = cloth.set_state(&state).unwrap_err().to_string();
+    assert!(err.contains("state does not fit") && err.contains("cloth"), "{err}");
+}
+
+#[test]
+fn same_seed_same_episode_and_unseeded_reset_continues_the_stream() {
+    let mut a = make("drape/RandomRope-v0", &EnvConfig::default()).unwrap();
+    let mut b = make("drape/RandomRope-v0", &EnvConfig::default()).unwrap();
+    let (a0, _) = a.reset(Some(9), None).unwrap();
+    let (b0, _) = b.reset(Some(9), None).unwrap();
+    assert_eq!(a0, b0);
+    assert_eq!(a.goal(), b.goal());
+    let (a1, _) = a.reset(None, None).unwrap();
+    let (b1, _) = b.reset(None, None).unwrap();
+    assert_eq!(a1, b1, "unseeded resets continue the same stream");
+    assert_ne!(a1, a0);
+}

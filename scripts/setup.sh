@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Sets up everything drape needs on a fresh Debian machine; safe to run again (idempotent).
+#   - Debian packages: python3-venv (only if Python cannot make a venv)
+#   - the project venv .venv with the MuJoCo 3.17.0 wheel (it carries libmujoco.so.3.17.0)
+#   - .venv/mujoco-lib/libmujoco.so for linking (.cargo/config.toml points mujoco-rs there)
+#   - the dynamic loader told about that folder (/etc/ld.so.conf.d/drape-mujoco.conf), so
+#     plain `cargo build/test/run` and the built binaries work with no exported variables.
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+MUJOCO_VERSION=3.17.0
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+
+say() { printf '[setup] %s\n' "$*"; }
+
+if ! command -v cargo >/dev/null 2>&1; then
+  echo "[setup] cargo is missing: install the Rust toolchain (rustup) first, then run this again" >&2
+  exit 1
+fi
+PYTHON="${PYTHON:-python3}"
+if ! "$PYTHON" -m venv --help >/dev/null 2>&1 || ! "$PYTHON" -c "import ensurepip" >/dev/null 2>&1; then
+  say "installing python3-venv (Debian)"
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q python3-venv python3-pip
+fi
+if [ ! -x .venv/bin/python ]; then
+  say "creating the project venv .venv"
+  "$PYTHON" -m venv .venv
+fi
+if ! .venv/bin/python -c "import mujoco, sys; sys.exit(mujoco.__version__ != '$MUJOCO_VERSION')" >/dev/null 2>&1; then
+  say "installing mujoco==$MUJOCO_VERSION into .venv"
+  .venv/bin/pip install -q --disable-pip-version-check "mujoco==$MUJOCO_VERSION"
+fi
+SITE="$(.venv/bin/python -c 'import mujoco, os; print(os.path.dirname(mujoco.__file__))')"
+LIB="$SITE/libmujoco.so.$MUJOCO_VERSION"
+[ -f "$LIB" ] || { echo "[setup] $LIB not found in the mujoco wheel" >&2; exit 1; }
+mkdir -p .venv/mujoco-lib
+ln -sfn "$LIB" .venv/mujoco-lib/libmujoco.so
+ln -sfn "$LIB" ".venv/mujoco-lib/libmujoco.so.$MUJOCO_VERSION"
+CONF=/etc/ld.so.conf.d/drape-mujoco.conf
+if [ "$(cat "$CONF" 2>/dev/null)" != "$ROOT/.venv/mujoco-lib" ]; then
+  say "registering $ROOT/.venv/mujoco-lib with the dynamic loader ($CONF)"
+  echo "$ROOT/.venv/mujoco-lib" | $SUDO tee "$CONF" >/dev/null
+fi
+$SUDO ldconfig
+say "ready: MuJoCo $MUJOCO_VERSION at $LIB"
