@@ -107,8 +107,9 @@ where
         }
         let mut obs = Vec::with_capacity(self.len());
         let mut infos = Vec::with_capacity(self.len());
-        for i in 0..self.len() {
-            let (o, _, _, _, info, _) = self.receive(i)?;
+        let replies: Vec<_> = (0..self.len()).map(|i| self.receive(i)).collect();
+        for (i, reply) in replies.into_iter().enumerate() {
+            let (o, _, _, _, info, _) = reply?;
             obs.push(o);
             infos.push(info);
             self.done[i] = false;
@@ -135,8 +136,10 @@ where
         }
         let n = self.len();
         let mut out = VectorStep { obs: Vec::with_capacity(n), rewards: vec![], terminated: vec![], truncated: vec![], infos: vec![], final_obs: vec![] };
-        for i in 0..n {
-            let (o, r, term, trunc, info, fin) = self.receive(i)?;
+        // read every reply before reporting an error, so no stale reply stays in a channel
+        let replies: Vec<_> = (0..n).map(|i| self.receive(i)).collect();
+        for (i, reply) in replies.into_iter().enumerate() {
+            let (o, r, term, trunc, info, fin) = reply?;
             out.obs.push(o);
             out.rewards.push(r);
             out.terminated.push(term);

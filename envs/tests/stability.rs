@@ -1,11 +1,11 @@
 //! Long random runs stay finite (slow: ignored by default, run by CI with `--ignored`).
-//! `DRAPE_STABILITY_ACTIONS` sets the number of actions per scene (default 10,000).
+//! `DRAPE_ROPE_ACTIONS` and `DRAPE_CLOTH_ACTIONS` set the number of actions (default 10,000).
 
 use drape_envs::{make, Env, EnvConfig, PickPull, Space};
 use rand::{Rng, SeedableRng};
 
-fn long_run(id: &str) {
-    let n: usize = std::env::var("DRAPE_STABILITY_ACTIONS").ok().and_then(|s| s.parse().ok()).unwrap_or(10_000);
+fn long_run(id: &str, var: &str) {
+    let n: usize = std::env::var(var).ok().and_then(|s| s.parse().ok()).unwrap_or(10_000);
     let mut env = make(id, &EnvConfig { max_episode_steps: Some(usize::MAX), ..EnvConfig::default() }).unwrap();
     let (mut obs, _) = env.reset(Some(0), None).unwrap();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
@@ -20,6 +20,9 @@ fn long_run(id: &str) {
         assert_eq!(step.info["diverged"], false, "{id}: diverged at action {t}");
         assert!(step.obs.depth.iter().all(|d| d.is_finite()));
         obs = step.obs;
+        if t % 1000 == 999 {
+            eprintln!("{id}: {} actions, no divergence", t + 1);
+        }
         if step.terminated {
             obs = env.reset(None, None).unwrap().0;
         }
@@ -29,11 +32,11 @@ fn long_run(id: &str) {
 #[test]
 #[ignore = "slow: run with --ignored"]
 fn rope_survives_a_long_random_run() {
-    long_run("drape/RandomRope-v0");
+    long_run("drape/RandomRope-v0", "DRAPE_ROPE_ACTIONS");
 }
 
 #[test]
 #[ignore = "slow: run with --ignored"]
 fn cloth_survives_a_long_random_run() {
-    long_run("drape/RandomCloth-v0");
+    long_run("drape/RandomCloth-v0", "DRAPE_CLOTH_ACTIONS");
 }

@@ -65,6 +65,8 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
             std::hint::black_box(env.render(64)?);
         }
         let render = t.elapsed().as_secs_f64() / args.renders as f64;
+        let unchanged = unchanged_fraction(&mut env, args.actions.min(200), &mut rng)?;
+        println!("       actions leaving the object unchanged (max vertex motion < 1 mm): uniform picks {:.1} %, picks on the mask {:.1} %", 100.0 * unchanged.0, 100.0 * unchanged.1);
         let mut raw = Physics::new(scene.spec())?;
         let t = Instant::now();
         raw.step(args.raw_steps);
@@ -80,6 +82,8 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
             "env_overhead": env_time.as_secs_f64() / mj.as_secs_f64(),
             "render_ms_64": render * 1e3,
             "render_fraction_of_pull": render / pull_time,
+            "unchanged_fraction_uniform_picks": unchanged.0,
+            "unchanged_fraction_mask_picks": unchanged.1,
         });
         println!(
             "{:<6} {:>10.2} {:>12.0} {:>13.0} {:>12.0} {:>12.0} {:>10.3}x {:>9.2}%",
@@ -99,4 +103,32 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
         std::fs::write(p, serde_json::to_string_pretty(&rows)?)?;
     }
     Ok(())
+}
+
+/// Fractions of uniformly random actions that leave the object unchanged (every vertex moves
+/// less than 1 mm): with picks uniform over the image, and with picks uniform over the mask.
+fn unchanged_fraction(env: &mut ManipulationEnv, n: usize, rng: &mut rand_chacha::ChaCha8Rng) -> Result<(f64, f64)> {
+    let mut counts = [0usize; 2];
+    for (k, count) in counts.iter_mut().enumerate() {
+        let (mut obs, _) = env.reset(Some(100 + k as u64), None)?;
+        for _ in 0..n {
+            let mut a = drape_envs::PickPullSpace.sample(rng);
+            if k == 1 {
+                let on: Vec<_> = obs.mask.indexed_iter().filter(|(_, m)| **m != 0).map(|(ix, _)| ix).collect();
+                if !on.is_empty() {
+                    let (r, c) = on[rng.random_range(0..on.len())];
+                    (a.0[0], a.0[1]) = PickPull::normalised_pixel(c, r, 64, 64);
+                }
+            }
+            let before = env.vertices();
+            let step = env.step(&a)?;
+            let moved = env.vertices().iter().zip(&before).map(|(p, q)| ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()).fold(0.0, f64::max);
+            *count += usize::from(moved < 1e-3);
+            obs = step.obs;
+            if step.terminated {
+                obs = env.reset(None, None)?.0;
+            }
+        }
+    }
+    Ok((counts[0] as f64 / n as f64, counts[1] as f64 / n as f64))
 }
