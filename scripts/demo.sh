@@ -5,9 +5,8 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh
-cargo build --release --quiet
-./target/release/drape envs
-./target/release/drape rollout --env drape/FlattenRope-v0 --agent random --seed 0 --out out/demo/rope
-./target/release/drape rollout --env drape/SmoothCloth-v0 --agent random --seed 0 --out out/demo/cloth
-./target/release/drape perf env --actions 20
+cargo run --release --quiet -- envs
+cargo run --release --quiet -- rollout --env drape/FlattenRope-v0 --agent random --seed 0 --out out/demo/rope
+cargo run --release --quiet -- rollout --env drape/SmoothCloth-v0 --agent random --seed 0 --out out/demo/cloth
+cargo run --release --quiet -- perf env --actions 20
 echo "pictures: out/demo/rope/episode.gif, out/demo/cloth/episode.gif (and frames.png beside them)"
