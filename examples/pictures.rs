@@ -4,8 +4,8 @@
 
 use drape_envs::scenes::{cloth, SceneKind};
 use drape_envs::tasks::{horizon, Goal, Start, TaskSpec};
-use drape_envs::{make, Env, EnvConfig, ManipulationEnv, PickPull, Space};
-use rand::{Rng, SeedableRng};
+use drape_envs::{make, Env, EnvConfig, ManipulationEnv, PickPull};
+use rand::SeedableRng;
 
 #[path = "../src/pictures.rs"]
 mod pictures;
@@ -21,10 +21,7 @@ fn main() -> anyhow::Result<()> {
             let (mut obs, _) = env.reset(Some(seed), None)?;
             frames.push(pictures::rgb_image(&env.render(128)?));
             for _ in 0..3 {
-                let mut a = drape_envs::PickPullSpace.sample(&mut rng);
-                let on: Vec<_> = obs.mask.indexed_iter().filter(|(_, m)| **m != 0).map(|(ix, _)| ix).collect();
-                let (r, c) = on[rng.random_range(0..on.len())];
-                (a.0[0], a.0[1]) = PickPull::normalised_pixel(c, r, 64, 64);
+                let a = drape_envs::PickPullSpace.sample_on_mask(&obs, &mut rng);
                 obs = env.step(&a)?.obs;
                 frames.push(pictures::rgb_image(&env.render(128)?));
             }

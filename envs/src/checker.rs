@@ -35,15 +35,7 @@ fn fail(msg: String) -> EnvError {
 
 /// Random actions with picks on the object mask, so that steps change the scene.
 fn on_mask_action(obs: &Observation, rng: &mut ChaCha8Rng) -> PickPull {
-    let mut a = crate::space::PickPullSpace.sample(rng);
-    let on: Vec<(usize, usize)> = obs.mask.indexed_iter().filter(|(_, m)| **m != 0).map(|((r, c), _)| (c, r)).collect();
-    if !on.is_empty() {
-        let (c, r) = on[rand::Rng::random_range(rng, 0..on.len())];
-        let (u, v) = PickPull::normalised_pixel(c, r, obs.width(), obs.height());
-        a.0[0] = u;
-        a.0[1] = v;
-    }
-    a
+    crate::space::PickPullSpace.sample_on_mask(obs, rng)
 }
 
 fn rollout<E: Env<Obs = Observation, Act = PickPull>>(env: &mut E, seed: u64, steps: usize) -> Result<Vec<(Observation, f64, bool)>> {

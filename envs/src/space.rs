@@ -109,6 +109,20 @@ mod tests {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct PickPullSpace;
 
+impl PickPullSpace {
+    /// A uniform action whose pick pixel is drawn uniformly from the object pixels of `obs`
+    /// (the random policy of the thesis's datasets); uniform everywhere if no object is visible.
+    pub fn sample_on_mask<R: Rng + ?Sized>(&self, obs: &Observation, rng: &mut R) -> crate::PickPull {
+        let mut a = self.sample(rng);
+        let on: Vec<(usize, usize)> = obs.mask.indexed_iter().filter(|(_, m)| **m != 0).map(|(ix, _)| ix).collect();
+        if !on.is_empty() {
+            let (r, c) = on[rng.random_range(0..on.len())];
+            (a.0[0], a.0[1]) = crate::PickPull::normalised_pixel(c, r, obs.width(), obs.height());
+        }
+        a
+    }
+}
+
 impl Space<crate::PickPull> for PickPullSpace {
     fn sample<R: Rng + ?Sized>(&self, rng: &mut R) -> crate::PickPull {
         crate::PickPull(std::array::from_fn(|_| rng.random_range(-1.0..=1.0)))

@@ -1,7 +1,7 @@
 //! Long random runs stay finite (slow: ignored by default, run by CI with `--ignored`).
 //! `DRAPE_ROPE_ACTIONS` and `DRAPE_CLOTH_ACTIONS` set the number of actions (default 10,000).
 
-use drape_envs::{make, Env, EnvConfig, PickPull, Space};
+use drape_envs::{make, Env, EnvConfig, Space};
 use rand::{Rng, SeedableRng};
 
 fn long_run(id: &str, var: &str) {
@@ -10,12 +10,8 @@ fn long_run(id: &str, var: &str) {
     let (mut obs, _) = env.reset(Some(0), None).unwrap();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
     for t in 0..n {
-        let mut a = drape_envs::PickPullSpace.sample(&mut rng);
-        let on: Vec<_> = obs.mask.indexed_iter().filter(|(_, m)| **m != 0).map(|(ix, _)| ix).collect();
-        if !on.is_empty() && rng.random_bool(0.9) {
-            let (r, c) = on[rng.random_range(0..on.len())];
-            (a.0[0], a.0[1]) = PickPull::normalised_pixel(c, r, 64, 64);
-        }
+        // mostly picks on the object, sometimes anywhere
+        let a = if rng.random_bool(0.9) { drape_envs::PickPullSpace.sample_on_mask(&obs, &mut rng) } else { drape_envs::PickPullSpace.sample(&mut rng) };
         let step = env.step(&a).unwrap();
         assert_eq!(step.info["diverged"], false, "{id}: diverged at action {t}");
         assert!(step.obs.depth.iter().all(|d| d.is_finite()));

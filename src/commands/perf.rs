@@ -7,8 +7,8 @@ use clap::Args;
 use drape_envs::physics::Physics;
 use drape_envs::scenes::SceneKind;
 use drape_envs::tasks::{horizon, Goal, Start, TaskSpec};
-use drape_envs::{Env, EnvConfig, ManipulationEnv, PickPull, Space};
-use rand::{Rng, SeedableRng};
+use drape_envs::{Env, EnvConfig, ManipulationEnv, Space};
+use rand::SeedableRng;
 use serde_json::json;
 
 /// Options of `drape perf env`.
@@ -42,12 +42,7 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
         let bar = indicatif::ProgressBar::new(args.actions as u64).with_message(scene.name());
         let mut env_time = Duration::ZERO;
         for _ in 0..args.actions {
-            let mut a = drape_envs::PickPullSpace.sample(&mut rng);
-            let on: Vec<_> = obs.mask.indexed_iter().filter(|(_, m)| **m != 0).map(|(ix, _)| ix).collect();
-            if !on.is_empty() {
-                let (r, c) = on[rng.random_range(0..on.len())];
-                (a.0[0], a.0[1]) = PickPull::normalised_pixel(c, r, 64, 64);
-            }
+            let a = drape_envs::PickPullSpace.sample_on_mask(&obs, &mut rng);
             let t = Instant::now();
             let step = env.step(&a)?;
             env_time += t.elapsed();
@@ -112,14 +107,7 @@ fn unchanged_fraction(env: &mut ManipulationEnv, n: usize, rng: &mut rand_chacha
     for (k, count) in counts.iter_mut().enumerate() {
         let (mut obs, _) = env.reset(Some(100 + k as u64), None)?;
         for _ in 0..n {
-            let mut a = drape_envs::PickPullSpace.sample(rng);
-            if k == 1 {
-                let on: Vec<_> = obs.mask.indexed_iter().filter(|(_, m)| **m != 0).map(|(ix, _)| ix).collect();
-                if !on.is_empty() {
-                    let (r, c) = on[rng.random_range(0..on.len())];
-                    (a.0[0], a.0[1]) = PickPull::normalised_pixel(c, r, 64, 64);
-                }
-            }
+            let a = if k == 1 { drape_envs::PickPullSpace.sample_on_mask(&obs, rng) } else { drape_envs::PickPullSpace.sample(rng) };
             let before = env.vertices();
             let step = env.step(&a)?;
             let moved = env.vertices().iter().zip(&before).map(|(p, q)| ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()).fold(0.0, f64::max);

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use drape_envs::wrappers::Recorder;
-use drape_envs::{make, Env, EnvConfig, PickPull, Space};
+use drape_envs::{make, Env, EnvConfig, Space};
 use rand::SeedableRng;
 use serde_json::json;
 
@@ -50,14 +50,7 @@ pub fn run(args: &RolloutArgs) -> Result<()> {
     let (mut obs, _) = env.reset(Some(args.seed), None)?;
     let bar = indicatif::ProgressBar::new(env.spec().map(|s| s.task.horizon as u64).unwrap_or(0));
     loop {
-        let mut a = env.action_space().sample(&mut rng);
-        if args.agent == "random" {
-            let on: Vec<_> = obs.mask.indexed_iter().filter(|(_, m)| **m != 0).map(|(ix, _)| ix).collect();
-            if !on.is_empty() {
-                let (r, c) = on[rand::Rng::random_range(&mut rng, 0..on.len())];
-                (a.0[0], a.0[1]) = PickPull::normalised_pixel(c, r, obs.width(), obs.height());
-            }
-        }
+        let a = if args.agent == "random" { env.action_space().sample_on_mask(&obs, &mut rng) } else { env.action_space().sample(&mut rng) };
         let step = env.step(&a)?;
         bar.inc(1);
         obs = step.obs.clone();

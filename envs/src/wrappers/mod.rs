@@ -13,6 +13,17 @@ use crate::error::Result;
 use crate::manipulation::EnvState;
 use crate::registry::EnvSpec;
 
+/// The associated types of a wrapper around `E`: the same as `E`'s.
+macro_rules! wrapper_types {
+    ($e:ident) => {
+        type Obs = $e::Obs;
+        type Act = $e::Act;
+        type ObsSpace = $e::ObsSpace;
+        type ActSpace = $e::ActSpace;
+    };
+}
+pub(crate) use wrapper_types;
+
 /// Forwards every `Env` method except those a wrapper overrides.
 macro_rules! forward_env {
     () => {

@@ -72,10 +72,7 @@ impl<E: Env> Recorder<E> {
 }
 
 impl<E: Env> Env for Recorder<E> {
-    type Obs = E::Obs;
-    type Act = E::Act;
-    type ObsSpace = E::ObsSpace;
-    type ActSpace = E::ActSpace;
+    super::wrapper_types!(E);
 
     fn reset(&mut self, seed: Option<u64>, options: Option<&ResetOptions>) -> Result<(E::Obs, Info)> {
         let (obs, info) = self.env.reset(seed, options)?;

@@ -25,10 +25,7 @@ impl<E: Env> TimeLimit<E> {
 }
 
 impl<E: Env> Env for TimeLimit<E> {
-    type Obs = E::Obs;
-    type Act = E::Act;
-    type ObsSpace = E::ObsSpace;
-    type ActSpace = E::ActSpace;
+    super::wrapper_types!(E);
 
     fn reset(&mut self, seed: Option<u64>, options: Option<&ResetOptions>) -> Result<(E::Obs, Info)> {
         self.over = false;
