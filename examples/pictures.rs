@@ -7,6 +7,7 @@ use drape_envs::tasks::{horizon, Goal, Start, TaskSpec};
 use drape_envs::{make, Env, EnvConfig, ManipulationEnv, PickPull};
 use rand::SeedableRng;
 
+#[allow(dead_code)]
 #[path = "../src/pictures.rs"]
 mod pictures;
 
