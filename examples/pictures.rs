@@ -2,9 +2,9 @@
 //!
 //! `cargo run --release --example pictures -- docs/img`
 
-use drape_envs::scenes::{cloth, SceneKind};
-use drape_envs::tasks::{horizon, Goal, Start, TaskSpec};
-use drape_envs::{make, Env, EnvConfig, ManipulationEnv, PickPull};
+use drape_envs::scenes::{SceneKind, cloth};
+use drape_envs::tasks::{Goal, Start, TaskSpec, horizon};
+use drape_envs::{Env, EnvConfig, ManipulationEnv, PickPull, make};
 use rand::SeedableRng;
 
 #[allow(dead_code)]
@@ -12,9 +12,13 @@ use rand::SeedableRng;
 mod pictures;
 
 fn main() -> anyhow::Result<()> {
-    let out = std::path::PathBuf::from(std::env::args().nth(1).unwrap_or_else(|| "docs/img".into()));
+    let out =
+        std::path::PathBuf::from(std::env::args().nth(1).unwrap_or_else(|| "docs/img".into()));
     std::fs::create_dir_all(&out)?;
-    for (id, name) in [("drape/FlattenRope-v0", "rope"), ("drape/SmoothCloth-v0", "cloth")] {
+    for (id, name) in [
+        ("drape/FlattenRope-v0", "rope"),
+        ("drape/SmoothCloth-v0", "cloth"),
+    ] {
         let mut env = make(id, &EnvConfig::default())?;
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
         let mut frames = vec![];
@@ -27,7 +31,10 @@ fn main() -> anyhow::Result<()> {
                 frames.push(pictures::rgb_image(&env.render(128)?));
             }
         }
-        pictures::save_png(&pictures::strip(&frames, 4), &out.join(format!("{name}.png")))?;
+        pictures::save_png(
+            &pictures::strip(&frames, 4),
+            &out.join(format!("{name}.png")),
+        )?;
         // the 64x64 observation triple: rgb, depth, mask
         let (obs, _) = env.reset(Some(0), None)?;
         let depth = image::RgbImage::from_fn(64, 64, |x, y| {
@@ -39,20 +46,34 @@ fn main() -> anyhow::Result<()> {
             let m = 255 * obs.mask[[y as usize, x as usize]];
             image::Rgb([m, m, m])
         });
-        pictures::save_png(&pictures::strip(&[pictures::rgb_image(&obs), depth, mask], 3), &out.join(format!("{name}_obs64.png")))?;
+        pictures::save_png(
+            &pictures::strip(&[pictures::rgb_image(&obs), depth, mask], 3),
+            &out.join(format!("{name}_obs64.png")),
+        )?;
     }
     // a corner-to-corner fold in one action
-    let task = TaskSpec { scene: SceneKind::Cloth, start: Start::Flat, goal: Goal::Flat, horizon: horizon(SceneKind::Cloth) };
+    let task = TaskSpec {
+        scene: SceneKind::Cloth,
+        start: Start::Flat,
+        goal: Goal::Flat,
+        horizon: horizon(SceneKind::Cloth),
+    };
     let mut env = ManipulationEnv::new(task, EnvConfig::default())?;
     let (obs, _) = env.reset(Some(0), None)?;
     let before = pictures::rgb_image(&env.render(192)?);
-    let (u, v, _) = env.camera().project(env.vertices()[cloth::vertex(0, 0)]).expect("visible");
+    let (u, v, _) = env
+        .camera()
+        .project(env.vertices()[cloth::vertex(0, 0)])
+        .expect("visible");
     let (col, row) = env.camera().pixel_index(u, v);
     let (nu, nv) = PickPull::normalised_pixel(col + 1, row + 1, 64, 64);
     let _ = obs;
     env.step(&PickPull::new(nu, nv, -1.0, 1.0, 1.0, 1.0))?;
     let after = pictures::rgb_image(&env.render(192)?);
-    pictures::save_png(&pictures::strip(&[before, after], 2), &out.join("cloth_fold.png"))?;
+    pictures::save_png(
+        &pictures::strip(&[before, after], 2),
+        &out.join("cloth_fold.png"),
+    )?;
     println!("wrote pictures to {}", out.display());
     Ok(())
 }

@@ -21,17 +21,27 @@ pub fn strip(frames: &[RgbImage], per_row: usize) -> RgbImage {
     let gap = 2;
     let cols = frames.len().clamp(1, per_row) as u32;
     let rows = frames.len().div_ceil(per_row).max(1) as u32;
-    let mut out = RgbImage::from_pixel(cols * (w + gap) - gap, rows * (h + gap) - gap, Rgb([255, 255, 255]));
+    let mut out = RgbImage::from_pixel(
+        cols * (w + gap) - gap,
+        rows * (h + gap) - gap,
+        Rgb([255, 255, 255]),
+    );
     for (k, f) in frames.iter().enumerate() {
         let (c, r) = ((k % per_row) as u32, (k / per_row) as u32);
-        image::imageops::replace(&mut out, f, i64::from(c * (w + gap)), i64::from(r * (h + gap)));
+        image::imageops::replace(
+            &mut out,
+            f,
+            i64::from(c * (w + gap)),
+            i64::from(r * (h + gap)),
+        );
     }
     out
 }
 
 /// Saves a PNG.
 pub fn save_png(img: &RgbImage, path: &Path) -> Result<()> {
-    img.save(path).with_context(|| format!("writing {}", path.display()))
+    img.save(path)
+        .with_context(|| format!("writing {}", path.display()))
 }
 
 /// Saves frames as a looping animated GIF, `delay_cs` hundredths of a second per frame.

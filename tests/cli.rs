@@ -20,34 +20,85 @@ fn envs_lists_every_registered_id() {
 fn rollout_writes_gif_strip_and_summary() {
     let dir = std::env::temp_dir().join(format!("drape-rollout-{}", std::process::id()));
     let out = drape()
-        .args(["rollout", "--env", "drape/FlattenRope-v0", "--agent", "random", "--seed", "3", "--picture-size", "96", "--out"])
+        .args([
+            "rollout",
+            "--env",
+            "drape/FlattenRope-v0",
+            "--agent",
+            "random",
+            "--seed",
+            "3",
+            "--picture-size",
+            "96",
+            "--out",
+        ])
         .arg(&dir)
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
     let steps = summary["steps"].as_u64().unwrap() as usize;
     let ious = summary["iou_per_step"].as_array().unwrap();
-    assert_eq!(ious.len(), steps + 1, "one IoU for the reset and one per step");
+    assert_eq!(
+        ious.len(),
+        steps + 1,
+        "one IoU for the reset and one per step"
+    );
     assert_eq!(summary["final_iou"], *ious.last().unwrap());
-    assert!(steps == 20 || summary["terminated"] == true, "the episode runs to the rope horizon unless it terminates");
+    assert!(
+        steps == 20 || summary["terminated"] == true,
+        "the episode runs to the rope horizon unless it terminates"
+    );
     let gif = std::fs::read(dir.join("episode.gif")).unwrap();
     assert_eq!(&gif[..6], b"GIF89a");
     let strip = image::open(dir.join("frames.png")).unwrap();
     assert!(strip.width() > 96 && strip.height() >= 96);
     // same seed, same episode
     let again = std::env::temp_dir().join(format!("drape-rollout-again-{}", std::process::id()));
-    let out = drape().args(["rollout", "--env", "drape/FlattenRope-v0", "--seed", "3", "--picture-size", "96", "--out"]).arg(&again).output().unwrap();
+    let out = drape()
+        .args([
+            "rollout",
+            "--env",
+            "drape/FlattenRope-v0",
+            "--seed",
+            "3",
+            "--picture-size",
+            "96",
+            "--out",
+        ])
+        .arg(&again)
+        .output()
+        .unwrap();
     assert!(out.status.success());
-    assert_eq!(std::fs::read(dir.join("summary.json")).unwrap(), std::fs::read(again.join("summary.json")).unwrap());
+    assert_eq!(
+        std::fs::read(dir.join("summary.json")).unwrap(),
+        std::fs::read(again.join("summary.json")).unwrap()
+    );
     let _ = std::fs::remove_dir_all(&dir);
     let _ = std::fs::remove_dir_all(&again);
 }
 
 #[test]
 fn a_misspelt_env_id_fails_and_lists_the_ids() {
-    let out = drape().args(["rollout", "--env", "drape/FlatenRope-v0", "--out", "/tmp/drape-never"]).output().unwrap();
+    let out = drape()
+        .args([
+            "rollout",
+            "--env",
+            "drape/FlatenRope-v0",
+            "--out",
+            "/tmp/drape-never",
+        ])
+        .output()
+        .unwrap();
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("unknown environment id") && err.contains("drape/FlattenRope-v0"), "{err}");
+    assert!(
+        err.contains("unknown environment id") && err.contains("drape/FlattenRope-v0"),
+        "{err}"
+    );
 }

@@ -54,12 +54,24 @@ impl Camera {
     pub fn resized(&self, width: usize, height: usize) -> Self {
         let sx = width as f64 / self.width as f64;
         let sy = height as f64 / self.height as f64;
-        Self { width, height, fx: self.fx * sx, fy: self.fy * sy, cx: self.cx * sx, cy: self.cy * sy, ..self.clone() }
+        Self {
+            width,
+            height,
+            fx: self.fx * sx,
+            fy: self.fy * sy,
+            cx: self.cx * sx,
+            cy: self.cy * sy,
+            ..self.clone()
+        }
     }
 
     /// World point → camera-frame point.
     pub fn world_to_camera(&self, p: Vec3) -> Vec3 {
-        let d = [p[0] - self.position[0], p[1] - self.position[1], p[2] - self.position[2]];
+        let d = [
+            p[0] - self.position[0],
+            p[1] - self.position[1],
+            p[2] - self.position[2],
+        ];
         let r = &self.rotation;
         [
             r[0][0] * d[0] + r[1][0] * d[1] + r[2][0] * d[2],
@@ -82,19 +94,32 @@ impl Camera {
     /// when the point is behind the camera.
     pub fn project(&self, p: Vec3) -> Option<(f64, f64, f64)> {
         let c = self.world_to_camera(p);
-        (c[2] > 1e-9).then(|| (self.fx * c[0] / c[2] + self.cx, self.fy * c[1] / c[2] + self.cy, c[2]))
+        (c[2] > 1e-9).then(|| {
+            (
+                self.fx * c[0] / c[2] + self.cx,
+                self.fy * c[1] / c[2] + self.cy,
+                c[2],
+            )
+        })
     }
 
     /// The world point seen at continuous pixel coordinates `(u, v)` with depth `depth`.
     pub fn deproject(&self, u: f64, v: f64, depth: f64) -> Vec3 {
-        let c = [(u - self.cx) / self.fx * depth, (v - self.cy) / self.fy * depth, depth];
+        let c = [
+            (u - self.cx) / self.fx * depth,
+            (v - self.cy) / self.fy * depth,
+            depth,
+        ];
         self.camera_to_world(c)
     }
 
     /// Continuous pixel coordinates of a normalised image coordinate pair in `[-1, 1]²`
     /// (`-1` is the left/top image edge, `+1` the right/bottom edge).
     pub fn pixel_of_normalised(&self, u: f32, v: f32) -> (f64, f64) {
-        ((f64::from(u) + 1.0) * 0.5 * self.width as f64, (f64::from(v) + 1.0) * 0.5 * self.height as f64)
+        (
+            (f64::from(u) + 1.0) * 0.5 * self.width as f64,
+            (f64::from(v) + 1.0) * 0.5 * self.height as f64,
+        )
     }
 
     /// The integer pixel `(col, row)` that contains continuous coordinates `(u, v)`, clamped to

@@ -25,7 +25,12 @@ pub struct CheckOptions {
 
 impl Default for CheckOptions {
     fn default() -> Self {
-        Self { seed: 0, steps: 3, random_start: true, horizon: None }
+        Self {
+            seed: 0,
+            steps: 3,
+            random_start: true,
+            horizon: None,
+        }
     }
 }
 
@@ -38,7 +43,11 @@ fn on_mask_action(obs: &Observation, rng: &mut ChaCha8Rng) -> PickPull {
     crate::space::PickPullSpace.sample_on_mask(obs, rng)
 }
 
-fn rollout<E: Env<Obs = Observation, Act = PickPull>>(env: &mut E, seed: u64, steps: usize) -> Result<Vec<(Observation, f64, bool)>> {
+fn rollout<E: Env<Obs = Observation, Act = PickPull>>(
+    env: &mut E,
+    seed: u64,
+    steps: usize,
+) -> Result<Vec<(Observation, f64, bool)>> {
     let (obs, _) = env.reset(Some(seed), None)?;
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut out = vec![(obs.clone(), 0.0, false)];
@@ -59,43 +68,65 @@ fn rollout<E: Env<Obs = Observation, Act = PickPull>>(env: &mut E, seed: u64, st
 /// Checks the `Env` contract on `env`: determinism under a seed, observations inside their
 /// space, non-constant observations, randomised initial states, rejection of bad actions without
 /// a state change, exact state save/restore, and `TimeLimit` truncation.
-pub fn check_env<E: Env<Obs = Observation, Act = PickPull>>(env: &mut E, opts: &CheckOptions) -> Result<()> {
+pub fn check_env<E: Env<Obs = Observation, Act = PickPull>>(
+    env: &mut E,
+    opts: &CheckOptions,
+) -> Result<()> {
     let space = env.observation_space();
     // determinism under a seed
     let a = rollout(env, opts.seed, opts.steps)?;
     let b = rollout(env, opts.seed, opts.steps)?;
     if a != b {
-        return Err(fail(format!("two runs with seed {} and the same actions differ", opts.seed)));
+        return Err(fail(format!(
+            "two runs with seed {} and the same actions differ",
+            opts.seed
+        )));
     }
     for (t, (obs, reward, _)) in a.iter().enumerate() {
         if !space.contains(obs) {
-            return Err(fail(format!("observation {t} is outside the observation space")));
+            return Err(fail(format!(
+                "observation {t} is outside the observation space"
+            )));
         }
         if !reward.is_finite() {
             return Err(fail(format!("reward {t} is {reward}")));
         }
     }
     let first = &a[0].0;
-    if first.rgb.iter().all(|&x| x == first.rgb[[0, 0, 0]]) || first.depth.iter().all(|&x| x == first.depth[[0, 0]]) {
+    if first.rgb.iter().all(|&x| x == first.rgb[[0, 0, 0]])
+        || first.depth.iter().all(|&x| x == first.depth[[0, 0]])
+    {
         return Err(fail("the reset observation is constant".into()));
     }
     if first.mask_area() == 0 {
         return Err(fail("the object is not visible after reset".into()));
     }
     if a.len() > 1 && a.windows(2).all(|w| w[0].0 == w[1].0) {
-        return Err(fail(format!("{} actions on the object left every observation unchanged", a.len() - 1)));
+        return Err(fail(format!(
+            "{} actions on the object left every observation unchanged",
+            a.len() - 1
+        )));
     }
     // randomised (or fixed) initial states
     let (other, _) = env.reset(Some(opts.seed + 1), None)?;
     if opts.random_start && other == *first {
-        return Err(fail(format!("seeds {} and {} gave the same initial observation", opts.seed, opts.seed + 1)));
+        return Err(fail(format!(
+            "seeds {} and {} gave the same initial observation",
+            opts.seed,
+            opts.seed + 1
+        )));
     }
     if !opts.random_start && other.mask != first.mask {
-        return Err(fail("a fixed-start task gave different initial states for different seeds".into()));
+        return Err(fail(
+            "a fixed-start task gave different initial states for different seeds".into(),
+        ));
     }
     // bad actions are rejected and change nothing
     let before = env.get_state()?;
-    for bad in [[f32::NAN, 0.0, 0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0, 2.0, 0.0]] {
+    for bad in [
+        [f32::NAN, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0, 0.0, 2.0, 0.0],
+    ] {
         if env.step(&PickPull(bad)).is_ok() {
             return Err(fail(format!("the action {bad:?} was accepted")));
         }
@@ -106,11 +137,15 @@ pub fn check_env<E: Env<Obs = Observation, Act = PickPull>>(env: &mut E, opts: &
     // save / restore gives bit-identical continuations
     let mut rng = ChaCha8Rng::seed_from_u64(opts.seed + 7);
     let actions: Vec<PickPull> = (0..2).map(|_| on_mask_action(&other, &mut rng)).collect();
-    let run = |env: &mut E| -> Result<Vec<Observation>> { actions.iter().map(|a| env.step(a).map(|s| s.obs)).collect() };
+    let run = |env: &mut E| -> Result<Vec<Observation>> {
+        actions.iter().map(|a| env.step(a).map(|s| s.obs)).collect()
+    };
     let first_run = run(env)?;
     env.set_state(&before)?;
     if run(env)? != first_run {
-        return Err(fail("replaying the same actions from a restored state gave different observations".into()));
+        return Err(fail(
+            "replaying the same actions from a restored state gave different observations".into(),
+        ));
     }
     // TimeLimit truncates exactly at the horizon
     if let Some(h) = opts.horizon {
@@ -121,11 +156,16 @@ pub fn check_env<E: Env<Obs = Observation, Act = PickPull>>(env: &mut E, opts: &
                 return Ok(()); // a terminal state ended it first; nothing to say about truncation
             }
             if s.truncated != (t == h) {
-                return Err(fail(format!("step {t} of a {h}-step episode has truncated = {}", s.truncated)));
+                return Err(fail(format!(
+                    "step {t} of a {h}-step episode has truncated = {}",
+                    s.truncated
+                )));
             }
         }
         if env.step(&PickPull([0.0; 6])).is_ok() {
-            return Err(fail("step() after truncation was accepted; it must ask for reset()".into()));
+            return Err(fail(
+                "step() after truncation was accepted; it must ask for reset()".into(),
+            ));
         }
     }
     Ok(())

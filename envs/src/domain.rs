@@ -43,7 +43,8 @@ impl DomainParams {
     /// and each colour channel of object, table and walls shifted by up to ±0.1 (the object
     /// stays distinguishable from the table: its mask never depends on colour anyway).
     pub fn sample<R: Rng + ?Sized>(spec: &SceneSpec, rng: &mut R) -> Self {
-        let jitter = |c: [f32; 3], r: &mut R| c.map(|x| (x + r.random_range(-0.1..=0.1)).clamp(0.0, 1.0));
+        let jitter =
+            |c: [f32; 3], r: &mut R| c.map(|x| (x + r.random_range(-0.1..=0.1)).clamp(0.0, 1.0));
         let physics = PhysicsScales {
             mass: rng.random_range(0.8..=1.2),
             friction: rng.random_range(0.5..=1.5),
@@ -59,6 +60,12 @@ impl DomainParams {
         let object_color = jitter(spec.object_color, rng);
         let table_color = jitter(TABLE_COLOR, rng);
         let wall_color = jitter(WALL_COLOR, rng);
-        Self { physics, lighting, object_color, table_color, wall_color }
+        Self {
+            physics,
+            lighting,
+            object_color,
+            table_color,
+            wall_color,
+        }
     }
 }

@@ -74,7 +74,11 @@ pub trait Env: Send {
     type ActSpace: Space<Self::Act>;
 
     /// Starts a new episode.
-    fn reset(&mut self, seed: Option<u64>, options: Option<&ResetOptions>) -> Result<(Self::Obs, Info)>;
+    fn reset(
+        &mut self,
+        seed: Option<u64>,
+        options: Option<&ResetOptions>,
+    ) -> Result<(Self::Obs, Info)>;
     /// Applies one action.
     fn step(&mut self, action: &Self::Act) -> Result<Step<Self::Obs>>;
     /// The observation space.
@@ -94,11 +98,15 @@ pub trait Env: Send {
     }
     /// Saves the complete state of the current episode.
     fn get_state(&self) -> Result<crate::manipulation::EnvState> {
-        Err(EnvError::StateMismatch("this environment cannot save its state".into()))
+        Err(EnvError::StateMismatch(
+            "this environment cannot save its state".into(),
+        ))
     }
     /// Restores a state saved by [`Env::get_state`].
     fn set_state(&mut self, _state: &crate::manipulation::EnvState) -> Result<()> {
-        Err(EnvError::StateMismatch("this environment cannot restore a state".into()))
+        Err(EnvError::StateMismatch(
+            "this environment cannot restore a state".into(),
+        ))
     }
     /// Steps taken in the current episode.
     fn elapsed_steps(&self) -> usize;

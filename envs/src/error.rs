@@ -18,7 +18,9 @@ pub enum EnvError {
         known: String,
     },
     /// An action component is NaN, infinite or outside its bounds.
-    #[error("invalid action component {index} ('{name}') = {value}: {reason}; every component must be a finite number in [-1, 1]")]
+    #[error(
+        "invalid action component {index} ('{name}') = {value}: {reason}; every component must be a finite number in [-1, 1]"
+    )]
     InvalidAction {
         /// Position of the offending component in the action vector.
         index: usize,

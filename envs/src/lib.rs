@@ -35,12 +35,12 @@ pub mod vector;
 pub mod wrappers;
 
 pub use camera::Camera;
-pub use checker::{check_env, CheckOptions};
+pub use checker::{CheckOptions, check_env};
 pub use env::{Env, Info, ResetOptions, Step};
 pub use error::{EnvError, Result};
 pub use manipulation::{EnvConfig, EnvState, ManipulationEnv};
 pub use obs::Observation;
 pub use pickpull::PickPull;
-pub use registry::{make, registry, EnvSpec, ManipEnv};
+pub use registry::{EnvSpec, ManipEnv, make, registry};
 pub use space::{BoxSpace, ObservationSpace, PickPullSpace, Space};
 pub use vector::{AutoReset, VectorEnv, VectorStep};

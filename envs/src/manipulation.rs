@@ -19,10 +19,10 @@ use crate::obs::Observation;
 use crate::physics::{Physics, PhysicsState};
 use crate::pickpull::{self, PickPull};
 use crate::registry::EnvSpec;
-use crate::render::{Geometry, Renderer, Shape, OBJECT_ID};
+use crate::render::{Geometry, OBJECT_ID, Renderer, Shape};
 use crate::scenes::SceneSpec;
 use crate::space::{ObservationSpace, PickPullSpace};
-use crate::tasks::{initial, Goal, Start, TaskSpec};
+use crate::tasks::{Goal, Start, TaskSpec, initial};
 
 /// Options of an environment, given to [`make`](crate::make). Unknown keys are rejected.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -38,7 +38,11 @@ pub struct EnvConfig {
 
 impl Default for EnvConfig {
     fn default() -> Self {
-        Self { domain_randomization: false, image_size: 64, max_episode_steps: None }
+        Self {
+            domain_randomization: false,
+            image_size: 64,
+            max_episode_steps: None,
+        }
     }
 }
 
@@ -53,7 +57,10 @@ impl EnvConfig {
     /// Checks the values.
     pub fn validate(&self) -> Result<()> {
         if !(16..=1024).contains(&self.image_size) {
-            return Err(EnvError::Config(format!("image_size = {} is not allowed; use 16 to 1024 pixels (64 is the thesis's size)", self.image_size)));
+            return Err(EnvError::Config(format!(
+                "image_size = {} is not allowed; use 16 to 1024 pixels (64 is the thesis's size)",
+                self.image_size
+            )));
         }
         if self.max_episode_steps == Some(0) {
             return Err(EnvError::Config("max_episode_steps = 0 is not allowed; use at least 1 or leave it unset for the task's horizon".into()));
@@ -96,7 +103,11 @@ pub struct ManipulationEnv {
 
 impl std::fmt::Debug for ManipulationEnv {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("ManipulationEnv").field("task", &self.task).field("config", &self.config).field("elapsed", &self.elapsed).finish()
+        f.debug_struct("ManipulationEnv")
+            .field("task", &self.task)
+            .field("config", &self.config)
+            .field("elapsed", &self.elapsed)
+            .finish()
     }
 }
 
@@ -165,21 +176,53 @@ impl ManipulationEnv {
     fn shapes(&self) -> Vec<Shape> {
         let spec = self.physics.spec();
         let d = &self.domain;
-        let mut shapes = vec![Shape { geometry: Geometry::Floor { half: [0.6, 0.6], z: 0.0 }, color: d.table_color, object: 0 }];
+        let mut shapes = vec![Shape {
+            geometry: Geometry::Floor {
+                half: [0.6, 0.6],
+                z: 0.0,
+            },
+            color: d.table_color,
+            object: 0,
+        }];
         let (h, t, z) = (spec.wall_half, 0.01, spec.wall_height / 2.0);
-        for (x, y, sx, sy) in [(h + t, 0.0, t, h + 2.0 * t), (-h - t, 0.0, t, h + 2.0 * t), (0.0, h + t, h, t), (0.0, -h - t, h, t)] {
-            shapes.push(Shape { geometry: Geometry::Cuboid { center: [x, y, z], half: [sx, sy, z] }, color: d.wall_color, object: 2 });
+        for (x, y, sx, sy) in [
+            (h + t, 0.0, t, h + 2.0 * t),
+            (-h - t, 0.0, t, h + 2.0 * t),
+            (0.0, h + t, h, t),
+            (0.0, -h - t, h, t),
+        ] {
+            shapes.push(Shape {
+                geometry: Geometry::Cuboid {
+                    center: [x, y, z],
+                    half: [sx, sy, z],
+                },
+                color: d.wall_color,
+                object: 2,
+            });
         }
         let vertices = self.physics.vertices();
         let geometry = if spec.dim == 1 {
-            Geometry::Tube { points: vertices, radius: spec.radius }
+            Geometry::Tube {
+                points: vertices,
+                radius: spec.radius,
+            }
         } else {
             // the visible surface is the top of the cloth's collision thickness
-            let lifted = vertices.iter().map(|p| [p[0], p[1], p[2] + spec.radius]).collect();
+            let lifted = vertices
+                .iter()
+                .map(|p| [p[0], p[1], p[2] + spec.radius])
+                .collect();
             let triangles = spec.elements.iter().map(|e| [e[0], e[1], e[2]]).collect();
-            Geometry::Mesh { vertices: lifted, triangles }
+            Geometry::Mesh {
+                vertices: lifted,
+                triangles,
+            }
         };
-        shapes.push(Shape { geometry, color: d.object_color, object: OBJECT_ID });
+        shapes.push(Shape {
+            geometry,
+            color: d.object_color,
+            object: OBJECT_ID,
+        });
         shapes
     }
 
@@ -192,7 +235,14 @@ impl ManipulationEnv {
         let (goal_obs, goal_vertices) = self.goal.as_ref().expect("goal exists after reset");
         let score = iou(&obs.mask, &goal_obs.mask);
         info.insert("iou".into(), json!(score));
-        info.insert("shape_distance".into(), json!(shape_distance(self.task.scene, &self.physics.vertices(), goal_vertices)));
+        info.insert(
+            "shape_distance".into(),
+            json!(shape_distance(
+                self.task.scene,
+                &self.physics.vertices(),
+                goal_vertices
+            )),
+        );
         info.insert("mask_area".into(), json!(obs.mask_area()));
         score
     }
@@ -201,7 +251,9 @@ impl ManipulationEnv {
         match source {
             Start::Flat => self.physics.reset_flat(),
             Start::Random => initial::randomize(&mut self.physics, &mut self.rng),
-            Start::Fixed(seed) => initial::randomize(&mut self.physics, &mut ChaCha8Rng::seed_from_u64(seed)),
+            Start::Fixed(seed) => {
+                initial::randomize(&mut self.physics, &mut ChaCha8Rng::seed_from_u64(seed))
+            }
         }
     }
 }
@@ -212,7 +264,11 @@ impl Env for ManipulationEnv {
     type ObsSpace = ObservationSpace;
     type ActSpace = PickPullSpace;
 
-    fn reset(&mut self, seed: Option<u64>, options: Option<&ResetOptions>) -> Result<(Observation, Info)> {
+    fn reset(
+        &mut self,
+        seed: Option<u64>,
+        options: Option<&ResetOptions>,
+    ) -> Result<(Observation, Info)> {
         match seed {
             Some(s) => self.rng = ChaCha8Rng::seed_from_u64(s),
             None if !self.seeded => self.rng = ChaCha8Rng::seed_from_u64(rand::rng().random()),
@@ -223,7 +279,11 @@ impl Env for ManipulationEnv {
             self.set_state(state)?;
         } else {
             let scene = self.physics.spec().clone();
-            self.domain = if self.config.domain_randomization { DomainParams::sample(&scene, &mut self.rng) } else { DomainParams::nominal(&scene) };
+            self.domain = if self.config.domain_randomization {
+                DomainParams::sample(&scene, &mut self.rng)
+            } else {
+                DomainParams::nominal(&scene)
+            };
             self.physics.set_scales(self.domain.physics);
             match self.task.goal {
                 Goal::Flat => self.physics.reset_flat(),
@@ -246,7 +306,11 @@ impl Env for ManipulationEnv {
 
     fn step(&mut self, action: &PickPull) -> Result<Step<Observation>> {
         if self.needs_reset {
-            return Err(EnvError::NeedsReset(if self.obs.is_none() { "step() before the first reset()" } else { "step() after the episode terminated" }));
+            return Err(EnvError::NeedsReset(if self.obs.is_none() {
+                "step() before the first reset()"
+            } else {
+                "step() after the episode terminated"
+            }));
         }
         action.validate()?;
         let before = self.obs.as_ref().expect("observation exists after reset");
@@ -274,11 +338,21 @@ impl Env for ManipulationEnv {
         let terminated = diverged || out_of_view;
         self.needs_reset = terminated;
         self.obs = Some(obs.clone());
-        Ok(Step { obs, reward, terminated, truncated: false, info })
+        Ok(Step {
+            obs,
+            reward,
+            terminated,
+            truncated: false,
+            info,
+        })
     }
 
     fn observation_space(&self) -> ObservationSpace {
-        ObservationSpace { height: self.config.image_size, width: self.config.image_size, max_depth: self.physics.spec().camera_height as f32 + 0.1 }
+        ObservationSpace {
+            height: self.config.image_size,
+            width: self.config.image_size,
+            max_depth: self.physics.spec().camera_height as f32 + 0.1,
+        }
     }
 
     fn action_space(&self) -> PickPullSpace {
@@ -287,7 +361,9 @@ impl Env for ManipulationEnv {
 
     fn render(&mut self, size: usize) -> Result<Observation> {
         if !(16..=4096).contains(&size) {
-            return Err(EnvError::Config(format!("render size {size} is not allowed; use 16 to 4096 pixels")));
+            return Err(EnvError::Config(format!(
+                "render size {size} is not allowed; use 16 to 4096 pixels"
+            )));
         }
         let camera = self.camera.resized(size, size);
         Ok(self.render_with(&camera))
@@ -302,17 +378,38 @@ impl Env for ManipulationEnv {
     }
 
     fn get_state(&self) -> Result<EnvState> {
-        let (goal, goal_vertices) = self.goal.clone().ok_or(EnvError::NeedsReset("get_state() before the first reset()"))?;
-        Ok(EnvState { physics: self.physics.get_state(), domain: self.domain.clone(), goal_vertices, goal, elapsed_steps: self.elapsed })
+        let (goal, goal_vertices) = self
+            .goal
+            .clone()
+            .ok_or(EnvError::NeedsReset("get_state() before the first reset()"))?;
+        Ok(EnvState {
+            physics: self.physics.get_state(),
+            domain: self.domain.clone(),
+            goal_vertices,
+            goal,
+            elapsed_steps: self.elapsed,
+        })
     }
 
     fn set_state(&mut self, state: &EnvState) -> Result<()> {
         let n = self.physics.spec().n_vertices();
         if state.goal_vertices.len() != n {
-            return Err(EnvError::StateMismatch(format!("the state has {} goal vertices, this {} scene has {n}", state.goal_vertices.len(), self.physics.spec().kind.name())));
+            return Err(EnvError::StateMismatch(format!(
+                "the state has {} goal vertices, this {} scene has {n}",
+                state.goal_vertices.len(),
+                self.physics.spec().kind.name()
+            )));
         }
-        if state.goal.height() != self.config.image_size || state.goal.width() != self.config.image_size {
-            return Err(EnvError::StateMismatch(format!("the state's goal image is {}×{}, this env renders {}×{}", state.goal.height(), state.goal.width(), self.config.image_size, self.config.image_size)));
+        if state.goal.height() != self.config.image_size
+            || state.goal.width() != self.config.image_size
+        {
+            return Err(EnvError::StateMismatch(format!(
+                "the state's goal image is {}×{}, this env renders {}×{}",
+                state.goal.height(),
+                state.goal.width(),
+                self.config.image_size,
+                self.config.image_size
+            )));
         }
         self.physics.set_state(&state.physics)?;
         self.domain = state.domain.clone();

@@ -15,7 +15,11 @@ pub fn iou(a: &Array2<u8>, b: &Array2<u8>) -> f64 {
         inter += usize::from(x && y);
         union += usize::from(x || y);
     }
-    if union == 0 { 1.0 } else { inter as f64 / union as f64 }
+    if union == 0 {
+        1.0
+    } else {
+        inter as f64 / union as f64
+    }
 }
 
 /// Mean distance (metres, in the table plane) between corresponding vertices of `current` and
@@ -26,7 +30,10 @@ pub fn shape_distance(kind: SceneKind, current: &[Vec3], goal: &[Vec3]) -> f64 {
     assert_eq!(current.len(), goal.len(), "vertex counts must match");
     let n = current.len();
     let mean = |perm: &dyn Fn(usize) -> usize| {
-        (0..n).map(|i| planar_dist(current[perm(i)], goal[i])).sum::<f64>() / n as f64
+        (0..n)
+            .map(|i| planar_dist(current[perm(i)], goal[i]))
+            .sum::<f64>()
+            / n as f64
     };
     match kind {
         SceneKind::Rope => mean(&|i| i).min(mean(&|i| n - 1 - i)),

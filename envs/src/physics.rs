@@ -38,7 +38,11 @@ pub struct PhysicsScales {
 
 impl Default for PhysicsScales {
     fn default() -> Self {
-        Self { mass: 1.0, friction: 1.0, damping: 0.0 }
+        Self {
+            mass: 1.0,
+            friction: 1.0,
+            damping: 0.0,
+        }
     }
 }
 
@@ -67,8 +71,12 @@ pub struct Physics {
 impl Physics {
     /// Compiles the scene's model and places the object at rest in its flat configuration.
     pub fn new(spec: SceneSpec) -> Result<Self> {
-        let model_err = |message: String| EnvError::Model { scene: spec.kind.name().into(), message };
-        let model = MjModel::from_xml_string(&spec.to_mjcf()).map_err(|e| model_err(e.to_string()))?;
+        let model_err = |message: String| EnvError::Model {
+            scene: spec.kind.name().into(),
+            message,
+        };
+        let model =
+            MjModel::from_xml_string(&spec.to_mjcf()).map_err(|e| model_err(e.to_string()))?;
         let name = spec.kind.name();
         let mut vertex_dof = Vec::with_capacity(spec.n_vertices());
         let mut grasp_eq = Vec::with_capacity(spec.n_vertices());
@@ -89,7 +97,16 @@ impl Physics {
         };
         let mut data = MjData::new(Box::new(model));
         data.forward();
-        Ok(Self { data, spec, vertex_dof, grasp_eq, nominal, scales: PhysicsScales::default(), steps: 0, step_time: std::time::Duration::ZERO })
+        Ok(Self {
+            data,
+            spec,
+            vertex_dof,
+            grasp_eq,
+            nominal,
+            scales: PhysicsScales::default(),
+            steps: 0,
+            step_time: std::time::Duration::ZERO,
+        })
     }
 
     /// The scene this physics simulates.
@@ -140,13 +157,19 @@ impl Physics {
         let qvel = self.data.qvel();
         self.vertex_dof
             .iter()
-            .map(|&a| (qvel[a] * qvel[a] + qvel[a + 1] * qvel[a + 1] + qvel[a + 2] * qvel[a + 2]).sqrt())
+            .map(|&a| {
+                (qvel[a] * qvel[a] + qvel[a + 1] * qvel[a + 1] + qvel[a + 2] * qvel[a + 2]).sqrt()
+            })
             .fold(0.0, f64::max)
     }
 
     /// Whether the simulation has diverged (non-finite or runaway positions or velocities).
     pub fn diverged(&self) -> bool {
-        self.data.qpos().iter().chain(self.data.qvel()).any(|x| !x.is_finite() || x.abs() > 1e3)
+        self.data
+            .qpos()
+            .iter()
+            .chain(self.data.qvel())
+            .any(|x| !x.is_finite() || x.abs() > 1e3)
     }
 
     /// Sets an external force (N, world frame) on vertex `i`; zero to clear.
@@ -158,7 +181,10 @@ impl Physics {
 
     /// Clears every applied force.
     pub fn clear_forces(&mut self) {
-        self.data.qfrc_applied_mut().iter_mut().for_each(|f| *f = 0.0);
+        self.data
+            .qfrc_applied_mut()
+            .iter_mut()
+            .for_each(|f| *f = 0.0);
     }
 
     /// Moves the gripper point to `p` (it is massless: it goes exactly there).
@@ -172,7 +198,11 @@ impl Physics {
         self.set_gripper(p);
         let eq = self.grasp_eq[i];
         // SAFETY: only the constraint's anchor values change; no size or index does.
-        unsafe { self.data.model_mut().eq_data_mut()[eq][..6].iter_mut().for_each(|x| *x = 0.0) };
+        unsafe {
+            self.data.model_mut().eq_data_mut()[eq][..6]
+                .iter_mut()
+                .for_each(|x| *x = 0.0)
+        };
         self.data.eq_active_mut()[eq] = true;
     }
 
@@ -189,7 +219,11 @@ impl Physics {
         let vertex_dof = self.vertex_dof.clone();
         // SAFETY: only parameter values change, never sizes or indices.
         let model = unsafe { self.data.model_mut() };
-        for (m, &m0) in model.body_mass_mut().iter_mut().zip(&self.nominal.body_mass) {
+        for (m, &m0) in model
+            .body_mass_mut()
+            .iter_mut()
+            .zip(&self.nominal.body_mass)
+        {
             *m = m0 * scales.mass;
         }
         let damping = model.dof_damping_mut();
@@ -199,7 +233,11 @@ impl Physics {
                 *d += scales.damping;
             }
         }
-        for (f, f0) in model.flex_friction_mut().iter_mut().zip(&self.nominal.flex_friction) {
+        for (f, f0) in model
+            .flex_friction_mut()
+            .iter_mut()
+            .zip(&self.nominal.flex_friction)
+        {
             f[0] = f0[0] * scales.friction;
         }
         // body inertias follow the masses (vertex bodies are points, so this is exact)
@@ -208,7 +246,10 @@ impl Physics {
 
     /// Saves the complete simulator state.
     pub fn get_state(&self) -> PhysicsState {
-        PhysicsState { values: self.data.state(STATE_SPEC).into_vec(), scales: self.scales }
+        PhysicsState {
+            values: self.data.state(STATE_SPEC).into_vec(),
+            scales: self.scales,
+        }
     }
 
     /// Restores a state saved by [`Physics::get_state`] on the same scene.
@@ -222,7 +263,9 @@ impl Physics {
             )));
         }
         self.set_scales(state.scales);
-        self.data.set_state(&state.values, STATE_SPEC).map_err(|e| EnvError::StateMismatch(e.to_string()))?;
+        self.data
+            .set_state(&state.values, STATE_SPEC)
+            .map_err(|e| EnvError::StateMismatch(e.to_string()))?;
         self.data.forward();
         Ok(())
     }

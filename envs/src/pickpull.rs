@@ -48,8 +48,10 @@ impl PickPull {
 
     /// Builds an action from a slice of six values, checking the length and every value.
     pub fn from_slice(values: &[f32]) -> Result<Self> {
-        let arr: [f32; 6] =
-            values.try_into().map_err(|_| EnvError::ActionLength { got: values.len(), expected: 6 })?;
+        let arr: [f32; 6] = values.try_into().map_err(|_| EnvError::ActionLength {
+            got: values.len(),
+            expected: 6,
+        })?;
         let a = Self(arr);
         a.validate()?;
         Ok(a)
@@ -67,7 +69,12 @@ impl PickPull {
             } else {
                 continue;
             };
-            return Err(EnvError::InvalidAction { index, name, value, reason });
+            return Err(EnvError::InvalidAction {
+                index,
+                name,
+                value,
+                reason,
+            });
         }
         Ok(())
     }
@@ -100,7 +107,10 @@ impl PickPull {
     /// Normalised coordinates of the centre of pixel `(col, row)` of a `width`×`height` image:
     /// the inverse of the pick-pixel mapping.
     pub fn normalised_pixel(col: usize, row: usize, width: usize, height: usize) -> (f32, f32) {
-        (((col as f32 + 0.5) / width as f32) * 2.0 - 1.0, ((row as f32 + 0.5) / height as f32) * 2.0 - 1.0)
+        (
+            ((col as f32 + 0.5) / width as f32) * 2.0 - 1.0,
+            ((row as f32 + 0.5) / height as f32) * 2.0 - 1.0,
+        )
     }
 }
 
@@ -120,7 +130,12 @@ pub struct PullOutcome {
 }
 
 /// The pick point and place point of `action` given the observation it was chosen on.
-pub fn targets(action: &PickPull, obs: &Observation, camera: &Camera, p: &PullParams) -> (Vec3, Vec3, (usize, usize)) {
+pub fn targets(
+    action: &PickPull,
+    obs: &Observation,
+    camera: &Camera,
+    p: &PullParams,
+) -> (Vec3, Vec3, (usize, usize)) {
     let (pu, pv) = camera.pixel_of_normalised(action.u(), action.v());
     let (col, row) = camera.pixel_index(pu, pv);
     let depth = f64::from(obs.depth[[row, col]]) + p.reach * (f64::from(action.d()) + 1.0) * 0.5;
@@ -137,21 +152,40 @@ pub fn targets(action: &PickPull, obs: &Observation, camera: &Camera, p: &PullPa
 }
 
 /// Carries out `action`, chosen on `obs` seen through `camera`, in `physics`.
-pub fn execute(physics: &mut Physics, camera: &Camera, obs: &Observation, action: &PickPull) -> PullOutcome {
+pub fn execute(
+    physics: &mut Physics,
+    camera: &Camera,
+    obs: &Observation,
+    action: &PickPull,
+) -> PullOutcome {
     let p = physics.spec().pull.clone();
     let (pick, place, (col, row)) = targets(action, obs, camera, &p);
-    let miss = |reason: String| PullOutcome { grasped: None, miss_reason: Some(reason), pick, place, physics_steps: 0 };
+    let miss = |reason: String| PullOutcome {
+        grasped: None,
+        miss_reason: Some(reason),
+        pick,
+        place,
+        physics_steps: 0,
+    };
     if obs.mask[[row, col]] == 0 {
-        return miss(format!("pick pixel (col {col}, row {row}) is not on the object"));
+        return miss(format!(
+            "pick pixel (col {col}, row {row}) is not on the object"
+        ));
     }
     let vertices = physics.vertices();
     let (nearest, dist) = vertices
         .iter()
         .enumerate()
         .map(|(i, q)| (i, dist(*q, pick)))
-        .fold((0, f64::INFINITY), |best, c| if c.1 < best.1 { c } else { best });
+        .fold(
+            (0, f64::INFINITY),
+            |best, c| if c.1 < best.1 { c } else { best },
+        );
     if dist > p.grasp_radius {
-        return miss(format!("no vertex within {:.3} m of the pick point (nearest {dist:.3} m)", p.grasp_radius));
+        return miss(format!(
+            "no vertex within {:.3} m of the pick point (nearest {dist:.3} m)",
+            p.grasp_radius
+        ));
     }
     let start = physics.total_steps();
     let lift = p.lift_min + (p.lift_max - p.lift_min) * (f64::from(action.dd()) + 1.0) * 0.5;
@@ -175,7 +209,11 @@ pub fn pull_vertex(physics: &mut Physics, i: usize, place: Vec3, lift: f64) {
     let grasp_at = physics.vertices()[i];
     physics.grasp(i);
     let up = [grasp_at[0], grasp_at[1], grasp_at[2] + lift];
-    let mid = [(grasp_at[0] + place[0]) / 2.0, (grasp_at[1] + place[1]) / 2.0, grasp_at[2] + lift];
+    let mid = [
+        (grasp_at[0] + place[0]) / 2.0,
+        (grasp_at[1] + place[1]) / 2.0,
+        grasp_at[2] + lift,
+    ];
     let down = [place[0], place[1], grasp_at[2]];
     let mut at = grasp_at;
     for target in [up, mid, down] {
@@ -188,11 +226,17 @@ pub fn pull_vertex(physics: &mut Physics, i: usize, place: Vec3, lift: f64) {
 /// Moves the gripper from `at` to `target` in a straight line at `speed`, one physics step per
 /// position update.
 fn move_gripper(physics: &mut Physics, at: &mut Vec3, target: Vec3, speed: f64) {
-    let n = (dist(*at, target) / (speed * physics.spec().timestep)).ceil().max(1.0) as usize;
+    let n = (dist(*at, target) / (speed * physics.spec().timestep))
+        .ceil()
+        .max(1.0) as usize;
     let from = *at;
     for k in 1..=n {
         let s = k as f64 / n as f64;
-        physics.set_gripper([from[0] + s * (target[0] - from[0]), from[1] + s * (target[1] - from[1]), from[2] + s * (target[2] - from[2])]);
+        physics.set_gripper([
+            from[0] + s * (target[0] - from[0]),
+            from[1] + s * (target[1] - from[1]),
+            from[2] + s * (target[2] - from[2]),
+        ]);
         physics.step(1);
     }
     physics.sync();
@@ -221,14 +265,35 @@ mod tests {
 
     #[test]
     fn validate_names_the_bad_component() {
-        let err = PickPull::new(0.0, 0.0, 0.0, f32::NAN, 0.0, 0.0).validate().unwrap_err().to_string();
-        assert!(err.contains("component 3 ('dv')") && err.contains("NaN") && err.contains("[-1, 1]"), "{err}");
-        let err = PickPull::new(0.0, 1.5, 0.0, 0.0, 0.0, 0.0).validate().unwrap_err().to_string();
+        let err = PickPull::new(0.0, 0.0, 0.0, f32::NAN, 0.0, 0.0)
+            .validate()
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("component 3 ('dv')") && err.contains("NaN") && err.contains("[-1, 1]"),
+            "{err}"
+        );
+        let err = PickPull::new(0.0, 1.5, 0.0, 0.0, 0.0, 0.0)
+            .validate()
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("'v'") && err.contains("out of range"), "{err}");
-        let err = PickPull::new(0.0, 0.0, f32::INFINITY, 0.0, 0.0, 0.0).validate().unwrap_err().to_string();
+        let err = PickPull::new(0.0, 0.0, f32::INFINITY, 0.0, 0.0, 0.0)
+            .validate()
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("infinite"), "{err}");
-        assert!(PickPull::from_slice(&[0.0; 5]).unwrap_err().to_string().contains("5 components"));
-        assert!(PickPull::new(-1.0, 1.0, 0.0, 0.0, 0.0, 0.0).validate().is_ok());
+        assert!(
+            PickPull::from_slice(&[0.0; 5])
+                .unwrap_err()
+                .to_string()
+                .contains("5 components")
+        );
+        assert!(
+            PickPull::new(-1.0, 1.0, 0.0, 0.0, 0.0, 0.0)
+                .validate()
+                .is_ok()
+        );
     }
 
     #[test]

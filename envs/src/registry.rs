@@ -12,7 +12,7 @@ use crate::obs::Observation;
 use crate::pickpull::PickPull;
 use crate::scenes::SceneKind;
 use crate::space::{ObservationSpace, PickPullSpace};
-use crate::tasks::{horizon, Goal, Start, TaskSpec};
+use crate::tasks::{Goal, Start, TaskSpec, horizon};
 use crate::wrappers::{ActionChecker, TimeLimit};
 
 /// A registered environment.
@@ -27,35 +27,94 @@ pub struct EnvSpec {
 }
 
 /// The type `make` returns: any manipulation environment behind the standard wrappers.
-pub type ManipEnv = Box<dyn Env<Obs = Observation, Act = PickPull, ObsSpace = ObservationSpace, ActSpace = PickPullSpace>>;
+pub type ManipEnv = Box<
+    dyn Env<
+            Obs = Observation,
+            Act = PickPull,
+            ObsSpace = ObservationSpace,
+            ActSpace = PickPullSpace,
+        >,
+>;
 
 /// Seed of the fixed start of the "-X" variants.
 pub const FIXED_START_SEED: u64 = 2020;
 
 fn entry(name: &str, scene: SceneKind, start: Start, goal: Goal, description: &str) -> EnvSpec {
-    EnvSpec { id: format!("drape/{name}-v0"), description: description.into(), task: TaskSpec { scene, start, goal, horizon: horizon(scene) } }
+    EnvSpec {
+        id: format!("drape/{name}-v0"),
+        description: description.into(),
+        task: TaskSpec {
+            scene,
+            start,
+            goal,
+            horizon: horizon(scene),
+        },
+    }
 }
 
 /// Every registered environment, in a stable order.
 pub fn registry() -> Vec<EnvSpec> {
     use SceneKind::{Cloth, Rope};
     vec![
-        entry("FlattenRope", Rope, Start::Random, Goal::Flat, "straighten a randomly bent rope (20 actions)"),
-        entry("RandomRope", Rope, Start::Random, Goal::Random, "bring a random rope into another random shape (20 actions)"),
-        entry("FlattenRopeX", Rope, Start::Fixed(FIXED_START_SEED), Goal::Flat, "FlattenRope from one fixed start, for side-by-side comparisons (20 actions)"),
-        entry("SmoothCloth", Cloth, Start::Random, Goal::Flat, "smooth a crumpled cloth flat (40 actions)"),
-        entry("RandomCloth", Cloth, Start::Random, Goal::Random, "bring a crumpled cloth into another random configuration (40 actions)"),
-        entry("SmoothClothX", Cloth, Start::Fixed(FIXED_START_SEED), Goal::Flat, "SmoothCloth from one fixed start, for side-by-side comparisons (40 actions)"),
+        entry(
+            "FlattenRope",
+            Rope,
+            Start::Random,
+            Goal::Flat,
+            "straighten a randomly bent rope (20 actions)",
+        ),
+        entry(
+            "RandomRope",
+            Rope,
+            Start::Random,
+            Goal::Random,
+            "bring a random rope into another random shape (20 actions)",
+        ),
+        entry(
+            "FlattenRopeX",
+            Rope,
+            Start::Fixed(FIXED_START_SEED),
+            Goal::Flat,
+            "FlattenRope from one fixed start, for side-by-side comparisons (20 actions)",
+        ),
+        entry(
+            "SmoothCloth",
+            Cloth,
+            Start::Random,
+            Goal::Flat,
+            "smooth a crumpled cloth flat (40 actions)",
+        ),
+        entry(
+            "RandomCloth",
+            Cloth,
+            Start::Random,
+            Goal::Random,
+            "bring a crumpled cloth into another random configuration (40 actions)",
+        ),
+        entry(
+            "SmoothClothX",
+            Cloth,
+            Start::Fixed(FIXED_START_SEED),
+            Goal::Flat,
+            "SmoothCloth from one fixed start, for side-by-side comparisons (40 actions)",
+        ),
     ]
 }
 
 /// Looks up an id.
 pub fn spec(id: &str) -> Result<EnvSpec> {
     let all = registry();
-    all.iter().find(|s| s.id == id).cloned().ok_or_else(|| EnvError::UnknownEnvId {
-        id: id.into(),
-        known: all.iter().map(|s| s.id.as_str()).collect::<Vec<_>>().join(", "),
-    })
+    all.iter()
+        .find(|s| s.id == id)
+        .cloned()
+        .ok_or_else(|| EnvError::UnknownEnvId {
+            id: id.into(),
+            known: all
+                .iter()
+                .map(|s| s.id.as_str())
+                .collect::<Vec<_>>()
+                .join(", "),
+        })
 }
 
 /// Builds the environment registered as `id` with `config`, wrapped in the standard stack.
@@ -68,7 +127,9 @@ pub fn make(id: &str, config: &EnvConfig) -> Result<ManipEnv> {
     let spec = spec(id)?;
     let max_steps = config.max_episode_steps.unwrap_or(spec.task.horizon);
     let base = ManipulationEnv::new(spec.task.clone(), config.clone())?.with_spec(spec);
-    Ok(Box::new(ActionChecker::new(TimeLimit::new(base, max_steps))))
+    Ok(Box::new(ActionChecker::new(TimeLimit::new(
+        base, max_steps,
+    ))))
 }
 
 #[cfg(test)]
@@ -78,7 +139,10 @@ mod tests {
     #[test]
     fn unknown_id_lists_the_known_ones() {
         let err = spec("drape/SmoothClth-v0").unwrap_err().to_string();
-        assert!(err.contains("drape/SmoothCloth-v0") && err.contains("drape/FlattenRope-v0"), "{err}");
+        assert!(
+            err.contains("drape/SmoothCloth-v0") && err.contains("drape/FlattenRope-v0"),
+            "{err}"
+        );
     }
 
     #[test]
@@ -88,6 +152,9 @@ mod tests {
         ids.sort();
         ids.dedup();
         assert_eq!(ids.len(), all.len());
-        assert!(all.iter().all(|s| s.id.starts_with("drape/") && s.id.ends_with("-v0")));
+        assert!(
+            all.iter()
+                .all(|s| s.id.starts_with("drape/") && s.id.ends_with("-v0"))
+        );
     }
 }

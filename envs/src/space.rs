@@ -30,18 +30,28 @@ pub struct BoxSpace {
 impl BoxSpace {
     /// A box with the same bounds on each of `n` components.
     pub fn uniform(n: usize, low: f32, high: f32) -> Self {
-        Self { low: vec![low; n], high: vec![high; n] }
+        Self {
+            low: vec![low; n],
+            high: vec![high; n],
+        }
     }
 }
 
 impl Space<Vec<f32>> for BoxSpace {
     fn sample<R: Rng + ?Sized>(&self, rng: &mut R) -> Vec<f32> {
-        self.low.iter().zip(&self.high).map(|(&l, &h)| rng.random_range(l..=h)).collect()
+        self.low
+            .iter()
+            .zip(&self.high)
+            .map(|(&l, &h)| rng.random_range(l..=h))
+            .collect()
     }
 
     fn contains(&self, value: &Vec<f32>) -> bool {
         value.len() == self.low.len()
-            && value.iter().zip(self.low.iter().zip(&self.high)).all(|(v, (l, h))| v.is_finite() && v >= l && v <= h)
+            && value
+                .iter()
+                .zip(self.low.iter().zip(&self.high))
+                .all(|(v, (l, h))| v.is_finite() && v >= l && v <= h)
     }
 
     fn shape(&self) -> Vec<usize> {
@@ -67,8 +77,12 @@ impl Space<Observation> for ObservationSpace {
     fn sample<R: Rng + ?Sized>(&self, rng: &mut R) -> Observation {
         let mut obs = Observation::blank(self.height, self.width);
         obs.rgb.iter_mut().for_each(|p| *p = rng.random());
-        obs.depth.iter_mut().for_each(|d| *d = rng.random_range(0.0..=self.max_depth));
-        obs.mask.iter_mut().for_each(|m| *m = rng.random_range(0..=1));
+        obs.depth
+            .iter_mut()
+            .for_each(|d| *d = rng.random_range(0.0..=self.max_depth));
+        obs.mask
+            .iter_mut()
+            .for_each(|m| *m = rng.random_range(0..=1));
         obs
     }
 
@@ -76,7 +90,10 @@ impl Space<Observation> for ObservationSpace {
         obs.rgb.dim() == (self.height, self.width, 3)
             && obs.depth.dim() == (self.height, self.width)
             && obs.mask.dim() == (self.height, self.width)
-            && obs.depth.iter().all(|d| d.is_finite() && *d >= 0.0 && *d <= self.max_depth)
+            && obs
+                .depth
+                .iter()
+                .all(|d| d.is_finite() && *d >= 0.0 && *d <= self.max_depth)
             && obs.mask.iter().all(|m| *m <= 1)
     }
 
@@ -112,9 +129,18 @@ pub struct PickPullSpace;
 impl PickPullSpace {
     /// A uniform action whose pick pixel is drawn uniformly from the object pixels of `obs`
     /// (the random policy of the thesis's datasets); uniform everywhere if no object is visible.
-    pub fn sample_on_mask<R: Rng + ?Sized>(&self, obs: &Observation, rng: &mut R) -> crate::PickPull {
+    pub fn sample_on_mask<R: Rng + ?Sized>(
+        &self,
+        obs: &Observation,
+        rng: &mut R,
+    ) -> crate::PickPull {
         let mut a = self.sample(rng);
-        let on: Vec<(usize, usize)> = obs.mask.indexed_iter().filter(|(_, m)| **m != 0).map(|(ix, _)| ix).collect();
+        let on: Vec<(usize, usize)> = obs
+            .mask
+            .indexed_iter()
+            .filter(|(_, m)| **m != 0)
+            .map(|(ix, _)| ix)
+            .collect();
         if !on.is_empty() {
             let (r, c) = on[rng.random_range(0..on.len())];
             (a.0[0], a.0[1]) = crate::PickPull::normalised_pixel(c, r, obs.width(), obs.height());

@@ -4,7 +4,7 @@
 //! Seeding follows Gymnasium: `reset(Some(s))` seeds sub-environment `i` with `s + i`, so a
 //! vector run is reproducible and its sub-environments differ.
 
-use std::sync::mpsc::{channel, Receiver, Sender};
+use std::sync::mpsc::{Receiver, Sender, channel};
 use std::thread::JoinHandle;
 
 use crate::env::{Env, Info, Step};
@@ -80,9 +80,17 @@ where
                 .name(format!("drape-env-{i}"))
                 .spawn(move || serve(env, mode, command_rx, reply_tx))
                 .map_err(|e| EnvError::Config(format!("could not start worker thread {i}: {e}")))?;
-            workers.push(Worker { commands, replies, handle: Some(handle) });
+            workers.push(Worker {
+                commands,
+                replies,
+                handle: Some(handle),
+            });
         }
-        Ok(Self { workers, mode, done: vec![false; n] })
+        Ok(Self {
+            workers,
+            mode,
+            done: vec![false; n],
+        })
     }
 
     /// Number of sub-environments.
@@ -103,7 +111,9 @@ where
     /// Resets every sub-environment; `Some(s)` seeds sub-environment `i` with `s + i`.
     pub fn reset(&mut self, seed: Option<u64>) -> Result<(Vec<E::Obs>, Vec<Info>)> {
         for (i, w) in self.workers.iter().enumerate() {
-            w.commands.send(Command::Reset(seed.map(|s| s + i as u64))).map_err(|_| EnvError::WorkerLost(i))?;
+            w.commands
+                .send(Command::Reset(seed.map(|s| s + i as u64)))
+                .map_err(|_| EnvError::WorkerLost(i))?;
         }
         let mut obs = Vec::with_capacity(self.len());
         let mut infos = Vec::with_capacity(self.len());
@@ -119,7 +129,12 @@ where
 
     /// Resets sub-environment `i` alone (needed with [`AutoReset::Disabled`]).
     pub fn reset_one(&mut self, i: usize, seed: Option<u64>) -> Result<(E::Obs, Info)> {
-        self.workers.get(i).ok_or(EnvError::WorkerLost(i))?.commands.send(Command::Reset(seed)).map_err(|_| EnvError::WorkerLost(i))?;
+        self.workers
+            .get(i)
+            .ok_or(EnvError::WorkerLost(i))?
+            .commands
+            .send(Command::Reset(seed))
+            .map_err(|_| EnvError::WorkerLost(i))?;
         let (o, _, _, _, info, _) = self.receive(i)?;
         self.done[i] = false;
         Ok((o, info))
@@ -128,14 +143,31 @@ where
     /// Steps every sub-environment with its action, in parallel.
     pub fn step(&mut self, actions: &[E::Act]) -> Result<VectorStep<E::Obs>> {
         if actions.len() != self.len() {
-            return Err(EnvError::Config(format!("{} actions given for {} sub-environments; give one per sub-environment", actions.len(), self.len())));
+            return Err(EnvError::Config(format!(
+                "{} actions given for {} sub-environments; give one per sub-environment",
+                actions.len(),
+                self.len()
+            )));
         }
         for (i, (w, a)) in self.workers.iter().zip(actions).enumerate() {
-            let command = if self.done[i] && self.mode == AutoReset::NextStep { Command::Reset(None) } else { Command::Step(a.clone()) };
-            w.commands.send(command).map_err(|_| EnvError::WorkerLost(i))?;
+            let command = if self.done[i] && self.mode == AutoReset::NextStep {
+                Command::Reset(None)
+            } else {
+                Command::Step(a.clone())
+            };
+            w.commands
+                .send(command)
+                .map_err(|_| EnvError::WorkerLost(i))?;
         }
         let n = self.len();
-        let mut out = VectorStep { obs: Vec::with_capacity(n), rewards: vec![], terminated: vec![], truncated: vec![], infos: vec![], final_obs: vec![] };
+        let mut out = VectorStep {
+            obs: Vec::with_capacity(n),
+            rewards: vec![],
+            terminated: vec![],
+            truncated: vec![],
+            infos: vec![],
+            final_obs: vec![],
+        };
         // read every reply before reporting an error, so no stale reply stays in a channel
         let replies: Vec<_> = (0..n).map(|i| self.receive(i)).collect();
         for (i, reply) in replies.into_iter().enumerate() {
@@ -152,22 +184,40 @@ where
     }
 
     fn receive(&self, i: usize) -> Reply<E::Obs> {
-        self.workers[i].replies.recv().map_err(|_| EnvError::WorkerLost(i))?
+        self.workers[i]
+            .replies
+            .recv()
+            .map_err(|_| EnvError::WorkerLost(i))?
     }
 }
 
-fn serve<E: Env>(mut env: E, mode: AutoReset, commands: Receiver<Command<E::Act>>, replies: Sender<Reply<E::Obs>>) {
+fn serve<E: Env>(
+    mut env: E,
+    mode: AutoReset,
+    commands: Receiver<Command<E::Act>>,
+    replies: Sender<Reply<E::Obs>>,
+) {
     while let Ok(command) = commands.recv() {
         let reply = match command {
-            Command::Reset(seed) => env.reset(seed, None).map(|(o, info)| (o, 0.0, false, false, info, None)),
-            Command::Step(a) => env.step(&a).and_then(|Step { obs, reward, terminated, truncated, info }| {
-                if mode == AutoReset::SameStep && (terminated || truncated) {
-                    let (reset_obs, _) = env.reset(None, None)?;
-                    Ok((reset_obs, reward, terminated, truncated, info, Some(obs)))
-                } else {
-                    Ok((obs, reward, terminated, truncated, info, None))
-                }
-            }),
+            Command::Reset(seed) => env
+                .reset(seed, None)
+                .map(|(o, info)| (o, 0.0, false, false, info, None)),
+            Command::Step(a) => env.step(&a).and_then(
+                |Step {
+                     obs,
+                     reward,
+                     terminated,
+                     truncated,
+                     info,
+                 }| {
+                    if mode == AutoReset::SameStep && (terminated || truncated) {
+                        let (reset_obs, _) = env.reset(None, None)?;
+                        Ok((reset_obs, reward, terminated, truncated, info, Some(obs)))
+                    } else {
+                        Ok((obs, reward, terminated, truncated, info, None))
+                    }
+                },
+            ),
         };
         if replies.send(reply).is_err() {
             break;
@@ -177,7 +227,11 @@ fn serve<E: Env>(mut env: E, mode: AutoReset, commands: Receiver<Command<E::Act>
 
 impl<E: Env> Drop for VectorEnv<E> {
     fn drop(&mut self) {
-        let handles: Vec<_> = self.workers.iter_mut().filter_map(|w| w.handle.take()).collect();
+        let handles: Vec<_> = self
+            .workers
+            .iter_mut()
+            .filter_map(|w| w.handle.take())
+            .collect();
         self.workers.clear(); // closes the command channels, so the workers' loops end
         for h in handles {
             let _ = h.join();

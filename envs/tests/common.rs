@@ -2,18 +2,29 @@
 #![allow(dead_code)]
 
 use drape_envs::scenes::SceneKind;
-use drape_envs::tasks::{horizon, Goal, Start, TaskSpec};
+use drape_envs::tasks::{Goal, Start, TaskSpec, horizon};
 use drape_envs::{EnvConfig, ManipulationEnv, PickPull};
 
 /// An env whose episodes start from the flat object.
 pub fn flat_env(scene: SceneKind) -> ManipulationEnv {
-    let task = TaskSpec { scene, start: Start::Flat, goal: Goal::Flat, horizon: horizon(scene) };
+    let task = TaskSpec {
+        scene,
+        start: Start::Flat,
+        goal: Goal::Flat,
+        horizon: horizon(scene),
+    };
     ManipulationEnv::new(task, EnvConfig::default()).expect("scene builds")
 }
 
 /// The action that grasps vertex `i` at its pixel and pulls it to the world point `to` (x, y),
 /// with lift `dd`. The pick pixel is the object pixel nearest to the vertex's projection.
-pub fn pull_to(env: &ManipulationEnv, obs: &drape_envs::Observation, i: usize, to: [f64; 2], dd: f32) -> PickPull {
+pub fn pull_to(
+    env: &ManipulationEnv,
+    obs: &drape_envs::Observation,
+    i: usize,
+    to: [f64; 2],
+    dd: f32,
+) -> PickPull {
     let cam = env.camera();
     let p = env.vertices()[i];
     let (u, v, _) = cam.project(p).expect("vertex in front of the camera");
@@ -30,5 +41,12 @@ pub fn pull_to(env: &ManipulationEnv, obs: &drape_envs::Observation, i: usize, t
     let (dx, dy) = (to[0] - p[0], to[1] - p[1]);
     let du = (dx * right[0] + dy * right[1]) / gamma;
     let dv = (dx * down[0] + dy * down[1]) / gamma;
-    PickPull::new(nu, nv, -1.0, dv.clamp(-1.0, 1.0) as f32, du.clamp(-1.0, 1.0) as f32, dd)
+    PickPull::new(
+        nu,
+        nv,
+        -1.0,
+        dv.clamp(-1.0, 1.0) as f32,
+        du.clamp(-1.0, 1.0) as f32,
+        dd,
+    )
 }

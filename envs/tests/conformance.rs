@@ -3,12 +3,20 @@
 //! actions, exact state restore, and `TimeLimit` truncation at the task's horizon.
 
 use drape_envs::tasks::Start;
-use drape_envs::{check_env, make, registry, CheckOptions, EnvConfig};
+use drape_envs::{CheckOptions, EnvConfig, check_env, make, registry};
 
 fn conform(id: &str) {
-    let spec = registry().into_iter().find(|s| s.id == id).expect("registered");
+    let spec = registry()
+        .into_iter()
+        .find(|s| s.id == id)
+        .expect("registered");
     let mut env = make(id, &EnvConfig::default()).expect("makes");
-    let opts = CheckOptions { seed: 11, steps: 3, random_start: spec.task.start == Start::Random, horizon: Some(spec.task.horizon) };
+    let opts = CheckOptions {
+        seed: 11,
+        steps: 3,
+        random_start: spec.task.start == Start::Random,
+        horizon: Some(spec.task.horizon),
+    };
     check_env(&mut env, &opts).unwrap_or_else(|e| panic!("{id}: {e}"));
 }
 
@@ -41,17 +49,27 @@ fn smooth_cloth_x_conforms() {
 fn every_registered_id_has_a_conformance_test() {
     let src = include_str!("conformance.rs");
     for s in registry() {
-        assert!(src.contains(&format!("conform(\"{}\")", s.id)), "{} has no conformance test", s.id);
+        assert!(
+            src.contains(&format!("conform(\"{}\")", s.id)),
+            "{} has no conformance test",
+            s.id
+        );
     }
 }
 
 #[test]
 fn domain_randomisation_changes_pictures_but_not_the_mask_semantics() {
-    let config = EnvConfig { domain_randomization: true, ..EnvConfig::default() };
+    let config = EnvConfig {
+        domain_randomization: true,
+        ..EnvConfig::default()
+    };
     let mut env = make("drape/FlattenRopeX-v0", &config).unwrap();
     let (a, _) = env.reset(Some(1), None).unwrap();
     let (b, _) = env.reset(Some(2), None).unwrap();
-    assert_ne!(a.rgb, b.rgb, "different seeds draw different lighting and colours");
+    assert_ne!(
+        a.rgb, b.rgb,
+        "different seeds draw different lighting and colours"
+    );
     let (a2, _) = env.reset(Some(1), None).unwrap();
     assert_eq!(a, a2, "the same seed draws the same domain");
     let mut plain = make("drape/FlattenRopeX-v0", &EnvConfig::default()).unwrap();

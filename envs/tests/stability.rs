@@ -1,17 +1,31 @@
 //! Long random runs stay finite (slow: ignored by default, run by CI with `--ignored`).
 //! `DRAPE_ROPE_ACTIONS` and `DRAPE_CLOTH_ACTIONS` set the number of actions (default 10,000).
 
-use drape_envs::{make, Env, EnvConfig, Space};
+use drape_envs::{Env, EnvConfig, Space, make};
 use rand::{Rng, SeedableRng};
 
 fn long_run(id: &str, var: &str) {
-    let n: usize = std::env::var(var).ok().and_then(|s| s.parse().ok()).unwrap_or(10_000);
-    let mut env = make(id, &EnvConfig { max_episode_steps: Some(usize::MAX), ..EnvConfig::default() }).unwrap();
+    let n: usize = std::env::var(var)
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(10_000);
+    let mut env = make(
+        id,
+        &EnvConfig {
+            max_episode_steps: Some(usize::MAX),
+            ..EnvConfig::default()
+        },
+    )
+    .unwrap();
     let (mut obs, _) = env.reset(Some(0), None).unwrap();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
     for t in 0..n {
         // mostly picks on the object, sometimes anywhere
-        let a = if rng.random_bool(0.9) { drape_envs::PickPullSpace.sample_on_mask(&obs, &mut rng) } else { drape_envs::PickPullSpace.sample(&mut rng) };
+        let a = if rng.random_bool(0.9) {
+            drape_envs::PickPullSpace.sample_on_mask(&obs, &mut rng)
+        } else {
+            drape_envs::PickPullSpace.sample(&mut rng)
+        };
         let step = env.step(&a).unwrap();
         assert_eq!(step.info["diverged"], false, "{id}: diverged at action {t}");
         assert!(step.obs.depth.iter().all(|d| d.is_finite()));

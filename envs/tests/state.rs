@@ -2,16 +2,23 @@
 
 mod common;
 
-use drape_envs::{make, Env, EnvConfig, PickPull, ResetOptions, Space};
+use drape_envs::{Env, EnvConfig, PickPull, ResetOptions, Space, make};
 use rand::SeedableRng;
 
 fn actions(n: usize, seed: u64) -> Vec<PickPull> {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-    (0..n).map(|_| drape_envs::PickPullSpace.sample(&mut rng)).collect()
+    (0..n)
+        .map(|_| drape_envs::PickPullSpace.sample(&mut rng))
+        .collect()
 }
 
 fn on_object(obs: &drape_envs::Observation, a: PickPull) -> PickPull {
-    let on: Vec<_> = obs.mask.indexed_iter().filter(|(_, m)| **m != 0).map(|(ix, _)| ix).collect();
+    let on: Vec<_> = obs
+        .mask
+        .indexed_iter()
+        .filter(|(_, m)| **m != 0)
+        .map(|(ix, _)| ix)
+        .collect();
     let (r, c) = on[(a.0[0].abs() * 1000.0) as usize % on.len()];
     let (u, v) = PickPull::normalised_pixel(c, r, obs.width(), obs.height());
     PickPull([u, v, a.0[2], a.0[3], a.0[4], a.0[5]])
@@ -39,13 +46,32 @@ fn replay_is_bit_identical(id: &str) {
     let text = serde_json::to_string(&saved).unwrap();
     let restored: drape_envs::EnvState = serde_json::from_str(&text).unwrap();
     env.set_state(&restored).unwrap();
-    assert_eq!(env.render(64).unwrap(), saved_obs, "restored state renders the saved observation");
-    assert_eq!(run(&mut env, saved_obs.clone()), first, "{id}: replay after set_state differs");
+    assert_eq!(
+        env.render(64).unwrap(),
+        saved_obs,
+        "restored state renders the saved observation"
+    );
+    assert_eq!(
+        run(&mut env, saved_obs.clone()),
+        first,
+        "{id}: replay after set_state differs"
+    );
     // a fresh env reset from the state continues identically too
     let mut other = make(id, &EnvConfig::default()).unwrap();
-    let (o, _) = other.reset(None, Some(&ResetOptions { state: Some(restored) })).unwrap();
+    let (o, _) = other
+        .reset(
+            None,
+            Some(&ResetOptions {
+                state: Some(restored),
+            }),
+        )
+        .unwrap();
     assert_eq!(o, saved_obs);
-    assert_eq!(run(&mut other, saved_obs), first, "{id}: replay in a new env differs");
+    assert_eq!(
+        run(&mut other, saved_obs),
+        first,
+        "{id}: replay in a new env differs"
+    );
 }
 
 #[test]
@@ -65,7 +91,10 @@ fn a_rope_state_does_not_fit_the_cloth() {
     let state = rope.get_state().unwrap();
     let mut cloth = make("drape/SmoothCloth-v0", &EnvConfig::default()).unwrap();
     let err = cloth.set_state(&state).unwrap_err().to_string();
-    assert!(err.contains("state does not fit") && err.contains("cloth"), "{err}");
+    assert!(
+        err.contains("state does not fit") && err.contains("cloth"),
+        "{err}"
+    );
 }
 
 #[test]

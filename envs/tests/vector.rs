@@ -1,9 +1,12 @@
 //! Vector environments: threads, seeding and autoreset modes.
 
-use drape_envs::{make, AutoReset, Env, EnvConfig, PickPull, VectorEnv};
+use drape_envs::{AutoReset, Env, EnvConfig, PickPull, VectorEnv, make};
 
 fn config() -> EnvConfig {
-    EnvConfig { max_episode_steps: Some(2), ..EnvConfig::default() }
+    EnvConfig {
+        max_episode_steps: Some(2),
+        ..EnvConfig::default()
+    }
 }
 
 fn vector(mode: AutoReset) -> VectorEnv<drape_envs::ManipEnv> {
@@ -17,7 +20,10 @@ fn sub_envs_are_seeded_like_single_envs() {
     for (i, o) in obs.iter().enumerate() {
         let mut single = make("drape/FlattenRope-v0", &config()).unwrap();
         let (s, _) = single.reset(Some(100 + i as u64), None).unwrap();
-        assert_eq!(*o, s, "sub-env {i} equals a single env seeded with seed + {i}");
+        assert_eq!(
+            *o, s,
+            "sub-env {i} equals a single env seeded with seed + {i}"
+        );
     }
     assert_ne!(obs[0], obs[1]);
 }
@@ -29,10 +35,16 @@ fn next_step_autoreset_resets_on_the_step_after_the_end() {
     let a = vec![PickPull([0.0; 6]); 2];
     assert!(!venv.step(&a).unwrap().truncated[0]);
     let end = venv.step(&a).unwrap();
-    assert!(end.truncated.iter().all(|&t| t), "2-step episodes end at step 2");
+    assert!(
+        end.truncated.iter().all(|&t| t),
+        "2-step episodes end at step 2"
+    );
     let after = venv.step(&a).unwrap();
     assert!(after.rewards.iter().all(|&r| r == 0.0) && after.truncated.iter().all(|&t| !t));
-    assert!(!venv.step(&a).unwrap().truncated[0], "a new episode is running");
+    assert!(
+        !venv.step(&a).unwrap().truncated[0],
+        "a new episode is running"
+    );
 }
 
 #[test]
@@ -43,7 +55,11 @@ fn same_step_autoreset_returns_the_final_observation_separately() {
     venv.step(&a).unwrap();
     let end = venv.step(&a).unwrap();
     assert!(end.truncated[0] && end.final_obs[0].is_some());
-    assert_ne!(end.final_obs[0].as_ref(), Some(&end.obs[0]), "obs is the new episode's first frame");
+    assert_ne!(
+        end.final_obs[0].as_ref(),
+        Some(&end.obs[0]),
+        "obs is the new episode's first frame"
+    );
 }
 
 #[test]
@@ -53,7 +69,10 @@ fn disabled_autoreset_leaves_reset_to_the_caller() {
     let a = vec![PickPull([0.0; 6]); 2];
     venv.step(&a).unwrap();
     venv.step(&a).unwrap();
-    assert!(venv.step(&a).is_err(), "stepping a finished sub-env is an error");
+    assert!(
+        venv.step(&a).is_err(),
+        "stepping a finished sub-env is an error"
+    );
     venv.reset_one(0, Some(3)).unwrap();
     venv.reset_one(1, Some(4)).unwrap();
     assert!(venv.step(&a).is_ok());

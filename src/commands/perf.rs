@@ -6,7 +6,7 @@ use anyhow::Result;
 use clap::Args;
 use drape_envs::physics::Physics;
 use drape_envs::scenes::SceneKind;
-use drape_envs::tasks::{horizon, Goal, Start, TaskSpec};
+use drape_envs::tasks::{Goal, Start, TaskSpec, horizon};
 use drape_envs::{Env, EnvConfig, ManipulationEnv, Space};
 use rand::SeedableRng;
 use serde_json::json;
@@ -31,11 +31,35 @@ pub struct PerfEnvArgs {
 /// Measures and prints one table row per scene.
 pub fn run(args: &PerfEnvArgs) -> Result<()> {
     let mut rows = vec![];
-    println!("one core, {} actions per scene; env overhead = env wall time / time inside mj_step for the same steps", args.actions);
-    println!("{:<6} {:>10} {:>12} {:>13} {:>12} {:>12} {:>11} {:>10}", "scene", "pulls/s", "steps/pull", "env steps/s", "mj_step/s", "raw rest/s", "overhead", "render%");
+    println!(
+        "one core, {} actions per scene; env overhead = env wall time / time inside mj_step for the same steps",
+        args.actions
+    );
+    println!(
+        "{:<6} {:>10} {:>12} {:>13} {:>12} {:>12} {:>11} {:>10}",
+        "scene",
+        "pulls/s",
+        "steps/pull",
+        "env steps/s",
+        "mj_step/s",
+        "raw rest/s",
+        "overhead",
+        "render%"
+    );
     for scene in [SceneKind::Rope, SceneKind::Cloth] {
-        let task = TaskSpec { scene, start: Start::Random, goal: Goal::Flat, horizon: horizon(scene) };
-        let mut env = ManipulationEnv::new(task, EnvConfig { max_episode_steps: None, ..EnvConfig::default() })?;
+        let task = TaskSpec {
+            scene,
+            start: Start::Random,
+            goal: Goal::Flat,
+            horizon: horizon(scene),
+        };
+        let mut env = ManipulationEnv::new(
+            task,
+            EnvConfig {
+                max_episode_steps: None,
+                ..EnvConfig::default()
+            },
+        )?;
         let (mut obs, _) = env.reset(Some(0), None)?;
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
         let (steps0, mj0) = (env.physics().total_steps(), env.physics().step_time());
@@ -61,7 +85,11 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
         }
         let render = t.elapsed().as_secs_f64() / args.renders as f64;
         let unchanged = unchanged_fraction(&mut env, args.actions.min(200), &mut rng)?;
-        println!("       actions leaving the object unchanged (max vertex motion < 1 mm): uniform picks {:.1} %, picks on the mask {:.1} %", 100.0 * unchanged.0, 100.0 * unchanged.1);
+        println!(
+            "       actions leaving the object unchanged (max vertex motion < 1 mm): uniform picks {:.1} %, picks on the mask {:.1} %",
+            100.0 * unchanged.0,
+            100.0 * unchanged.1
+        );
         let mut raw = Physics::new(scene.spec())?;
         let t = Instant::now();
         raw.step(args.raw_steps);
@@ -102,15 +130,30 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
 
 /// Fractions of uniformly random actions that leave the object unchanged (every vertex moves
 /// less than 1 mm): with picks uniform over the image, and with picks uniform over the mask.
-fn unchanged_fraction(env: &mut ManipulationEnv, n: usize, rng: &mut rand_chacha::ChaCha8Rng) -> Result<(f64, f64)> {
+fn unchanged_fraction(
+    env: &mut ManipulationEnv,
+    n: usize,
+    rng: &mut rand_chacha::ChaCha8Rng,
+) -> Result<(f64, f64)> {
     let mut counts = [0usize; 2];
     for (k, count) in counts.iter_mut().enumerate() {
         let (mut obs, _) = env.reset(Some(100 + k as u64), None)?;
         for _ in 0..n {
-            let a = if k == 1 { drape_envs::PickPullSpace.sample_on_mask(&obs, rng) } else { drape_envs::PickPullSpace.sample(rng) };
+            let a = if k == 1 {
+                drape_envs::PickPullSpace.sample_on_mask(&obs, rng)
+            } else {
+                drape_envs::PickPullSpace.sample(rng)
+            };
             let before = env.vertices();
             let step = env.step(&a)?;
-            let moved = env.vertices().iter().zip(&before).map(|(p, q)| ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()).fold(0.0, f64::max);
+            let moved = env
+                .vertices()
+                .iter()
+                .zip(&before)
+                .map(|(p, q)| {
+                    ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
+                })
+                .fold(0.0, f64::max);
             *count += usize::from(moved < 1e-3);
             obs = step.obs;
             if step.terminated {

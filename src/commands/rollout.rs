@@ -2,10 +2,10 @@
 
 use std::path::PathBuf;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{Context, Result, bail};
 use clap::Args;
 use drape_envs::wrappers::Recorder;
-use drape_envs::{make, Env, EnvConfig, Space};
+use drape_envs::{Env, EnvConfig, Space, make};
 use rand::SeedableRng;
 use serde_json::json;
 
@@ -38,19 +38,29 @@ pub struct RolloutArgs {
 /// Runs the episode and writes the files.
 pub fn run(args: &RolloutArgs) -> Result<()> {
     let config = match &args.config {
-        Some(p) => EnvConfig::from_toml(&std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?)?,
+        Some(p) => EnvConfig::from_toml(
+            &std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?,
+        )?,
         None => EnvConfig::default(),
     };
     if !matches!(args.agent.as_str(), "random" | "uniform") {
-        bail!("unknown agent '{}'; this command knows `random` (picks on the object) and `uniform` (picks anywhere)", args.agent);
+        bail!(
+            "unknown agent '{}'; this command knows `random` (picks on the object) and `uniform` (picks anywhere)",
+            args.agent
+        );
     }
-    std::fs::create_dir_all(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating {}", args.out.display()))?;
     let mut env = Recorder::new(make(&args.env, &config)?, Some(args.picture_size));
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(args.seed ^ 0x5eed);
     let (mut obs, _) = env.reset(Some(args.seed), None)?;
     let bar = indicatif::ProgressBar::new(env.spec().map(|s| s.task.horizon as u64).unwrap_or(0));
     loop {
-        let a = if args.agent == "random" { env.action_space().sample_on_mask(&obs, &mut rng) } else { env.action_space().sample(&mut rng) };
+        let a = if args.agent == "random" {
+            env.action_space().sample_on_mask(&obs, &mut rng)
+        } else {
+            env.action_space().sample(&mut rng)
+        };
         let step = env.step(&a)?;
         bar.inc(1);
         obs = step.obs.clone();
@@ -65,9 +75,18 @@ pub fn run(args: &RolloutArgs) -> Result<()> {
     pictures::save_gif(&frames, 40, &args.out.join("episode.gif"))?;
     let mut strip_frames: Vec<_> = ep.frames.iter().map(pictures::rgb_image).collect();
     strip_frames.push(pictures::rgb_image(&goal));
-    pictures::save_png(&pictures::strip(&strip_frames, 11), &args.out.join("frames.png"))?;
-    let ious: Vec<f64> = std::iter::once(&ep.reset_info).chain(ep.steps.iter().map(|s| &s.info)).map(|i| i["iou"].as_f64().unwrap_or(f64::NAN)).collect();
-    let shape: Vec<f64> = std::iter::once(&ep.reset_info).chain(ep.steps.iter().map(|s| &s.info)).map(|i| i["shape_distance"].as_f64().unwrap_or(f64::NAN)).collect();
+    pictures::save_png(
+        &pictures::strip(&strip_frames, 11),
+        &args.out.join("frames.png"),
+    )?;
+    let ious: Vec<f64> = std::iter::once(&ep.reset_info)
+        .chain(ep.steps.iter().map(|s| &s.info))
+        .map(|i| i["iou"].as_f64().unwrap_or(f64::NAN))
+        .collect();
+    let shape: Vec<f64> = std::iter::once(&ep.reset_info)
+        .chain(ep.steps.iter().map(|s| &s.info))
+        .map(|i| i["shape_distance"].as_f64().unwrap_or(f64::NAN))
+        .collect();
     let summary = json!({
         "env": args.env,
         "agent": args.agent,
@@ -84,7 +103,15 @@ pub fn run(args: &RolloutArgs) -> Result<()> {
         "actions": ep.steps.iter().map(|s| s.action.0).collect::<Vec<_>>(),
     });
     let path = args.out.join("summary.json");
-    std::fs::write(&path, serde_json::to_string_pretty(&summary)?).with_context(|| format!("writing {}", path.display()))?;
-    println!("{}: {} steps, IoU {:.3} -> {:.3}; wrote episode.gif, frames.png (last frame = goal), summary.json to {}", args.env, ep.steps.len(), ious[0], ious.last().unwrap_or(&f64::NAN), args.out.display());
+    std::fs::write(&path, serde_json::to_string_pretty(&summary)?)
+        .with_context(|| format!("writing {}", path.display()))?;
+    println!(
+        "{}: {} steps, IoU {:.3} -> {:.3}; wrote episode.gif, frames.png (last frame = goal), summary.json to {}",
+        args.env,
+        ep.steps.len(),
+        ious[0],
+        ious.last().unwrap_or(&f64::NAN),
+        args.out.display()
+    );
     Ok(())
 }

@@ -45,7 +45,11 @@ impl Renderer {
                 for ch in 0..3 {
                     obs.rgb[[row, col, ch]] = (fb.color[i][ch] * 255.0).round() as u8;
                 }
-                obs.depth[[row, col]] = if fb.depth[i].is_finite() { fb.depth[i] } else { 0.0 };
+                obs.depth[[row, col]] = if fb.depth[i].is_finite() {
+                    fb.depth[i]
+                } else {
+                    0.0
+                };
                 obs.mask[[row, col]] = u8::from(fb.object[i] == OBJECT_ID);
             }
         }

@@ -36,7 +36,13 @@ impl FrameBuffers {
     /// Cleared buffers.
     pub fn new(width: usize, height: usize, clear: [f32; 3]) -> Self {
         let n = width * height;
-        Self { width, height, color: vec![clear; n], depth: vec![f32::INFINITY; n], object: vec![0; n] }
+        Self {
+            width,
+            height,
+            color: vec![clear; n],
+            depth: vec![f32::INFINITY; n],
+            object: vec![0; n],
+        }
     }
 }
 
@@ -51,7 +57,11 @@ pub fn draw(fb: &mut FrameBuffers, camera: &Camera, tri: &Triangle) {
         if cam[2] <= NEAR {
             return; // the scenes never put geometry behind the camera; skip rather than clip
         }
-        p[k] = [camera.fx * cam[0] / cam[2] + camera.cx, camera.fy * cam[1] / cam[2] + camera.cy, 1.0 / cam[2]];
+        p[k] = [
+            camera.fx * cam[0] / cam[2] + camera.cx,
+            camera.fy * cam[1] / cam[2] + camera.cy,
+            1.0 / cam[2],
+        ];
     }
     let area = edge(p[0], p[1], p[2]);
     if area.abs() < 1e-12 {
@@ -62,20 +72,51 @@ pub fn draw(fb: &mut FrameBuffers, camera: &Camera, tri: &Triangle) {
         p.swap(1, 2);
     }
     let area = area.abs();
-    let min_x = p.iter().map(|q| q[0]).fold(f64::INFINITY, f64::min).floor().max(0.0) as usize;
-    let max_x = (p.iter().map(|q| q[0]).fold(f64::NEG_INFINITY, f64::max).ceil() as i64).min(fb.width as i64 - 1);
-    let min_y = p.iter().map(|q| q[1]).fold(f64::INFINITY, f64::min).floor().max(0.0) as usize;
-    let max_y = (p.iter().map(|q| q[1]).fold(f64::NEG_INFINITY, f64::max).ceil() as i64).min(fb.height as i64 - 1);
+    let min_x = p
+        .iter()
+        .map(|q| q[0])
+        .fold(f64::INFINITY, f64::min)
+        .floor()
+        .max(0.0) as usize;
+    let max_x = (p
+        .iter()
+        .map(|q| q[0])
+        .fold(f64::NEG_INFINITY, f64::max)
+        .ceil() as i64)
+        .min(fb.width as i64 - 1);
+    let min_y = p
+        .iter()
+        .map(|q| q[1])
+        .fold(f64::INFINITY, f64::min)
+        .floor()
+        .max(0.0) as usize;
+    let max_y = (p
+        .iter()
+        .map(|q| q[1])
+        .fold(f64::NEG_INFINITY, f64::max)
+        .ceil() as i64)
+        .min(fb.height as i64 - 1);
     if max_x < 0 || max_y < 0 {
         return;
     }
-    let top_left = [is_top_left(p[1], p[2]), is_top_left(p[2], p[0]), is_top_left(p[0], p[1])];
+    let top_left = [
+        is_top_left(p[1], p[2]),
+        is_top_left(p[2], p[0]),
+        is_top_left(p[0], p[1]),
+    ];
     for y in min_y..=max_y as usize {
         let py = y as f64 + 0.5;
         for x in min_x..=max_x as usize {
             let q = [x as f64 + 0.5, py, 0.0];
-            let w = [edge(p[1], p[2], q), edge(p[2], p[0], q), edge(p[0], p[1], q)];
-            let inside = w.iter().zip(&top_left).all(|(&wi, &tl)| wi > 0.0 || (wi == 0.0 && tl));
+            let w = [
+                edge(p[1], p[2], q),
+                edge(p[2], p[0], q),
+                edge(p[0], p[1], q),
+            ];
+            let inside = w
+                .iter()
+                .zip(&top_left)
+                .all(|(&wi, &tl)| wi > 0.0 || (wi == 0.0 && tl));
             if !inside {
                 continue;
             }
@@ -112,11 +153,31 @@ mod tests {
         let mut fb = FrameBuffers::new(32, 32, [0.0; 3]);
         let s = 0.1;
         let (a, b, c, d) = ([-s, -s, 0.2], [s, -s, 0.2], [s, s, 0.2], [-s, s, 0.2]);
-        draw(&mut fb, &cam, &Triangle { corners: [a, b, c], color: [1.0; 3], object: 1 });
-        draw(&mut fb, &cam, &Triangle { corners: [a, c, d], color: [1.0; 3], object: 2 });
+        draw(
+            &mut fb,
+            &cam,
+            &Triangle {
+                corners: [a, b, c],
+                color: [1.0; 3],
+                object: 1,
+            },
+        );
+        draw(
+            &mut fb,
+            &cam,
+            &Triangle {
+                corners: [a, c, d],
+                color: [1.0; 3],
+                object: 2,
+            },
+        );
         let covered = fb.object.iter().filter(|&&o| o != 0).count();
         let side_px = 2.0 * s / (0.8 * (30f64).to_radians().tan()) * 16.0;
-        assert!((covered as f64 - side_px * side_px).abs() <= 4.0 * side_px, "{covered} vs {}", side_px * side_px);
+        assert!(
+            (covered as f64 - side_px * side_px).abs() <= 4.0 * side_px,
+            "{covered} vs {}",
+            side_px * side_px
+        );
         for (i, &o) in fb.object.iter().enumerate() {
             if o != 0 {
                 assert!((fb.depth[i] - 0.8).abs() < 1e-6);
@@ -128,8 +189,19 @@ mod tests {
     fn nearer_triangle_wins() {
         let cam = Camera::top_down(1.0, 60.0, 16, 16);
         let mut fb = FrameBuffers::new(16, 16, [0.0; 3]);
-        let big = |z| Triangle { corners: [[-1.0, -1.0, z], [1.0, -1.0, z], [0.0, 1.0, z]], color: [1.0; 3], object: 1 };
-        draw(&mut fb, &cam, &Triangle { object: 2, ..big(0.5) });
+        let big = |z| Triangle {
+            corners: [[-1.0, -1.0, z], [1.0, -1.0, z], [0.0, 1.0, z]],
+            color: [1.0; 3],
+            object: 1,
+        };
+        draw(
+            &mut fb,
+            &cam,
+            &Triangle {
+                object: 2,
+                ..big(0.5)
+            },
+        );
         draw(&mut fb, &cam, &big(0.0));
         assert!(fb.object[8 * 16 + 8] == 2 && (fb.depth[8 * 16 + 8] - 0.5).abs() < 1e-6);
     }

@@ -62,7 +62,11 @@ impl Default for Lighting {
     fn default() -> Self {
         let d = [0.3f64, 0.4, 1.0];
         let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-        Self { direction: [d[0] / n, d[1] / n, d[2] / n], ambient: 0.45, diffuse: 0.6 }
+        Self {
+            direction: [d[0] / n, d[1] / n, d[2] / n],
+            ambient: 0.45,
+            diffuse: 0.6,
+        }
     }
 }
 
@@ -76,20 +80,38 @@ pub fn tessellate(shape: &Shape, light: &Lighting, out: &mut Vec<Triangle>) {
         let lambert = (dot(n, light.direction).abs()) as f32;
         let k = light.ambient + light.diffuse * lambert;
         let color = shape.color.map(|c| (c * k).clamp(0.0, 1.0));
-        out.push(Triangle { corners, color, object: shape.object });
+        out.push(Triangle {
+            corners,
+            color,
+            object: shape.object,
+        });
     };
     match &shape.geometry {
         Geometry::Floor { half, z } => {
-            let (a, b, c, d) = ([-half[0], -half[1], *z], [half[0], -half[1], *z], [half[0], half[1], *z], [-half[0], half[1], *z]);
+            let (a, b, c, d) = (
+                [-half[0], -half[1], *z],
+                [half[0], -half[1], *z],
+                [half[0], half[1], *z],
+                [-half[0], half[1], *z],
+            );
             push([a, b, c]);
             push([a, c, d]);
         }
         Geometry::Cuboid { center, half } => {
-            let corner = |sx: f64, sy: f64, sz: f64| [center[0] + sx * half[0], center[1] + sy * half[1], center[2] + sz * half[2]];
+            let corner = |sx: f64, sy: f64, sz: f64| {
+                [
+                    center[0] + sx * half[0],
+                    center[1] + sy * half[1],
+                    center[2] + sz * half[2],
+                ]
+            };
             for axis in 0..3 {
                 for side in [-1.0, 1.0] {
                     let mut q = [[0.0; 3]; 4];
-                    for (k, (s1, s2)) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)].into_iter().enumerate() {
+                    for (k, (s1, s2)) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
+                        .into_iter()
+                        .enumerate()
+                    {
                         let mut s = [0.0; 3];
                         s[axis] = side;
                         s[(axis + 1) % 3] = s1;
@@ -109,7 +131,10 @@ pub fn tessellate(shape: &Shape, light: &Lighting, out: &mut Vec<Triangle>) {
                 cylinder(w[0], w[1], *radius, &mut push);
             }
         }
-        Geometry::Mesh { vertices, triangles } => {
+        Geometry::Mesh {
+            vertices,
+            triangles,
+        } => {
             for t in triangles {
                 push([vertices[t[0]], vertices[t[1]], vertices[t[2]]]);
             }
@@ -122,7 +147,11 @@ fn sphere(c: Vec3, r: f64, push: &mut impl FnMut([Vec3; 3])) {
     let at = |i: usize, j: usize| {
         let theta = std::f64::consts::PI * i as f64 / rings as f64;
         let phi = 2.0 * std::f64::consts::PI * j as f64 / SEGMENTS as f64;
-        [c[0] + r * theta.sin() * phi.cos(), c[1] + r * theta.sin() * phi.sin(), c[2] + r * theta.cos()]
+        [
+            c[0] + r * theta.sin() * phi.cos(),
+            c[1] + r * theta.sin() * phi.sin(),
+            c[2] + r * theta.cos(),
+        ]
     };
     // only the upper hemisphere (plus the equator band) can be seen from above
     for i in 0..rings / 2 + 1 {
@@ -143,13 +172,21 @@ fn cylinder(a: Vec3, b: Vec3, r: f64, push: &mut impl FnMut([Vec3; 3])) {
         return;
     }
     let w = axis.map(|x| x / len);
-    let helper = if w[2].abs() < 0.9 { [0.0, 0.0, 1.0] } else { [1.0, 0.0, 0.0] };
+    let helper = if w[2].abs() < 0.9 {
+        [0.0, 0.0, 1.0]
+    } else {
+        [1.0, 0.0, 0.0]
+    };
     let u = unit(cross(w, helper));
     let v = cross(w, u);
     let ring = |p: Vec3, j: usize| {
         let phi = 2.0 * std::f64::consts::PI * j as f64 / SEGMENTS as f64;
         let (s, c) = phi.sin_cos();
-        [p[0] + r * (c * u[0] + s * v[0]), p[1] + r * (c * u[1] + s * v[1]), p[2] + r * (c * u[2] + s * v[2])]
+        [
+            p[0] + r * (c * u[0] + s * v[0]),
+            p[1] + r * (c * u[1] + s * v[1]),
+            p[2] + r * (c * u[2] + s * v[2]),
+        ]
     };
     for j in 0..SEGMENTS {
         let (p0, p1, p2, p3) = (ring(a, j), ring(b, j), ring(b, j + 1), ring(a, j + 1));
@@ -165,7 +202,11 @@ fn dot(a: Vec3, b: Vec3) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 fn cross(a: Vec3, b: Vec3) -> Vec3 {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 fn norm(a: Vec3) -> f64 {
     dot(a, a).sqrt()

@@ -28,13 +28,22 @@ pub fn spec() -> SceneSpec {
     for i in 0..GRID {
         for j in 0..GRID {
             // row i runs along -y (image down), column j along +x (image right)
-            points.push([(j as f64 - half) * SPACING, (half - i as f64) * SPACING, radius]);
+            points.push([
+                (j as f64 - half) * SPACING,
+                (half - i as f64) * SPACING,
+                radius,
+            ]);
         }
     }
     let mut elements = Vec::new();
     for i in 0..GRID - 1 {
         for j in 0..GRID - 1 {
-            let (a, b, c, d) = (vertex(i, j), vertex(i, j + 1), vertex(i + 1, j), vertex(i + 1, j + 1));
+            let (a, b, c, d) = (
+                vertex(i, j),
+                vertex(i, j + 1),
+                vertex(i + 1, j),
+                vertex(i + 1, j + 1),
+            );
             if (i + j) % 2 == 0 {
                 elements.push(vec![a, c, d]);
                 elements.push(vec![a, d, b]);

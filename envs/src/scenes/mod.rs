@@ -132,15 +132,32 @@ impl SceneSpec {
         for p in &self.points {
             let _ = write!(points, "{:.6} {:.6} {:.6} ", p[0], p[1], p[2]);
         }
-        let elements: Vec<String> = self.elements.iter().flatten().map(|i| i.to_string()).collect();
+        let elements: Vec<String> = self
+            .elements
+            .iter()
+            .flatten()
+            .map(|i| i.to_string())
+            .collect();
         let mut walls = String::new();
         let (h, t) = (self.wall_half, 0.01);
-        for (n, x, y, sx, sy) in [("east", h + t, 0.0, t, h + 2.0 * t), ("west", -h - t, 0.0, t, h + 2.0 * t), ("north", 0.0, h + t, h, t), ("south", 0.0, -h - t, h, t)] {
-            let _ = writeln!(walls, r#"    <geom name="wall_{n}" type="box" pos="{x} {y} {z}" size="{sx} {sy} {z}" rgba=".9 .9 .9 1"/>"#, z = self.wall_height / 2.0);
+        for (n, x, y, sx, sy) in [
+            ("east", h + t, 0.0, t, h + 2.0 * t),
+            ("west", -h - t, 0.0, t, h + 2.0 * t),
+            ("north", 0.0, h + t, h, t),
+            ("south", 0.0, -h - t, h, t),
+        ] {
+            let _ = writeln!(
+                walls,
+                r#"    <geom name="wall_{n}" type="box" pos="{x} {y} {z}" size="{sx} {sy} {z}" rgba=".9 .9 .9 1"/>"#,
+                z = self.wall_height / 2.0
+            );
         }
         let mut grasps = String::new();
         for i in 0..self.n_vertices() {
-            let _ = writeln!(grasps, r#"    <connect name="grasp_{i}" body1="{name}_{i}" body2="gripper" anchor="0 0 0" active="false" solref="0.01 1"/>"#);
+            let _ = writeln!(
+                grasps,
+                r#"    <connect name="grasp_{i}" body1="{name}_{i}" body2="gripper" anchor="0 0 0" active="false" solref="0.01 1"/>"#
+            );
         }
         format!(
             r#"<mujoco model="drape_{name}">

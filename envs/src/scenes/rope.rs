@@ -12,7 +12,15 @@ pub const SPACING: f64 = 0.02;
 /// The rope scene.
 pub fn spec() -> SceneSpec {
     let radius = 0.008;
-    let points = (0..VERTICES).map(|i| [(i as f64 - (VERTICES - 1) as f64 / 2.0) * SPACING, 0.0, radius]).collect();
+    let points = (0..VERTICES)
+        .map(|i| {
+            [
+                (i as f64 - (VERTICES - 1) as f64 / 2.0) * SPACING,
+                0.0,
+                radius,
+            ]
+        })
+        .collect();
     SceneSpec {
         kind: SceneKind::Rope,
         dim: 1,

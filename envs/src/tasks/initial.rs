@@ -26,7 +26,11 @@ pub fn randomize<R: Rng + ?Sized>(physics: &mut Physics, rng: &mut R) {
         SceneKind::Rope => {
             for _ in 0..4 {
                 let i = rng.random_range(0..n);
-                let f = [rng.random_range(-0.8..=0.8), rng.random_range(-0.8..=0.8), 0.0];
+                let f = [
+                    rng.random_range(-0.8..=0.8),
+                    rng.random_range(-0.8..=0.8),
+                    0.0,
+                ];
                 physics.set_vertex_force(i, f);
             }
             physics.step(ROPE_PUSH_STEPS);

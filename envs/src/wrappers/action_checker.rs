@@ -36,7 +36,9 @@ impl<E: Env> ActionChecker<E> {
         if self.env.observation_space().contains(obs) {
             Ok(())
         } else {
-            Err(EnvError::Check("the environment returned an observation outside its observation space".into()))
+            Err(EnvError::Check(
+                "the environment returned an observation outside its observation space".into(),
+            ))
         }
     }
 }
@@ -47,7 +49,11 @@ where
 {
     super::wrapper_types!(E);
 
-    fn reset(&mut self, seed: Option<u64>, options: Option<&ResetOptions>) -> Result<(E::Obs, Info)> {
+    fn reset(
+        &mut self,
+        seed: Option<u64>,
+        options: Option<&ResetOptions>,
+    ) -> Result<(E::Obs, Info)> {
         let (obs, info) = self.env.reset(seed, options)?;
         self.check_obs(&obs)?;
         Ok((obs, info))

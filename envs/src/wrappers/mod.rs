@@ -58,7 +58,11 @@ impl<E: Env + ?Sized> Env for Box<E> {
     type ObsSpace = E::ObsSpace;
     type ActSpace = E::ActSpace;
 
-    fn reset(&mut self, seed: Option<u64>, options: Option<&crate::env::ResetOptions>) -> Result<(Self::Obs, crate::env::Info)> {
+    fn reset(
+        &mut self,
+        seed: Option<u64>,
+        options: Option<&crate::env::ResetOptions>,
+    ) -> Result<(Self::Obs, crate::env::Info)> {
         (**self).reset(seed, options)
     }
     fn step(&mut self, action: &Self::Act) -> Result<crate::env::Step<Self::Obs>> {

@@ -48,8 +48,18 @@ pub struct Recorder<E: Env> {
 impl<E: Env> Recorder<E> {
     /// Wraps `env`; with `picture_size` set, also renders a `size`×`size` picture per frame.
     pub fn new(env: E, picture_size: Option<usize>) -> Self {
-        let episode = EpisodeRecord { seed: None, frames: vec![], pictures: vec![], reset_info: Info::new(), steps: vec![] };
-        Self { env, picture_size, episode }
+        let episode = EpisodeRecord {
+            seed: None,
+            frames: vec![],
+            pictures: vec![],
+            reset_info: Info::new(),
+            steps: vec![],
+        };
+        Self {
+            env,
+            picture_size,
+            episode,
+        }
     }
 
     /// The episode recorded so far.
@@ -74,9 +84,19 @@ impl<E: Env> Recorder<E> {
 impl<E: Env> Env for Recorder<E> {
     super::wrapper_types!(E);
 
-    fn reset(&mut self, seed: Option<u64>, options: Option<&ResetOptions>) -> Result<(E::Obs, Info)> {
+    fn reset(
+        &mut self,
+        seed: Option<u64>,
+        options: Option<&ResetOptions>,
+    ) -> Result<(E::Obs, Info)> {
         let (obs, info) = self.env.reset(seed, options)?;
-        self.episode = EpisodeRecord { seed, frames: vec![obs.clone()], pictures: vec![], reset_info: info.clone(), steps: vec![] };
+        self.episode = EpisodeRecord {
+            seed,
+            frames: vec![obs.clone()],
+            pictures: vec![],
+            reset_info: info.clone(),
+            steps: vec![],
+        };
         self.picture()?;
         Ok((obs, info))
     }

@@ -15,7 +15,11 @@ pub struct TimeLimit<E> {
 impl<E: Env> TimeLimit<E> {
     /// Wraps `env` with a limit of `max_steps` actions per episode.
     pub fn new(env: E, max_steps: usize) -> Self {
-        Self { env, max_steps, over: false }
+        Self {
+            env,
+            max_steps,
+            over: false,
+        }
     }
 
     /// The limit.
@@ -27,14 +31,20 @@ impl<E: Env> TimeLimit<E> {
 impl<E: Env> Env for TimeLimit<E> {
     super::wrapper_types!(E);
 
-    fn reset(&mut self, seed: Option<u64>, options: Option<&ResetOptions>) -> Result<(E::Obs, Info)> {
+    fn reset(
+        &mut self,
+        seed: Option<u64>,
+        options: Option<&ResetOptions>,
+    ) -> Result<(E::Obs, Info)> {
         self.over = false;
         self.env.reset(seed, options)
     }
 
     fn step(&mut self, action: &E::Act) -> Result<Step<E::Obs>> {
         if self.over {
-            return Err(EnvError::NeedsReset("step() after the episode was truncated by its time limit"));
+            return Err(EnvError::NeedsReset(
+                "step() after the episode was truncated by its time limit",
+            ));
         }
         let mut step = self.env.step(action)?;
         if self.env.elapsed_steps() >= self.max_steps {
