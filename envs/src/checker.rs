@@ -8,7 +8,7 @@ use crate::env::Env;
 use crate::error::{EnvError, Result};
 use crate::obs::Observation;
 use crate::pickpull::PickPull;
-use crate::space::Space;
+use crate::space::{PickPullSpace, Space};
 
 /// What `check_env` should check.
 #[derive(Debug, Clone)]
@@ -38,11 +38,7 @@ fn fail(msg: String) -> EnvError {
     EnvError::Check(msg)
 }
 
-/// Random actions with picks on the object mask, so that steps change the scene.
-fn on_mask_action(obs: &Observation, rng: &mut ChaCha8Rng) -> PickPull {
-    crate::space::PickPullSpace.sample_on_mask(obs, rng)
-}
-
+/// Runs `steps` random actions with picks on the object mask (so that steps change the scene).
 fn rollout<E: Env<Obs = Observation, Act = PickPull>>(
     env: &mut E,
     seed: u64,
@@ -53,7 +49,7 @@ fn rollout<E: Env<Obs = Observation, Act = PickPull>>(
     let mut out = vec![(obs.clone(), 0.0, false)];
     let mut last = obs;
     for _ in 0..steps {
-        let a = on_mask_action(&last, &mut rng);
+        let a = PickPullSpace.sample_on_mask(&last, &mut rng);
         let s = env.step(&a)?;
         out.push((s.obs.clone(), s.reward, s.terminated));
         let done = s.done();
@@ -136,7 +132,9 @@ pub fn check_env<E: Env<Obs = Observation, Act = PickPull>>(
     }
     // save / restore gives bit-identical continuations
     let mut rng = ChaCha8Rng::seed_from_u64(opts.seed + 7);
-    let actions: Vec<PickPull> = (0..2).map(|_| on_mask_action(&other, &mut rng)).collect();
+    let actions: Vec<PickPull> = (0..2)
+        .map(|_| PickPullSpace.sample_on_mask(&other, &mut rng))
+        .collect();
     let run = |env: &mut E| -> Result<Vec<Observation>> {
         actions.iter().map(|a| env.step(a).map(|s| s.obs)).collect()
     };

@@ -226,9 +226,14 @@ impl ManipulationEnv {
         shapes
     }
 
-    fn render_with(&mut self, camera: &Camera) -> Observation {
+    /// Renders the current scene through `camera`, or the observation camera when `None`.
+    fn render_with(&mut self, camera: Option<&Camera>) -> Observation {
         let shapes = self.shapes();
-        self.renderer.render(camera, &shapes, &self.domain.lighting)
+        self.renderer.render(
+            camera.unwrap_or(&self.camera),
+            &shapes,
+            &self.domain.lighting,
+        )
     }
 
     fn metrics_info(&self, obs: &Observation, info: &mut Info) -> f64 {
@@ -289,15 +294,13 @@ impl Env for ManipulationEnv {
                 Goal::Flat => self.physics.reset_flat(),
                 Goal::Random => self.draw_configuration(Start::Random),
             }
-            let camera = self.camera.clone();
-            let goal_obs = self.render_with(&camera);
+            let goal_obs = self.render_with(None);
             self.goal = Some((goal_obs, self.physics.vertices()));
             self.draw_configuration(self.task.start);
             self.elapsed = 0;
         }
         self.needs_reset = false;
-        let camera = self.camera.clone();
-        let obs = self.render_with(&camera);
+        let obs = self.render_with(None);
         let mut info = Info::new();
         self.metrics_info(&obs, &mut info);
         self.obs = Some(obs.clone());
@@ -322,8 +325,7 @@ impl Env for ManipulationEnv {
             // keep the episode's goal but bring the simulator back to a valid state
             self.physics.reset_flat();
         }
-        let camera = self.camera.clone();
-        let obs = self.render_with(&camera);
+        let obs = self.render_with(None);
         let reward = self.metrics_info(&obs, &mut info);
         info.insert("grasped".into(), json!(outcome.grasped.is_some()));
         info.insert("grasped_vertex".into(), json!(outcome.grasped));
@@ -366,7 +368,7 @@ impl Env for ManipulationEnv {
             )));
         }
         let camera = self.camera.resized(size, size);
-        Ok(self.render_with(&camera))
+        Ok(self.render_with(Some(&camera)))
     }
 
     fn goal(&self) -> Option<&Observation> {
@@ -415,8 +417,7 @@ impl Env for ManipulationEnv {
         self.domain = state.domain.clone();
         self.goal = Some((state.goal.clone(), state.goal_vertices.clone()));
         self.elapsed = state.elapsed_steps;
-        let camera = self.camera.clone();
-        self.obs = Some(self.render_with(&camera));
+        self.obs = Some(self.render_with(None));
         self.needs_reset = false;
         Ok(())
     }

@@ -216,7 +216,6 @@ impl Physics {
     /// Applies physics multipliers to the nominal parameters (domain randomisation).
     pub fn set_scales(&mut self, scales: PhysicsScales) {
         self.scales = scales;
-        let vertex_dof = self.vertex_dof.clone();
         // SAFETY: only parameter values change, never sizes or indices.
         let model = unsafe { self.data.model_mut() };
         for (m, &m0) in model
@@ -228,7 +227,7 @@ impl Physics {
         }
         let damping = model.dof_damping_mut();
         damping.copy_from_slice(&self.nominal.dof_damping);
-        for a in vertex_dof {
+        for &a in &self.vertex_dof {
             for d in &mut damping[a..a + 3] {
                 *d += scales.damping;
             }

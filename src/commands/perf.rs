@@ -120,6 +120,11 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
             100.0 * render / pull_time
         );
         println!("       render 64x64: {:.3} ms", render * 1e3);
+        println!(
+            "       actions leaving the object unchanged (max vertex motion < 1 mm): uniform picks {:.1} %, picks on the mask {:.1} %",
+            100.0 * unchanged.0,
+            100.0 * unchanged.1
+        );
         rows.push(row);
     }
     if let Some(p) = &args.json {

@@ -35,6 +35,8 @@ pub fn randomize<R: Rng + ?Sized>(physics: &mut Physics, rng: &mut R) {
             }
             physics.step(ROPE_PUSH_STEPS);
             physics.clear_forces();
+            let p = physics.spec().pull.clone();
+            pickpull::settle(physics, &p);
         }
         SceneKind::Cloth => {
             let p = physics.spec().pull.clone();
@@ -48,10 +50,9 @@ pub fn randomize<R: Rng + ?Sized>(physics: &mut Physics, rng: &mut R) {
                     (from[1] + 0.5 * p.gamma * rng.random_range(-1.0..=1.0)).clamp(-w, w),
                     from[2],
                 ];
+                // each pull ends with the settle rule
                 pickpull::pull_vertex(physics, i, to, lift);
             }
         }
     }
-    let p = physics.spec().pull.clone();
-    pickpull::settle(physics, &p);
 }
