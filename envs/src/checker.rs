@@ -147,11 +147,23 @@ pub fn check_env<E: Env<Obs = Observation, Act = PickPull>>(
     }
     // TimeLimit truncates exactly at the horizon
     if let Some(h) = opts.horizon {
-        env.reset(Some(opts.seed), None)?;
+        let (obs, _) = env.reset(Some(opts.seed), None)?;
+        // an action that picks off the object changes nothing, so only the time limit can end
+        // the episode
+        let (row, col) = obs
+            .mask
+            .indexed_iter()
+            .find(|(_, m)| **m == 0)
+            .map(|(ix, _)| ix)
+            .ok_or_else(|| fail("the object covers the whole image".into()))?;
+        let (u, v) = PickPull::normalised_pixel(col, row, obs.width(), obs.height());
+        let idle = PickPull::new(u, v, 0.0, 0.0, 0.0, 0.0);
         for t in 1..=h {
-            let s = env.step(&PickPull([0.0; 6]))?;
+            let s = env.step(&idle)?;
             if s.terminated {
-                return Ok(()); // a terminal state ended it first; nothing to say about truncation
+                return Err(fail(format!(
+                    "a pick off the object terminated the episode at step {t}"
+                )));
             }
             if s.truncated != (t == h) {
                 return Err(fail(format!(
@@ -160,7 +172,7 @@ pub fn check_env<E: Env<Obs = Observation, Act = PickPull>>(
                 )));
             }
         }
-        if env.step(&PickPull([0.0; 6])).is_ok() {
+        if env.step(&idle).is_ok() {
             return Err(fail(
                 "step() after truncation was accepted; it must ask for reset()".into(),
             ));
