@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use clap::Args;
 use drape_envs::wrappers::Recorder;
 use drape_envs::{Env, EnvConfig, Space, make};
@@ -11,16 +11,25 @@ use serde_json::json;
 
 use crate::pictures;
 
+/// The simple agents `drape rollout` can run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum RolloutAgent {
+    /// Uniform actions with the pick pixel drawn from the object mask (the thesis's data policy).
+    Random,
+    /// Uniform actions anywhere in the image (most picks miss the object).
+    Uniform,
+}
+
 /// Options of `drape rollout`.
 #[derive(Debug, Args)]
 pub struct RolloutArgs {
     /// Environment id (see `drape envs`), e.g. drape/SmoothCloth-v0.
     #[arg(long)]
     pub env: String,
-    /// Agent: `random` (uniform actions with picks on the object mask) or `uniform` (uniform
-    /// actions anywhere in the image).
-    #[arg(long, default_value = "random")]
-    pub agent: String,
+    /// Which agent plays the episode.
+    #[arg(long, value_enum, default_value_t = RolloutAgent::Random)]
+    pub agent: RolloutAgent,
     /// Episode seed: the same seed gives the same episode.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -43,12 +52,6 @@ pub fn run(args: &RolloutArgs) -> Result<()> {
         )?,
         None => EnvConfig::default(),
     };
-    if !matches!(args.agent.as_str(), "random" | "uniform") {
-        bail!(
-            "unknown agent '{}'; this command knows `random` (picks on the object) and `uniform` (picks anywhere)",
-            args.agent
-        );
-    }
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
     let mut env = Recorder::new(make(&args.env, &config)?, Some(args.picture_size));
@@ -56,7 +59,7 @@ pub fn run(args: &RolloutArgs) -> Result<()> {
     let (mut obs, _) = env.reset(Some(args.seed), None)?;
     let bar = indicatif::ProgressBar::new(env.spec().map(|s| s.task.horizon as u64).unwrap_or(0));
     loop {
-        let a = if args.agent == "random" {
+        let a = if args.agent == RolloutAgent::Random {
             env.action_space().sample_on_mask(&obs, &mut rng)
         } else {
             env.action_space().sample(&mut rng)
