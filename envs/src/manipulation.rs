@@ -20,7 +20,7 @@ use crate::physics::{Physics, PhysicsState};
 use crate::pickpull::{self, PickPull};
 use crate::registry::EnvSpec;
 use crate::render::{Geometry, OBJECT_ID, Renderer, Shape};
-use crate::scenes::SceneSpec;
+use crate::scenes::{SceneSpec, TABLE_HALF};
 use crate::space::{ObservationSpace, PickPullSpace};
 use crate::tasks::{Goal, Start, TaskSpec, initial};
 
@@ -178,23 +178,17 @@ impl ManipulationEnv {
         let d = &self.domain;
         let mut shapes = vec![Shape {
             geometry: Geometry::Floor {
-                half: [0.6, 0.6],
+                half: [TABLE_HALF, TABLE_HALF],
                 z: 0.0,
             },
             color: d.table_color,
             object: 0,
         }];
-        let (h, t, z) = (spec.wall_half, 0.01, spec.wall_height / 2.0);
-        for (x, y, sx, sy) in [
-            (h + t, 0.0, t, h + 2.0 * t),
-            (-h - t, 0.0, t, h + 2.0 * t),
-            (0.0, h + t, h, t),
-            (0.0, -h - t, h, t),
-        ] {
+        for wall in spec.walls() {
             shapes.push(Shape {
                 geometry: Geometry::Cuboid {
-                    center: [x, y, z],
-                    half: [sx, sy, z],
+                    center: wall.center,
+                    half: wall.half,
                 },
                 color: d.wall_color,
                 object: 2,

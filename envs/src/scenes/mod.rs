@@ -109,6 +109,22 @@ pub struct SceneSpec {
     pub pull: PullParams,
 }
 
+/// Half side of the square table plane (metres).
+pub const TABLE_HALF: f64 = 0.6;
+/// Thickness of the walls (metres).
+pub const WALL_THICKNESS: f64 = 0.01;
+
+/// One wall: a box given by its name, centre and half extents.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Wall {
+    /// Compass name (`east`, `west`, `north`, `south`).
+    pub name: &'static str,
+    /// Centre (metres).
+    pub center: [f64; 3],
+    /// Half extents (metres).
+    pub half: [f64; 3],
+}
+
 /// Colour of the table.
 pub const TABLE_COLOR: [f32; 3] = [0.18, 0.545, 0.341];
 /// Colour of the walls.
@@ -125,6 +141,22 @@ impl SceneSpec {
         Camera::top_down(self.camera_height, self.camera_fovy, size, size)
     }
 
+    /// The four walls around the workspace; both the physics and the renderer use them.
+    pub fn walls(&self) -> [Wall; 4] {
+        let (h, t, z) = (self.wall_half, WALL_THICKNESS, self.wall_height / 2.0);
+        let wall = |name, x, y, sx, sy| Wall {
+            name,
+            center: [x, y, z],
+            half: [sx, sy, z],
+        };
+        [
+            wall("east", h + t, 0.0, t, h + 2.0 * t),
+            wall("west", -h - t, 0.0, t, h + 2.0 * t),
+            wall("north", 0.0, h + t, h, t),
+            wall("south", 0.0, -h - t, h, t),
+        ]
+    }
+
     /// The MJCF model of this scene.
     pub fn to_mjcf(&self) -> String {
         let name = self.kind.name();
@@ -139,17 +171,16 @@ impl SceneSpec {
             .map(|i| i.to_string())
             .collect();
         let mut walls = String::new();
-        let (h, t) = (self.wall_half, 0.01);
-        for (n, x, y, sx, sy) in [
-            ("east", h + t, 0.0, t, h + 2.0 * t),
-            ("west", -h - t, 0.0, t, h + 2.0 * t),
-            ("north", 0.0, h + t, h, t),
-            ("south", 0.0, -h - t, h, t),
-        ] {
+        for Wall {
+            name: n,
+            center: c,
+            half: h,
+        } in self.walls()
+        {
             let _ = writeln!(
                 walls,
-                r#"    <geom name="wall_{n}" type="box" pos="{x} {y} {z}" size="{sx} {sy} {z}" rgba=".9 .9 .9 1"/>"#,
-                z = self.wall_height / 2.0
+                r#"    <geom name="wall_{n}" type="box" pos="{} {} {}" size="{} {} {}" rgba=".9 .9 .9 1"/>"#,
+                c[0], c[1], c[2], h[0], h[1], h[2]
             );
         }
         let mut grasps = String::new();
@@ -164,7 +195,7 @@ impl SceneSpec {
   <option timestep="{ts}" integrator="implicitfast" solver="CG" iterations="30"/>
   <size memory="32M"/>
   <worldbody>
-    <geom name="table" type="plane" size="0.6 0.6 0.05" rgba=".18 .545 .341 1" friction="1 0.005 0.001"/>
+    <geom name="table" type="plane" size="{table} {table} 0.05" rgba=".18 .545 .341 1" friction="1 0.005 0.001"/>
 {walls}    <body name="gripper" mocap="true" pos="0 0 0.4"/>
     <flexcomp name="{name}" type="direct" dim="{dim}" point="{points}" element="{elements}" radius="{r}" mass="{mass}">
       <edge equality="true" damping="{damp}"/>
@@ -176,6 +207,7 @@ impl SceneSpec {
 </mujoco>
 "#,
             ts = self.timestep,
+            table = TABLE_HALF,
             dim = self.dim,
             elements = elements.join(" "),
             r = self.radius,
