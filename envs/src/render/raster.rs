@@ -72,41 +72,19 @@ pub fn draw(fb: &mut FrameBuffers, camera: &Camera, tri: &Triangle) {
         p.swap(1, 2);
     }
     let area = area.abs();
-    let min_x = p
-        .iter()
-        .map(|q| q[0])
-        .fold(f64::INFINITY, f64::min)
-        .floor()
-        .max(0.0) as usize;
-    let max_x = (p
-        .iter()
-        .map(|q| q[0])
-        .fold(f64::NEG_INFINITY, f64::max)
-        .ceil() as i64)
-        .min(fb.width as i64 - 1);
-    let min_y = p
-        .iter()
-        .map(|q| q[1])
-        .fold(f64::INFINITY, f64::min)
-        .floor()
-        .max(0.0) as usize;
-    let max_y = (p
-        .iter()
-        .map(|q| q[1])
-        .fold(f64::NEG_INFINITY, f64::max)
-        .ceil() as i64)
-        .min(fb.height as i64 - 1);
-    if max_x < 0 || max_y < 0 {
+    let (Some((min_x, max_x)), Some((min_y, max_y))) =
+        (span(&p, 0, fb.width), span(&p, 1, fb.height))
+    else {
         return;
-    }
+    };
     let top_left = [
         is_top_left(p[1], p[2]),
         is_top_left(p[2], p[0]),
         is_top_left(p[0], p[1]),
     ];
-    for y in min_y..=max_y as usize {
+    for y in min_y..=max_y {
         let py = y as f64 + 0.5;
-        for x in min_x..=max_x as usize {
+        for x in min_x..=max_x {
             let q = [x as f64 + 0.5, py, 0.0];
             let w = [
                 edge(p[1], p[2], q),
@@ -130,6 +108,24 @@ pub fn draw(fb: &mut FrameBuffers, camera: &Camera, tri: &Triangle) {
             }
         }
     }
+}
+
+/// The pixel range a triangle's corners span along screen `axis` (0 = x, 1 = y), clamped to
+/// `0..size`; `None` when it lies wholly outside.
+fn span(p: &[[f64; 3]; 3], axis: usize, size: usize) -> Option<(usize, usize)> {
+    let lo = p
+        .iter()
+        .map(|q| q[axis])
+        .fold(f64::INFINITY, f64::min)
+        .floor()
+        .max(0.0);
+    let hi = p
+        .iter()
+        .map(|q| q[axis])
+        .fold(f64::NEG_INFINITY, f64::max)
+        .ceil()
+        .min(size as f64 - 1.0);
+    (hi >= 0.0 && lo <= hi).then_some((lo as usize, hi as usize))
 }
 
 /// Twice the signed area of (a, b, c) in screen space (positive when counter-clockwise in a
