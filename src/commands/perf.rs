@@ -85,11 +85,6 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
         }
         let render = t.elapsed().as_secs_f64() / args.renders as f64;
         let unchanged = unchanged_fraction(&mut env, args.actions.min(200), &mut rng)?;
-        println!(
-            "       actions leaving the object unchanged (max vertex motion < 1 mm): uniform picks {:.1} %, picks on the mask {:.1} %",
-            100.0 * unchanged.0,
-            100.0 * unchanged.1
-        );
         let mut raw = Physics::new(scene.spec())?;
         let t = Instant::now();
         raw.step(args.raw_steps);
