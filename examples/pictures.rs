@@ -3,7 +3,7 @@
 //! `cargo run --release --example pictures -- docs/img`
 
 use drape_envs::scenes::{SceneKind, cloth};
-use drape_envs::tasks::{Goal, Start, TaskSpec, horizon};
+use drape_envs::tasks::{Goal, Start, TaskSpec};
 use drape_envs::{Env, EnvConfig, ManipulationEnv, PickPull, make};
 use rand::SeedableRng;
 
@@ -52,12 +52,7 @@ fn main() -> anyhow::Result<()> {
         )?;
     }
     // a corner-to-corner fold in one action
-    let task = TaskSpec {
-        scene: SceneKind::Cloth,
-        start: Start::Flat,
-        goal: Goal::Flat,
-        horizon: horizon(SceneKind::Cloth),
-    };
+    let task = TaskSpec::short(SceneKind::Cloth, Start::Flat, Goal::Flat);
     let mut env = ManipulationEnv::new(task, EnvConfig::default())?;
     let (obs, _) = env.reset(Some(0), None)?;
     let before = pictures::rgb_image(&env.render(192)?);

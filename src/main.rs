@@ -13,6 +13,7 @@ use clap::{Parser, Subcommand};
 /// Examples:
 ///   drape envs
 ///   drape rollout --env drape/SmoothCloth-v0 --agent random --seed 0 --out out/cloth
+///   drape oracle generate --task ClothUnfoldII --n 20 --seed 0 --out out/demos
 ///   drape perf env --actions 100
 #[derive(Debug, Parser)]
 #[command(name = "drape", version, verbatim_doc_comment)]
@@ -28,6 +29,9 @@ enum Command {
     /// Run one episode with a simple agent and save episode.gif, frames.png and summary.json
     /// (per-step IoU and shape distance, final IoU).
     Rollout(commands::rollout::RolloutArgs),
+    /// The scripted keypoint oracle: demonstrations (sub-goal sequences) of the tracking tasks.
+    #[command(subcommand)]
+    Oracle(commands::oracle::OracleCommand),
     /// Performance benchmarks.
     #[command(subcommand)]
     Perf(PerfCommand),
@@ -45,6 +49,7 @@ fn main() -> Result<()> {
     match cli.command {
         Command::Envs => commands::envs::run(),
         Command::Rollout(a) => commands::rollout::run(&a)?,
+        Command::Oracle(c) => commands::oracle::run(&c)?,
         Command::Perf(PerfCommand::Env(a)) => commands::perf::run(&a)?,
     }
     Ok(())

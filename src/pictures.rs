@@ -58,3 +58,66 @@ pub fn save_gif(frames: &[RgbImage], delay_cs: u16, path: &Path) -> Result<()> {
     }
     Ok(())
 }
+
+/// The RGB image of an observation, `scale` times larger (nearest neighbour).
+pub fn scaled_rgb(obs: &Observation, scale: u32) -> RgbImage {
+    let img = rgb_image(obs);
+    image::imageops::resize(
+        &img,
+        img.width() * scale,
+        img.height() * scale,
+        image::imageops::FilterType::Nearest,
+    )
+}
+
+/// Sets the pixel at `(x, y)` if it is inside the image.
+fn put(img: &mut RgbImage, x: i64, y: i64, color: Rgb<u8>) {
+    if x >= 0 && y >= 0 && (x as u32) < img.width() && (y as u32) < img.height() {
+        img.put_pixel(x as u32, y as u32, color);
+    }
+}
+
+/// A filled square of side `2·r + 1` centred on `(x, y)`, with a 1-pixel black outline.
+pub fn draw_dot(img: &mut RgbImage, (x, y): (f64, f64), r: i64, color: Rgb<u8>) {
+    let (cx, cy) = (x.round() as i64, y.round() as i64);
+    for dy in -r - 1..=r + 1 {
+        for dx in -r - 1..=r + 1 {
+            let edge = dx.abs() > r || dy.abs() > r;
+            put(
+                img,
+                cx + dx,
+                cy + dy,
+                if edge { Rgb([0, 0, 0]) } else { color },
+            );
+        }
+    }
+}
+
+/// A line from `a` to `b`, `width` pixels wide.
+pub fn draw_line(img: &mut RgbImage, a: (f64, f64), b: (f64, f64), width: i64, color: Rgb<u8>) {
+    let n = ((b.0 - a.0).abs().max((b.1 - a.1).abs()).ceil() as usize).max(1);
+    let half = width / 2;
+    for k in 0..=n {
+        let t = k as f64 / n as f64;
+        let (x, y) = (a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1));
+        for dy in -half..=half {
+            for dx in -half..=half {
+                put(img, x.round() as i64 + dx, y.round() as i64 + dy, color);
+            }
+        }
+    }
+}
+
+/// An arrow from `a` to `b` with a head of `head` pixels.
+pub fn draw_arrow(img: &mut RgbImage, a: (f64, f64), b: (f64, f64), head: f64, color: Rgb<u8>) {
+    draw_line(img, a, b, 3, color);
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let len = (dx * dx + dy * dy).sqrt().max(1e-9);
+    let (ux, uy) = (dx / len, dy / len);
+    for side in [-1.0, 1.0] {
+        // the head's sides at ±30° from the shaft
+        let (c, s) = (0.866, 0.5 * side);
+        let (hx, hy) = (-(ux * c - uy * s), -(ux * s + uy * c));
+        draw_line(img, b, (b.0 + head * hx, b.1 + head * hy), 3, color);
+    }
+}

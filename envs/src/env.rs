@@ -92,6 +92,15 @@ pub trait Env: Send {
     fn goal(&self) -> Option<&Self::Obs> {
         None
     }
+    /// The sub-goal sequence of a tracking episode, in order (the last is the task's target);
+    /// empty for short-horizon tasks. [`Env::goal`] is the active one.
+    fn subgoals(&self) -> &[Self::Obs] {
+        &[]
+    }
+    /// Actions per sub-goal of a tracking episode.
+    fn stage_budget(&self) -> Option<usize> {
+        None
+    }
     /// The registry entry this env was made from, if any.
     fn spec(&self) -> Option<&EnvSpec> {
         None

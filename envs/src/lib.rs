@@ -41,6 +41,6 @@ pub use error::{EnvError, Result};
 pub use manipulation::{EnvConfig, EnvState, ManipulationEnv};
 pub use obs::Observation;
 pub use pickpull::PickPull;
-pub use registry::{EnvSpec, ManipEnv, make, registry};
+pub use registry::{EnvSpec, ManipEnv, make, make_with_references, registry};
 pub use space::{BoxSpace, ObservationSpace, PickPullSpace, Space};
 pub use vector::{AutoReset, VectorEnv, VectorStep};

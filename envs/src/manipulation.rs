@@ -20,9 +20,9 @@ use crate::physics::{Physics, PhysicsState};
 use crate::pickpull::{self, PickPull};
 use crate::registry::EnvSpec;
 use crate::render::{Geometry, OBJECT_ID, Renderer, Shape};
-use crate::scenes::{SceneSpec, TABLE_HALF};
+use crate::scenes::{OBSTACLE_COLOR, SceneSpec, TABLE_HALF};
 use crate::space::{ObservationSpace, PickPullSpace};
-use crate::tasks::{Goal, Start, TaskSpec, initial};
+use crate::tasks::{Goal, Start, TaskSpec, Tracking, initial};
 
 /// Options of an environment, given to [`make`](crate::make). Unknown keys are rejected.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -82,6 +82,9 @@ pub struct EnvState {
     pub goal: Observation,
     /// Actions taken so far in the episode.
     pub elapsed_steps: usize,
+    /// The sub-goal sequence of a tracking episode (`None` for short-horizon tasks).
+    #[serde(default)]
+    pub tracking: Option<Tracking>,
 }
 
 /// A rope or cloth manipulation environment.
@@ -96,6 +99,8 @@ pub struct ManipulationEnv {
     seeded: bool,
     domain: DomainParams,
     goal: Option<(Observation, Vec<Vec3>)>,
+    tracking: Option<Tracking>,
+    references: Vec<EnvState>,
     obs: Option<Observation>,
     elapsed: usize,
     needs_reset: bool,
@@ -115,7 +120,7 @@ impl ManipulationEnv {
     /// Builds the environment of `task` (compiles its MuJoCo scene).
     pub fn new(task: TaskSpec, config: EnvConfig) -> Result<Self> {
         config.validate()?;
-        let scene = task.scene.spec();
+        let scene = task.scene_spec();
         let camera = scene.camera(config.image_size);
         let domain = DomainParams::nominal(&scene);
         let physics = Physics::new(scene)?;
@@ -130,6 +135,8 @@ impl ManipulationEnv {
             seeded: false,
             domain,
             goal: None,
+            tracking: None,
+            references: Vec::new(),
             obs: None,
             elapsed: 0,
             needs_reset: true,
@@ -140,6 +147,26 @@ impl ManipulationEnv {
     pub fn with_spec(mut self, spec: EnvSpec) -> Self {
         self.spec = Some(spec);
         self
+    }
+
+    /// Gives a tracking task the reference start states a seeded reset chooses from (each
+    /// must carry its sub-goals); other tasks take none.
+    pub fn with_references(mut self, references: Vec<EnvState>) -> Result<Self> {
+        if !references.is_empty() && self.task.tracking.is_none() {
+            return Err(EnvError::Config(
+                "references were given to a short-horizon task; only tracking tasks start from references".into(),
+            ));
+        }
+        for r in &references {
+            self.check_state(r)?;
+        }
+        self.references = references;
+        Ok(self)
+    }
+
+    /// The reference start states of a tracking task.
+    pub fn references(&self) -> &[EnvState] {
+        &self.references
     }
 
     /// The task.
@@ -194,6 +221,16 @@ impl ManipulationEnv {
                 object: 2,
             });
         }
+        if let Some(o) = &spec.obstacle {
+            shapes.push(Shape {
+                geometry: Geometry::Cuboid {
+                    center: o.center,
+                    half: o.half,
+                },
+                color: OBSTACLE_COLOR,
+                object: 3,
+            });
+        }
         let vertices = self.physics.vertices();
         let geometry = if spec.dim == 1 {
             Geometry::Tube {
@@ -230,20 +267,114 @@ impl ManipulationEnv {
         )
     }
 
-    fn metrics_info(&self, obs: &Observation, info: &mut Info) -> f64 {
-        let (goal_obs, goal_vertices) = self.goal.as_ref().expect("goal exists after reset");
+    /// The goal after `elapsed` actions: the task's goal, or the sub-goal active then in a
+    /// tracking episode.
+    fn active_goal(&self, elapsed: usize) -> Option<(&Observation, &[Vec3])> {
+        match &self.tracking {
+            Some(t) => {
+                let s = t.stage(elapsed);
+                Some((&t.subgoals[s], t.subgoal_vertices[s].as_slice()))
+            }
+            None => self.goal.as_ref().map(|(o, v)| (o, v.as_slice())),
+        }
+    }
+
+    /// Scores `obs` against the goal active when the last action was chosen (`scored_at`
+    /// actions into the episode) and fills in the metrics of `info`.
+    fn metrics_info(&self, obs: &Observation, scored_at: usize, info: &mut Info) -> f64 {
+        let (goal_obs, goal_vertices) = self
+            .active_goal(scored_at)
+            .expect("goal exists after reset");
         let score = iou(&obs.mask, &goal_obs.mask);
+        let vertices = self.physics.vertices();
         info.insert("iou".into(), json!(score));
         info.insert(
             "shape_distance".into(),
-            json!(shape_distance(
-                self.task.scene,
-                &self.physics.vertices(),
-                goal_vertices
-            )),
+            json!(shape_distance(self.task.scene, &vertices, goal_vertices)),
         );
         info.insert("mask_area".into(), json!(obs.mask_area()));
+        if let Some(t) = &self.tracking {
+            let (final_obs, final_vertices) = self.goal.as_ref().expect("goal exists after reset");
+            info.insert("stage".into(), json!(t.stage(scored_at)));
+            info.insert("next_stage".into(), json!(t.stage(self.elapsed)));
+            info.insert("stages".into(), json!(t.subgoals.len()));
+            info.insert("stage_iou".into(), json!(score));
+            info.insert("final_iou".into(), json!(iou(&obs.mask, &final_obs.mask)));
+            info.insert(
+                "final_shape_distance".into(),
+                json!(shape_distance(self.task.scene, &vertices, final_vertices)),
+            );
+        }
         score
+    }
+
+    /// Checks that `state` belongs to this environment.
+    fn check_state(&self, state: &EnvState) -> Result<()> {
+        let n = self.physics.spec().n_vertices();
+        if state.goal_vertices.len() != n {
+            return Err(EnvError::StateMismatch(format!(
+                "the state has {} goal vertices, this {} scene has {n}",
+                state.goal_vertices.len(),
+                self.physics.spec().kind.name()
+            )));
+        }
+        if state.goal.height() != self.config.image_size
+            || state.goal.width() != self.config.image_size
+        {
+            return Err(EnvError::StateMismatch(format!(
+                "the state's goal image is {}×{}, this env renders {}×{}",
+                state.goal.height(),
+                state.goal.width(),
+                self.config.image_size,
+                self.config.image_size
+            )));
+        }
+        match (&self.task.tracking, &state.tracking) {
+            (Some(task), None) => Err(EnvError::StateMismatch(format!(
+                "{} is a tracking task and the state carries no sub-goals; use a demonstration's start state",
+                task.name()
+            ))),
+            (None, Some(_)) => Err(EnvError::StateMismatch(
+                "the state carries sub-goals (a tracking demonstration) but this task is short-horizon".into(),
+            )),
+            (Some(_), Some(t)) if t.subgoals.is_empty() || t.subgoals.len() != t.subgoal_vertices.len() || t.budget == 0 => {
+                Err(EnvError::StateMismatch(format!(
+                    "the state's tracking part is inconsistent: {} sub-goal images, {} vertex sets, budget {}",
+                    t.subgoals.len(),
+                    t.subgoal_vertices.len(),
+                    t.budget
+                )))
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// Draws the episode's domain (randomised or nominal) and applies it to the physics.
+    fn draw_domain(&mut self) {
+        let scene = self.physics.spec().clone();
+        self.domain = if self.config.domain_randomization {
+            DomainParams::sample(&scene, &mut self.rng)
+        } else {
+            DomainParams::nominal(&scene)
+        };
+        self.physics.set_scales(self.domain.physics);
+    }
+
+    /// Starts an episode from the flat object moved by `shift` (x, y metres) and turned by
+    /// `turn` (radians) about the vertical axis, which is also the episode's goal; the domain is
+    /// drawn from `seed` as [`Env::reset`] draws it. Demonstrations start from such placements.
+    pub fn reset_placed(&mut self, seed: u64, shift: [f64; 2], turn: f64) -> Result<Observation> {
+        self.rng = ChaCha8Rng::seed_from_u64(seed);
+        self.seeded = true;
+        self.draw_domain();
+        self.physics.reset_flat_moved(shift, turn);
+        let obs = self.render_with(None);
+        self.goal = Some((obs.clone(), self.physics.vertices()));
+        self.tracking = None;
+        self.elapsed = 0;
+        self.needs_reset = false;
+        self.obs = Some(obs.clone());
+        Ok(obs)
     }
 
     fn draw_configuration(&mut self, source: Start) {
@@ -253,6 +384,7 @@ impl ManipulationEnv {
             Start::Fixed(seed) => {
                 initial::randomize(&mut self.physics, &mut ChaCha8Rng::seed_from_u64(seed))
             }
+            Start::Reference => unreachable!("tracking tasks start from a reference state"),
         }
     }
 }
@@ -276,27 +408,35 @@ impl Env for ManipulationEnv {
         self.seeded = true;
         if let Some(state) = options.and_then(|o| o.state.as_ref()) {
             self.set_state(state)?;
+        } else if self.task.start == Start::Reference {
+            if self.references.is_empty() {
+                let name = self
+                    .task
+                    .tracking
+                    .map_or("this tracking task", |t| t.name());
+                return Err(EnvError::Config(format!(
+                    "{name} starts from oracle demonstrations and this env has none: build it with drape_oracle::make, or reset with ResetOptions {{ state }} from a demonstration (drape oracle generate)"
+                )));
+            }
+            let pick = self.rng.random_range(0..self.references.len());
+            let state = self.references[pick].clone();
+            self.set_state(&state)?;
         } else {
-            let scene = self.physics.spec().clone();
-            self.domain = if self.config.domain_randomization {
-                DomainParams::sample(&scene, &mut self.rng)
-            } else {
-                DomainParams::nominal(&scene)
-            };
-            self.physics.set_scales(self.domain.physics);
+            self.draw_domain();
             match self.task.goal {
                 Goal::Flat => self.physics.reset_flat(),
                 Goal::Random => self.draw_configuration(Start::Random),
             }
             let goal_obs = self.render_with(None);
             self.goal = Some((goal_obs, self.physics.vertices()));
+            self.tracking = None;
             self.draw_configuration(self.task.start);
             self.elapsed = 0;
         }
         self.needs_reset = false;
         let obs = self.render_with(None);
         let mut info = Info::new();
-        self.metrics_info(&obs, &mut info);
+        self.metrics_info(&obs, self.elapsed, &mut info);
         self.obs = Some(obs.clone());
         Ok((obs, info))
     }
@@ -320,7 +460,7 @@ impl Env for ManipulationEnv {
             self.physics.reset_flat();
         }
         let obs = self.render_with(None);
-        let reward = self.metrics_info(&obs, &mut info);
+        let reward = self.metrics_info(&obs, self.elapsed - 1, &mut info);
         info.insert("grasped".into(), json!(outcome.grasped.is_some()));
         info.insert("grasped_vertex".into(), json!(outcome.grasped));
         if let Some(r) = &outcome.miss_reason {
@@ -366,7 +506,17 @@ impl Env for ManipulationEnv {
     }
 
     fn goal(&self) -> Option<&Observation> {
-        self.goal.as_ref().map(|g| &g.0)
+        self.active_goal(self.elapsed).map(|g| g.0)
+    }
+
+    fn subgoals(&self) -> &[Observation] {
+        self.tracking
+            .as_ref()
+            .map_or(&[], |t| t.subgoals.as_slice())
+    }
+
+    fn stage_budget(&self) -> Option<usize> {
+        self.tracking.as_ref().map(|t| t.budget)
     }
 
     fn spec(&self) -> Option<&EnvSpec> {
@@ -384,30 +534,14 @@ impl Env for ManipulationEnv {
             goal_vertices,
             goal,
             elapsed_steps: self.elapsed,
+            tracking: self.tracking.clone(),
         })
     }
 
     fn set_state(&mut self, state: &EnvState) -> Result<()> {
-        let n = self.physics.spec().n_vertices();
-        if state.goal_vertices.len() != n {
-            return Err(EnvError::StateMismatch(format!(
-                "the state has {} goal vertices, this {} scene has {n}",
-                state.goal_vertices.len(),
-                self.physics.spec().kind.name()
-            )));
-        }
-        if state.goal.height() != self.config.image_size
-            || state.goal.width() != self.config.image_size
-        {
-            return Err(EnvError::StateMismatch(format!(
-                "the state's goal image is {}×{}, this env renders {}×{}",
-                state.goal.height(),
-                state.goal.width(),
-                self.config.image_size,
-                self.config.image_size
-            )));
-        }
+        self.check_state(state)?;
         self.physics.set_state(&state.physics)?;
+        self.tracking = state.tracking.clone();
         self.domain = state.domain.clone();
         self.goal = Some((state.goal.clone(), state.goal_vertices.clone()));
         self.elapsed = state.elapsed_steps;

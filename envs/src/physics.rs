@@ -61,12 +61,19 @@ pub struct Physics {
     data: MjData<Box<MjModel>>,
     spec: SceneSpec,
     vertex_dof: Vec<usize>,
+    vertex_qpos: Vec<usize>,
     grasp_eq: Vec<usize>,
     nominal: Nominal,
     scales: PhysicsScales,
     steps: u64,
     step_time: std::time::Duration,
 }
+
+/// The MuJoCo version the simulator links (the `mujoco-rs` build pins it).
+pub const MUJOCO_VERSION: &str = "3.17.0";
+
+/// Physics steps a flat reset lets the object fall onto an obstacle (0.8 s).
+pub const DROP_STEPS: usize = 400;
 
 impl Physics {
     /// Compiles the scene's model and places the object at rest in its flat configuration.
@@ -79,12 +86,15 @@ impl Physics {
             MjModel::from_xml_string(&spec.to_mjcf()).map_err(|e| model_err(e.to_string()))?;
         let name = spec.kind.name();
         let mut vertex_dof = Vec::with_capacity(spec.n_vertices());
+        let mut vertex_qpos = Vec::with_capacity(spec.n_vertices());
         let mut grasp_eq = Vec::with_capacity(spec.n_vertices());
         for i in 0..spec.n_vertices() {
             let body = model
                 .name_to_id(MjtObjBase::mjOBJ_BODY, &format!("{name}_{i}"))
                 .ok_or_else(|| model_err(format!("vertex body {name}_{i} missing")))?;
             vertex_dof.push(model.body_dofadr()[body] as usize);
+            let joint = model.body_jntadr()[body] as usize;
+            vertex_qpos.push(model.jnt_qposadr()[joint] as usize);
             let eq = model
                 .name_to_id(MjtObjBase::mjOBJ_EQUALITY, &format!("grasp_{i}"))
                 .ok_or_else(|| model_err(format!("grasp constraint grasp_{i} missing")))?;
@@ -101,6 +111,7 @@ impl Physics {
             data,
             spec,
             vertex_dof,
+            vertex_qpos,
             grasp_eq,
             nominal,
             scales: PhysicsScales::default(),
@@ -114,10 +125,35 @@ impl Physics {
         &self.spec
     }
 
-    /// Resets time, positions and velocities to the flat rest configuration.
+    /// Resets time, positions and velocities to the flat rest configuration. In a scene with
+    /// an obstacle the object starts above it and is first dropped over it
+    /// ([`DROP_STEPS`] physics steps).
     pub fn reset_flat(&mut self) {
         self.data.reset();
         self.data.forward();
+        if self.spec.obstacle.is_some() {
+            self.step(DROP_STEPS);
+            self.sync();
+        }
+    }
+
+    /// Places the flat object moved by `shift` (x, y metres) and turned by `angle` (radians)
+    /// about the vertical axis through the scene centre, at rest.
+    pub fn reset_flat_moved(&mut self, shift: [f64; 2], angle: f64) {
+        self.data.reset();
+        let (s, c) = angle.sin_cos();
+        let qpos = self.data.qpos_mut();
+        for (p, &adr) in self.spec.points.iter().zip(&self.vertex_qpos) {
+            let x = c * p[0] - s * p[1] + shift[0];
+            let y = s * p[0] + c * p[1] + shift[1];
+            qpos[adr] = x - p[0];
+            qpos[adr + 1] = y - p[1];
+        }
+        self.data.forward();
+        if self.spec.obstacle.is_some() {
+            self.step(DROP_STEPS);
+            self.sync();
+        }
     }
 
     /// Advances the simulation by `n` physics steps. Positions read afterwards (vertices,

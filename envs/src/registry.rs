@@ -12,7 +12,7 @@ use crate::obs::Observation;
 use crate::pickpull::PickPull;
 use crate::scenes::SceneKind;
 use crate::space::{ObservationSpace, PickPullSpace};
-use crate::tasks::{Goal, Start, TaskSpec, horizon};
+use crate::tasks::{Goal, Start, TaskSpec, TrackingTask};
 use crate::wrappers::{ActionChecker, TimeLimit};
 
 /// A registered environment.
@@ -43,19 +43,15 @@ fn entry(name: &str, scene: SceneKind, start: Start, goal: Goal, description: &s
     EnvSpec {
         id: format!("drape/{name}-v0"),
         description: description.into(),
-        task: TaskSpec {
-            scene,
-            start,
-            goal,
-            horizon: horizon(scene),
-        },
+        task: TaskSpec::short(scene, start, goal),
     }
 }
 
-/// Every registered environment, in a stable order.
+/// Every registered environment, in a stable order: the short-horizon tasks, then the tracking
+/// tasks.
 pub fn registry() -> Vec<EnvSpec> {
     use SceneKind::{Cloth, Rope};
-    vec![
+    let mut all = vec![
         entry(
             "FlattenRope",
             Rope,
@@ -98,7 +94,13 @@ pub fn registry() -> Vec<EnvSpec> {
             Goal::Flat,
             "SmoothCloth from one fixed start, for side-by-side comparisons (40 actions)",
         ),
-    ]
+    ];
+    all.extend(TrackingTask::ALL.into_iter().map(|t| EnvSpec {
+        id: t.id(),
+        description: t.description().into(),
+        task: TaskSpec::tracking(t),
+    }));
+    all
 }
 
 /// Looks up an id.
@@ -119,14 +121,34 @@ pub fn spec(id: &str) -> Result<EnvSpec> {
 
 /// Builds the environment registered as `id` with `config`, wrapped in the standard stack.
 ///
+/// Tracking tasks (`drape/RopeUnloop-v0`, `drape/ClothUnfoldI-v0`, …) start from reference
+/// demonstrations: build them with [`make_with_references`] (or `drape_oracle::make`, which
+/// makes the references with the oracle), or reset them with
+/// [`ResetOptions::state`](crate::ResetOptions) taken from a stored demonstration.
+///
 /// ```no_run
 /// let env = drape_envs::make("drape/FlattenRope-v0", &drape_envs::EnvConfig::default())?;
 /// # Ok::<(), drape_envs::EnvError>(())
 /// ```
 pub fn make(id: &str, config: &EnvConfig) -> Result<ManipEnv> {
+    make_with_references(id, config, Vec::new())
+}
+
+/// [`make`] for a tracking task with its reference start states (each an [`EnvState`] that
+/// carries the sub-goals, as a demonstration stores it); a reset without a state option picks
+/// one of them with the reset seed.
+///
+/// [`EnvState`]: crate::EnvState
+pub fn make_with_references(
+    id: &str,
+    config: &EnvConfig,
+    references: Vec<crate::EnvState>,
+) -> Result<ManipEnv> {
     let spec = spec(id)?;
     let max_steps = config.max_episode_steps.unwrap_or(spec.task.horizon);
-    let base = ManipulationEnv::new(spec.task.clone(), config.clone())?.with_spec(spec);
+    let base = ManipulationEnv::new(spec.task.clone(), config.clone())?
+        .with_spec(spec)
+        .with_references(references)?;
     Ok(Box::new(ActionChecker::new(TimeLimit::new(
         base, max_steps,
     ))))

@@ -2,17 +2,12 @@
 #![allow(dead_code)]
 
 use drape_envs::scenes::SceneKind;
-use drape_envs::tasks::{Goal, Start, TaskSpec, horizon};
+use drape_envs::tasks::{Goal, Start, TaskSpec};
 use drape_envs::{EnvConfig, ManipulationEnv, PickPull};
 
 /// An env whose episodes start from the flat object.
 pub fn flat_env(scene: SceneKind) -> ManipulationEnv {
-    let task = TaskSpec {
-        scene,
-        start: Start::Flat,
-        goal: Goal::Flat,
-        horizon: horizon(scene),
-    };
+    let task = TaskSpec::short(scene, Start::Flat, Goal::Flat);
     ManipulationEnv::new(task, EnvConfig::default()).expect("scene builds")
 }
 

@@ -6,7 +6,7 @@ use anyhow::Result;
 use clap::Args;
 use drape_envs::physics::Physics;
 use drape_envs::scenes::SceneKind;
-use drape_envs::tasks::{Goal, Start, TaskSpec, horizon};
+use drape_envs::tasks::{Goal, Start, TaskSpec};
 use drape_envs::{Env, EnvConfig, ManipulationEnv, Space};
 use rand::SeedableRng;
 use serde_json::json;
@@ -47,12 +47,7 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
         "render%"
     );
     for scene in [SceneKind::Rope, SceneKind::Cloth] {
-        let task = TaskSpec {
-            scene,
-            start: Start::Random,
-            goal: Goal::Flat,
-            horizon: horizon(scene),
-        };
+        let task = TaskSpec::short(scene, Start::Random, Goal::Flat);
         let mut env = ManipulationEnv::new(
             task,
             EnvConfig {

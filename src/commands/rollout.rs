@@ -5,7 +5,8 @@ use std::path::PathBuf;
 use anyhow::{Context, Result};
 use clap::Args;
 use drape_envs::wrappers::Recorder;
-use drape_envs::{Env, EnvConfig, Space, make};
+use drape_envs::{Env, EnvConfig, Space};
+use drape_oracle::make;
 use rand::SeedableRng;
 use serde_json::json;
 

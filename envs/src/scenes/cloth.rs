@@ -81,5 +81,6 @@ pub fn spec() -> SceneSpec {
             settle_min_steps: 20,
             settle_max_steps: 300,
         },
+        obstacle: None,
     }
 }

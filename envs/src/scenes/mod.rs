@@ -12,7 +12,10 @@
 //! (measured 1,180 vs 370 physics steps/s during a corner-to-corner fold).
 
 pub mod cloth;
+mod obstacle;
 pub mod rope;
+
+pub use obstacle::{OBSTACLE_COLOR, Obstacle};
 
 use std::fmt::Write as _;
 
@@ -107,6 +110,9 @@ pub struct SceneSpec {
     pub object_color: [f32; 3],
     /// How actions are executed.
     pub pull: PullParams,
+    /// A rigid box on the table, if the task has one.
+    #[serde(default)]
+    pub obstacle: Option<Obstacle>,
 }
 
 /// Half side of the square table plane (metres).
@@ -157,6 +163,17 @@ impl SceneSpec {
         ]
     }
 
+    /// This scene with `obstacle` on the table; the object's rest configuration is raised above
+    /// the box, so a flat reset drops it over the box.
+    pub fn with_obstacle(mut self, obstacle: Obstacle) -> Self {
+        let z = obstacle.top() + self.radius + 0.002;
+        for p in &mut self.points {
+            p[2] = z;
+        }
+        self.obstacle = Some(obstacle);
+        self
+    }
+
     /// The MJCF model of this scene.
     pub fn to_mjcf(&self) -> String {
         let name = self.kind.name();
@@ -181,6 +198,13 @@ impl SceneSpec {
                 walls,
                 r#"    <geom name="wall_{n}" type="box" pos="{} {} {}" size="{} {} {}" rgba=".9 .9 .9 1"/>"#,
                 c[0], c[1], c[2], h[0], h[1], h[2]
+            );
+        }
+        if let Some(o) = &self.obstacle {
+            let _ = writeln!(
+                walls,
+                r#"    <geom name="obstacle" type="box" pos="{} {} {}" size="{} {} {}" rgba=".15 .25 .75 1" friction="1 0.005 0.001"/>"#,
+                o.center[0], o.center[1], o.center[2], o.half[0], o.half[1], o.half[2]
             );
         }
         let mut grasps = String::new();

@@ -4,10 +4,12 @@
 //! differ only in where start and goal come from, so one [`TaskSpec`] describes them all.
 
 pub mod initial;
+pub mod tracking;
 
 use serde::{Deserialize, Serialize};
 
-use crate::scenes::SceneKind;
+use crate::scenes::{SceneKind, SceneSpec};
+pub use tracking::{Direction, Tracking, TrackingTask};
 
 /// Where the start configuration comes from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -18,6 +20,9 @@ pub enum Start {
     Random,
     /// The perturbation drawn from this fixed seed, the same every episode.
     Fixed(u64),
+    /// The start state of a reference demonstration (tracking tasks): one of the references
+    /// the environment was built with, chosen by the reset seed.
+    Reference,
 }
 
 /// Where the goal configuration comes from.
@@ -38,8 +43,44 @@ pub struct TaskSpec {
     pub start: Start,
     /// Goal configuration.
     pub goal: Goal,
-    /// Episode length in actions (rope 20, cloth 40).
+    /// Episode length in actions (rope 20, cloth 40; tracking tasks: stages × budget).
     pub horizon: usize,
+    /// The tracking task, for multi-stage tasks with sub-goals.
+    #[serde(default)]
+    pub tracking: Option<TrackingTask>,
+}
+
+impl TaskSpec {
+    /// A short-horizon task with the scene's horizon.
+    pub fn short(scene: SceneKind, start: Start, goal: Goal) -> Self {
+        Self {
+            scene,
+            start,
+            goal,
+            horizon: horizon(scene),
+            tracking: None,
+        }
+    }
+
+    /// A tracking task: starts from a reference, `stages × budget` actions long.
+    pub fn tracking(task: TrackingTask) -> Self {
+        Self {
+            scene: task.scene(),
+            start: Start::Reference,
+            goal: Goal::Flat,
+            horizon: task.stages() * task.budget(),
+            tracking: Some(task),
+        }
+    }
+
+    /// The scene of the task, with the task's obstacle if it has one.
+    pub fn scene_spec(&self) -> SceneSpec {
+        let spec = self.scene.spec();
+        match self.tracking.and_then(TrackingTask::obstacle) {
+            Some(o) => spec.with_obstacle(o),
+            None => spec,
+        }
+    }
 }
 
 /// Episode length of rope tasks (actions).

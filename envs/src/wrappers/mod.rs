@@ -39,6 +39,12 @@ macro_rules! forward_env {
         fn goal(&self) -> Option<&Self::Obs> {
             self.env.goal()
         }
+        fn subgoals(&self) -> &[Self::Obs] {
+            self.env.subgoals()
+        }
+        fn stage_budget(&self) -> Option<usize> {
+            self.env.stage_budget()
+        }
         fn spec(&self) -> Option<&$crate::registry::EnvSpec> {
             self.env.spec()
         }
@@ -79,6 +85,12 @@ impl<E: Env + ?Sized> Env for Box<E> {
     }
     fn goal(&self) -> Option<&Self::Obs> {
         (**self).goal()
+    }
+    fn subgoals(&self) -> &[Self::Obs] {
+        (**self).subgoals()
+    }
+    fn stage_budget(&self) -> Option<usize> {
+        (**self).stage_budget()
     }
     fn spec(&self) -> Option<&EnvSpec> {
         (**self).spec()
