@@ -1,13 +1,15 @@
 //! Keypoints detected from an observation's mask and depth alone (no simulator state), so the
 //! same code runs on the real robot's images.
 //!
-//! - Cloth corners: for each corner of the image frame, the object pixel nearest to it. On a
-//!   folded cloth several layers meet at a corner; among the object pixels within one pixel of
-//!   the nearest, the one nearest the camera (smallest depth) is returned: the top layer, the one
-//!   a gripper reaching for the surface takes.
-//! - Rope endpoints: the two ends of the longest path through the mask (the farthest pixel, by
-//!   8-connected geodesic distance, from any pixel, and the farthest from that one), in the
-//!   largest connected part of the mask.
+//! - Cloth corners: for each corner of the image frame, the object pixel nearest to it, counted
+//!   as its distance to the frame corner minus its distance to the mask's centroid. The second
+//!   term makes the criterion sharp on a turned cloth, whose edge near a corner runs almost
+//!   tangent to a circle around the frame corner (by distance alone the detection slid up to
+//!   8 px along the edge at 20–25° turns). On a folded cloth several layers meet at a corner;
+//!   among the pixels within one pixel of the best score, the one nearest the camera (smallest
+//!   depth) is returned: the top layer, the one a gripper reaching for the surface takes.
+//! - Rope endpoints: the two ends of the longest path through the mask (see
+//!   [`rope_endpoints`]).
 
 use std::collections::VecDeque;
 
@@ -101,10 +103,14 @@ pub fn cloth_corners(obs: &Observation) -> Option<[Keypoint; 4]> {
         return None;
     }
     let (w, h) = (obs.width(), obs.height());
+    let n = pixels.len() as f64;
+    let cu = pixels.iter().map(|p| p.0 as f64 + 0.5).sum::<f64>() / n;
+    let cv = pixels.iter().map(|p| p.1 as f64 + 0.5).sum::<f64>() / n;
     Some(FrameCorner::ALL.map(|corner| {
         let (fu, fv) = corner.uv(w, h);
         let dist = |&(c, r): &(usize, usize)| {
-            ((c as f64 + 0.5 - fu).powi(2) + (r as f64 + 0.5 - fv).powi(2)).sqrt()
+            let (u, v) = (c as f64 + 0.5, r as f64 + 0.5);
+            ((u - fu).powi(2) + (v - fv).powi(2)).sqrt() - ((u - cu).powi(2) + (v - cv).powi(2)).sqrt()
         };
         let nearest = pixels.iter().map(dist).fold(f64::INFINITY, f64::min);
         let &(c, r) = pixels
@@ -146,30 +152,20 @@ fn geodesic(obs: &Observation, start: (usize, usize)) -> Vec<usize> {
     dist
 }
 
-/// The reachable pixel farthest from `start` (ties: the first in row-major order).
-fn farthest(obs: &Observation, start: (usize, usize)) -> ((usize, usize), usize, usize) {
-    let w = obs.width();
-    let dist = geodesic(obs, start);
-    let reached = dist.iter().filter(|d| **d != usize::MAX).count();
-    let (i, d) = dist
-        .iter()
-        .enumerate()
-        .filter(|(_, d)| **d != usize::MAX)
-        .fold(
-            (0, 0),
-            |best, (i, &d)| if d > best.1 { (i, d) } else { best },
-        );
-    ((i % w, i / w), d, reached)
-}
-
 /// The two rope endpoints, or `None` if the mask is empty.
+///
+/// The two ends of the longest path through the largest connected part of the mask: the pixel
+/// farthest (8-connected geodesic distance) from an arbitrary object pixel, and the pixel
+/// farthest from that one. Where the rope crosses itself the path can cut across the crossing
+/// and end on the loop instead of at the end (measured in the tests: see the README).
 pub fn rope_endpoints(obs: &Observation) -> Option<[Keypoint; 2]> {
     let pixels = object_pixels(obs);
-    // the largest connected part: start from each not yet reached pixel
-    let mut best: Option<((usize, usize), usize)> = None;
-    let mut seen = vec![false; obs.width() * obs.height()];
+    let w = obs.width();
+    // the largest connected part
+    let mut best: Option<(Vec<usize>, usize)> = None;
+    let mut seen = vec![false; w * obs.height()];
     for &p in &pixels {
-        if seen[p.1 * obs.width() + p.0] {
+        if seen[p.1 * w + p.0] {
             continue;
         }
         let dist = geodesic(obs, p);
@@ -179,12 +175,20 @@ pub fn rope_endpoints(obs: &Observation) -> Option<[Keypoint; 2]> {
                 seen[i] = true;
             }
         }
-        if best.is_none_or(|b| size > b.1) {
-            best = Some((p, size));
+        if best.as_ref().is_none_or(|b| size > b.1) {
+            best = Some((dist, size));
         }
     }
-    let (seed, _) = best?;
-    let (a, _, _) = farthest(obs, seed);
-    let (b, _, _) = farthest(obs, a);
-    Some([Keypoint::at(obs, a.0, a.1), Keypoint::at(obs, b.0, b.1)])
+    let (from_seed, _) = best?;
+    let far = |reach: &[usize]| {
+        (0..reach.len())
+            .filter(|&i| reach[i] != usize::MAX)
+            .max_by_key(|&i| (reach[i], std::cmp::Reverse(i)))
+    };
+    let a = far(&from_seed)?;
+    let b = far(&geodesic(obs, (a % w, a / w)))?;
+    Some([
+        Keypoint::at(obs, a % w, a / w),
+        Keypoint::at(obs, b % w, b / w),
+    ])
 }
