@@ -65,9 +65,12 @@ impl View {
         (u, v)
     }
 
-    /// The object pixel nearest to image point `(u, v)`, or `None` on an empty mask.
+    /// The top-most object pixel near image point `(u, v)`: among the object pixels within
+    /// 1.5 px of the nearest one, the one nearest the camera. `None` on an empty mask. An element
+    /// put down on top of the cloth is found again on the top layer, not on the layer below.
     pub fn snap(&self, obs: &Observation, (u, v): (f64, f64)) -> Option<Keypoint> {
-        obs.mask
+        let pixels: Vec<Keypoint> = obs
+            .mask
             .indexed_iter()
             .filter(|(_, m)| **m != 0)
             .map(|((r, c), _)| Keypoint {
@@ -75,7 +78,19 @@ impl View {
                 row: r,
                 depth: obs.depth[[r, c]],
             })
-            .min_by(|a, b| a.distance_to(u, v).total_cmp(&b.distance_to(u, v)))
+            .collect();
+        let nearest = pixels
+            .iter()
+            .map(|k| k.distance_to(u, v))
+            .fold(f64::INFINITY, f64::min);
+        pixels
+            .into_iter()
+            .filter(|k| k.distance_to(u, v) <= nearest + 1.5)
+            .min_by(|a, b| {
+                a.depth
+                    .total_cmp(&b.depth)
+                    .then(a.distance_to(u, v).total_cmp(&b.distance_to(u, v)))
+            })
     }
 
     /// The action that grasps at `pick` (`layer` = the action's `d`) and pulls towards the

@@ -1,0 +1,130 @@
+//! Demonstrations on disk and tracking episodes reset from them.
+
+use std::path::Path;
+
+use drape_envs::tasks::TrackingTask;
+use drape_envs::{Env, EnvConfig, ResetOptions};
+use drape_oracle::store::{Manifest, ManifestEntry, load, save, save_manifest};
+use drape_oracle::{OracleError, generate, make_from_demos};
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("drape-oracle-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+#[test]
+fn save_load_round_trip_is_exact() {
+    let demo = generate(TrackingTask::RopeUnloop, 3, &EnvConfig::default()).unwrap();
+    let dir = tmp("roundtrip");
+    save(&demo, &dir).unwrap();
+    let back = load(&dir).unwrap();
+    assert_eq!(back, demo, "a loaded demonstration equals the saved one");
+    assert_eq!(back.subgoals().len(), 4);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+fn corrupt_error(dir: &Path) -> String {
+    match load(dir) {
+        Err(e @ (OracleError::Corrupt { .. } | OracleError::Io { .. })) => e.to_string(),
+        other => panic!("expected a file error, got {other:?}"),
+    }
+}
+
+#[test]
+fn corrupt_files_are_named_in_the_error() {
+    let demo = generate(TrackingTask::RopeUnloop, 4, &EnvConfig::default()).unwrap();
+    let dir = tmp("corrupt");
+    save(&demo, &dir).unwrap();
+    // one flipped byte in an array file
+    let depth = dir.join("recorded_depth.npy");
+    let mut bytes = std::fs::read(&depth).unwrap();
+    let n = bytes.len();
+    bytes[n - 3] ^= 0x40;
+    std::fs::write(&depth, &bytes).unwrap();
+    let err = corrupt_error(&dir);
+    assert!(err.contains("recorded_depth.npy") && err.contains("checksum"), "{err}");
+    // a truncated demo.json
+    save(&demo, &dir).unwrap();
+    let json = dir.join("demo.json");
+    let text = std::fs::read_to_string(&json).unwrap();
+    std::fs::write(&json, &text[..text.len() / 2]).unwrap();
+    let err = corrupt_error(&dir);
+    assert!(err.contains("demo.json") && err.contains("drape oracle generate"), "{err}");
+    // a missing array file
+    save(&demo, &dir).unwrap();
+    std::fs::remove_file(dir.join("actions.npy")).unwrap();
+    let err = corrupt_error(&dir);
+    assert!(err.contains("actions.npy"), "{err}");
+    // a newer format version
+    save(&demo, &dir).unwrap();
+    let text = std::fs::read_to_string(&json).unwrap();
+    std::fs::write(&json, text.replace("\"format_version\": 1", "\"format_version\": 99")).unwrap();
+    let err = corrupt_error(&dir);
+    assert!(err.contains("format version 99"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn tracking_env_resets_exactly_from_a_stored_demonstration() {
+    let config = EnvConfig::default();
+    let task = TrackingTask::RopeUnloop;
+    let demo = generate(task, 5, &config).unwrap();
+    let set = tmp("set");
+    let dir = set.join("RopeUnloop-0005");
+    save(&demo, &dir).unwrap();
+    save_manifest(
+        &Manifest {
+            format_version: 1,
+            demos: vec![ManifestEntry {
+                dir: "RopeUnloop-0005".into(),
+                task: task.name().into(),
+                seed: 5,
+                reached: true,
+            }],
+        },
+        &set,
+    )
+    .unwrap();
+    let mut from_disk = make_from_demos(&task.id(), &config, &set).unwrap();
+    let (obs, info) = from_disk.reset(Some(11), None).unwrap();
+    assert_eq!(obs, demo.start_obs, "the episode starts bit-identical to the demonstration");
+    assert_eq!(from_disk.subgoals(), demo.subgoals());
+    assert_eq!(from_disk.goal(), Some(&demo.subgoals()[0]), "the first sub-goal is active");
+    assert_eq!(info["stage"], 0);
+    // the same actions from the in-memory state and from the stored one give identical frames
+    let mut in_memory = drape_envs::make(&task.id(), &config).unwrap();
+    let options = ResetOptions {
+        state: Some(demo.start.clone()),
+    };
+    let (obs2, _) = in_memory.reset(Some(0), Some(&options)).unwrap();
+    assert_eq!(obs2, obs);
+    let budget = from_disk.stage_budget().unwrap();
+    assert_eq!(budget, 20);
+    for k in 0..budget + 1 {
+        let a = drape_envs::PickPull::new(0.1 * (k % 5) as f32 - 0.2, 0.0, 0.0, 0.3, -0.2, 0.0);
+        let s1 = from_disk.step(&a).unwrap();
+        let s2 = in_memory.step(&a).unwrap();
+        assert_eq!(s1.obs, s2.obs, "step {k}");
+        assert_eq!(s1.info, s2.info, "step {k}");
+        // stage 0 for the first `budget` actions, then stage 1 becomes active
+        assert_eq!(s1.info["stage"], if k < budget { 0 } else { 1 }, "step {k}");
+        assert_eq!(s1.info["next_stage"], if k + 1 < budget { 0 } else { 1 }, "step {k}");
+    }
+    assert_eq!(from_disk.goal(), Some(&demo.subgoals()[1]));
+    std::fs::remove_dir_all(&set).unwrap();
+}
+
+#[test]
+fn tracking_env_without_references_says_how_to_get_them() {
+    let mut env = drape_envs::make("drape/ClothFold-v0", &EnvConfig::default()).unwrap();
+    let err = env.reset(Some(0), None).unwrap_err().to_string();
+    assert!(err.contains("drape_oracle::make") && err.contains("drape oracle generate"), "{err}");
+    // a short-horizon state is refused by a tracking env, and the other way round
+    let mut short = drape_envs::make("drape/SmoothCloth-v0", &EnvConfig::default()).unwrap();
+    short.reset(Some(0), None).unwrap();
+    let state = short.get_state().unwrap();
+    let options = ResetOptions { state: Some(state) };
+    let err = env.reset(Some(0), Some(&options)).unwrap_err().to_string();
+    assert!(err.contains("no sub-goals"), "{err}");
+}
