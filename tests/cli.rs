@@ -102,3 +102,128 @@ fn a_misspelt_env_id_fails_and_lists_the_ids() {
         "{err}"
     );
 }
+
+#[test]
+fn oracle_generate_then_show() {
+    let dir = std::env::temp_dir().join(format!("drape-oracle-cli-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = drape()
+        .args([
+            "oracle",
+            "generate",
+            "--task",
+            "RopeUnloop",
+            "--n",
+            "2",
+            "--seed",
+            "7",
+            "--out",
+        ])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(text.contains("reached in 2/2"), "{text}");
+    let manifest: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("manifest.json")).unwrap()).unwrap();
+    assert_eq!(manifest["demos"].as_array().unwrap().len(), 2);
+    let demo = dir.join("RopeUnloop-0008");
+    for f in [
+        "demo.json",
+        "recorded_rgb.npy",
+        "recorded_depth.npy",
+        "recorded_mask.npy",
+        "actions.npy",
+    ] {
+        assert!(demo.join(f).exists(), "{f} missing");
+    }
+    let png = dir.join("show.png");
+    let out = drape()
+        .args(["oracle", "show", "--scale", "2", "--demo"])
+        .arg(&demo)
+        .arg("--out")
+        .arg(&png)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let img = image::open(&png).unwrap();
+    // two rows (the oracle's run, the episode's sub-goals) of five 128-px panels
+    assert_eq!((img.width(), img.height()), (5 * 128 + 4 * 2, 2 * 128 + 2));
+    // a damaged array file is refused with its name
+    std::fs::write(demo.join("recorded_mask.npy"), b"not an array").unwrap();
+    let out = drape()
+        .args(["oracle", "show", "--demo"])
+        .arg(&demo)
+        .arg("--out")
+        .arg(&png)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("recorded_mask.npy") && err.contains("checksum"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn oracle_names_the_tasks_on_a_typo() {
+    let out = drape()
+        .args([
+            "oracle",
+            "generate",
+            "--task",
+            "RopeUnlop",
+            "--out",
+            "unused",
+        ])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("ClothUnfoldII") && err.contains("RopeUnloop"),
+        "{err}"
+    );
+}
+
+#[test]
+fn rollout_runs_a_tracking_task() {
+    let dir = std::env::temp_dir().join(format!("drape-rollout-track-{}", std::process::id()));
+    let out = drape()
+        .args([
+            "rollout",
+            "--env",
+            "drape/RopeUnloop-v0",
+            "--seed",
+            "1",
+            "--picture-size",
+            "64",
+            "--out",
+        ])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    // 4 sub-goals × 20 actions, unless the rope leaves the view
+    let steps = summary["steps"].as_u64().unwrap();
+    assert!(
+        steps == 80 || summary["terminated"] == true,
+        "{steps} steps"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -48,7 +48,8 @@ fn smooth_cloth_x_conforms() {
 #[test]
 fn every_registered_id_has_a_conformance_test() {
     let src = include_str!("conformance.rs");
-    for s in registry() {
+    // tracking ids start from oracle demonstrations; drape-oracle's tests check them
+    for s in registry().into_iter().filter(|s| s.task.tracking.is_none()) {
         assert!(
             src.contains(&format!("conform(\"{}\")", s.id)),
             "{} has no conformance test",

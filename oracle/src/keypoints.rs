@@ -110,7 +110,8 @@ pub fn cloth_corners(obs: &Observation) -> Option<[Keypoint; 4]> {
         let (fu, fv) = corner.uv(w, h);
         let dist = |&(c, r): &(usize, usize)| {
             let (u, v) = (c as f64 + 0.5, r as f64 + 0.5);
-            ((u - fu).powi(2) + (v - fv).powi(2)).sqrt() - ((u - cu).powi(2) + (v - cv).powi(2)).sqrt()
+            ((u - fu).powi(2) + (v - fv).powi(2)).sqrt()
+                - ((u - cu).powi(2) + (v - cv).powi(2)).sqrt()
         };
         let nearest = pixels.iter().map(dist).fold(f64::INFINITY, f64::min);
         let &(c, r) = pixels

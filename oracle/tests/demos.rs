@@ -43,14 +43,20 @@ fn corrupt_files_are_named_in_the_error() {
     bytes[n - 3] ^= 0x40;
     std::fs::write(&depth, &bytes).unwrap();
     let err = corrupt_error(&dir);
-    assert!(err.contains("recorded_depth.npy") && err.contains("checksum"), "{err}");
+    assert!(
+        err.contains("recorded_depth.npy") && err.contains("checksum"),
+        "{err}"
+    );
     // a truncated demo.json
     save(&demo, &dir).unwrap();
     let json = dir.join("demo.json");
     let text = std::fs::read_to_string(&json).unwrap();
     std::fs::write(&json, &text[..text.len() / 2]).unwrap();
     let err = corrupt_error(&dir);
-    assert!(err.contains("demo.json") && err.contains("drape oracle generate"), "{err}");
+    assert!(
+        err.contains("demo.json") && err.contains("drape oracle generate"),
+        "{err}"
+    );
     // a missing array file
     save(&demo, &dir).unwrap();
     std::fs::remove_file(dir.join("actions.npy")).unwrap();
@@ -59,7 +65,11 @@ fn corrupt_files_are_named_in_the_error() {
     // a newer format version
     save(&demo, &dir).unwrap();
     let text = std::fs::read_to_string(&json).unwrap();
-    std::fs::write(&json, text.replace("\"format_version\": 1", "\"format_version\": 99")).unwrap();
+    std::fs::write(
+        &json,
+        text.replace("\"format_version\": 1", "\"format_version\": 99"),
+    )
+    .unwrap();
     let err = corrupt_error(&dir);
     assert!(err.contains("format version 99"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
@@ -88,9 +98,16 @@ fn tracking_env_resets_exactly_from_a_stored_demonstration() {
     .unwrap();
     let mut from_disk = make_from_demos(&task.id(), &config, &set).unwrap();
     let (obs, info) = from_disk.reset(Some(11), None).unwrap();
-    assert_eq!(obs, demo.start_obs, "the episode starts bit-identical to the demonstration");
+    assert_eq!(
+        obs, demo.start_obs,
+        "the episode starts bit-identical to the demonstration"
+    );
     assert_eq!(from_disk.subgoals(), demo.subgoals());
-    assert_eq!(from_disk.goal(), Some(&demo.subgoals()[0]), "the first sub-goal is active");
+    assert_eq!(
+        from_disk.goal(),
+        Some(&demo.subgoals()[0]),
+        "the first sub-goal is active"
+    );
     assert_eq!(info["stage"], 0);
     // the same actions from the in-memory state and from the stored one give identical frames
     let mut in_memory = drape_envs::make(&task.id(), &config).unwrap();
@@ -109,7 +126,11 @@ fn tracking_env_resets_exactly_from_a_stored_demonstration() {
         assert_eq!(s1.info, s2.info, "step {k}");
         // stage 0 for the first `budget` actions, then stage 1 becomes active
         assert_eq!(s1.info["stage"], if k < budget { 0 } else { 1 }, "step {k}");
-        assert_eq!(s1.info["next_stage"], if k + 1 < budget { 0 } else { 1 }, "step {k}");
+        assert_eq!(
+            s1.info["next_stage"],
+            if k + 1 < budget { 0 } else { 1 },
+            "step {k}"
+        );
     }
     assert_eq!(from_disk.goal(), Some(&demo.subgoals()[1]));
     std::fs::remove_dir_all(&set).unwrap();
@@ -119,7 +140,10 @@ fn tracking_env_resets_exactly_from_a_stored_demonstration() {
 fn tracking_env_without_references_says_how_to_get_them() {
     let mut env = drape_envs::make("drape/ClothFold-v0", &EnvConfig::default()).unwrap();
     let err = env.reset(Some(0), None).unwrap_err().to_string();
-    assert!(err.contains("drape_oracle::make") && err.contains("drape oracle generate"), "{err}");
+    assert!(
+        err.contains("drape_oracle::make") && err.contains("drape oracle generate"),
+        "{err}"
+    );
     // a short-horizon state is refused by a tracking env, and the other way round
     let mut short = drape_envs::make("drape/SmoothCloth-v0", &EnvConfig::default()).unwrap();
     short.reset(Some(0), None).unwrap();
@@ -127,4 +151,60 @@ fn tracking_env_without_references_says_how_to_get_them() {
     let options = ResetOptions { state: Some(state) };
     let err = env.reset(Some(0), Some(&options)).unwrap_err().to_string();
     assert!(err.contains("no sub-goals"), "{err}");
+}
+
+fn conform(id: &str) {
+    let mut env = drape_oracle::make(id, &EnvConfig::default()).unwrap();
+    let spec = env.spec().unwrap().clone();
+    assert_eq!(
+        spec.task.horizon,
+        env.subgoals().len() * env.stage_budget().unwrap()
+    );
+    // one reference: every seed starts from the same state; the time limit is checked on the
+    // rope (80 actions), the cloth's 4 × 40 would take minutes
+    let opts = drape_envs::CheckOptions {
+        seed: 2,
+        steps: 3,
+        random_start: false,
+        horizon: (spec.task.scene == drape_envs::scenes::SceneKind::Rope)
+            .then_some(spec.task.horizon),
+    };
+    drape_envs::check_env(&mut env, &opts).unwrap_or_else(|e| panic!("{id}: {e}"));
+}
+
+#[test]
+fn rope_unloop_conforms() {
+    conform("drape/RopeUnloop-v0");
+}
+
+#[test]
+fn cloth_unfold_one_conforms() {
+    conform("drape/ClothUnfoldI-v0");
+}
+
+#[test]
+fn cloth_unfold_two_conforms() {
+    conform("drape/ClothUnfoldII-v0");
+}
+
+#[test]
+fn cloth_fold_conforms() {
+    conform("drape/ClothFold-v0");
+}
+
+#[test]
+fn cloth_cover_conforms() {
+    conform("drape/ClothCover-v0");
+}
+
+#[test]
+fn every_tracking_id_has_a_conformance_test() {
+    let src = include_str!("demos.rs");
+    for t in TrackingTask::ALL {
+        assert!(
+            src.contains(&format!("conform(\"{}\")", t.id())),
+            "{} has no conformance test",
+            t.id()
+        );
+    }
 }

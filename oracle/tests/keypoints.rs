@@ -23,7 +23,12 @@ fn env(scene: SceneKind, start: Start) -> ManipulationEnv {
 fn cloth_corners_are_found_within_two_pixels() {
     let mut env = env(SceneKind::Cloth, Start::Flat);
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
-    let corners = [vertex(0, 0), vertex(0, GRID - 1), vertex(GRID - 1, GRID - 1), vertex(GRID - 1, 0)];
+    let corners = [
+        vertex(0, 0),
+        vertex(0, GRID - 1),
+        vertex(GRID - 1, GRID - 1),
+        vertex(GRID - 1, 0),
+    ];
     let (mut hits, mut worst) = (0, 0.0f64);
     for seed in 0..FRAMES {
         // the flat cloth moved up to 3 cm and turned up to 25°, with randomised colours and light
@@ -43,8 +48,15 @@ fn cloth_corners_are_found_within_two_pixels() {
         hits += usize::from(all);
     }
     let rate = hits as f64 / FRAMES as f64;
-    eprintln!("cloth corners: all 4 within {TOLERANCE_PX} px on {hits}/{FRAMES} frames ({:.0} %), worst error {worst:.2} px", rate * 100.0);
-    assert!(rate >= 0.95, "corners within {TOLERANCE_PX} px on only {:.0} % of frames", rate * 100.0);
+    eprintln!(
+        "cloth corners: all 4 within {TOLERANCE_PX} px on {hits}/{FRAMES} frames ({:.0} %), worst error {worst:.2} px",
+        rate * 100.0
+    );
+    assert!(
+        rate >= 0.95,
+        "corners within {TOLERANCE_PX} px on only {:.0} % of frames",
+        rate * 100.0
+    );
 }
 
 /// Both endpoints' pixel error on `obs` (the better of the two pairings).
@@ -75,7 +87,13 @@ impl Tally {
         self.hits as f64 / self.frames.max(1) as f64
     }
     fn line(&self) -> String {
-        format!("{}/{} frames ({:.0} %), worst {:.2} px", self.hits, self.frames, self.rate() * 100.0, self.worst)
+        format!(
+            "{}/{} frames ({:.0} %), worst {:.2} px",
+            self.hits,
+            self.frames,
+            self.rate() * 100.0,
+            self.worst
+        )
     }
 }
 
@@ -114,7 +132,9 @@ fn rope_endpoints_are_found_within_two_pixels() {
     };
     for seed in 0..20 {
         let demo = drape_oracle::generate(task, seed, &config).unwrap();
-        let mut obs = replay.reset_placed(seed, demo.meta.shift, demo.meta.turn).unwrap();
+        let mut obs = replay
+            .reset_placed(seed, demo.meta.shift, demo.meta.turn)
+            .unwrap();
         tally(&replay, &obs);
         for a in &demo.actions {
             obs = replay.step(&a.action).unwrap().obs;
@@ -131,5 +151,9 @@ fn rope_endpoints_are_found_within_two_pixels() {
         plain.line(),
         crossed.line()
     );
-    assert!(plain.rate() >= 0.95, "endpoints within {TOLERANCE_PX} px on only {}", plain.line());
+    assert!(
+        plain.rate() >= 0.95,
+        "endpoints within {TOLERANCE_PX} px on only {}",
+        plain.line()
+    );
 }

@@ -12,7 +12,10 @@ const SEEDS: u64 = 20;
 /// The mask of the ideal corner-to-corner fold of the flat cloth in `flat`: its pixels on the
 /// top-right side of the fold line through the centre (the bottom-left corner goes onto the
 /// top-right one).
-fn ideal_fold(flat: &Observation, corners: &[drape_oracle::keypoints::Keypoint]) -> ndarray::Array2<u8> {
+fn ideal_fold(
+    flat: &Observation,
+    corners: &[drape_oracle::keypoints::Keypoint],
+) -> ndarray::Array2<u8> {
     let (tr, bl) = (corners[1].uv(), corners[3].uv());
     let (cu, cv) = ((tr.0 + bl.0) / 2.0, (tr.1 + bl.1) / 2.0);
     let mut m = flat.mask.clone();
@@ -46,16 +49,28 @@ fn check(task: TrackingTask, need: f64) {
         let target_iou = match task.direction() {
             // the target configuration, made afresh, against the last sub-goal
             Direction::Reverse => {
-                let target = target_env.reset_placed(seed, demo.meta.shift, demo.meta.turn).unwrap();
+                let target = target_env
+                    .reset_placed(seed, demo.meta.shift, demo.meta.turn)
+                    .unwrap();
                 iou(&target.mask, &last.mask)
             }
             // the ideal fold of the flat cloth the episode starts from
-            Direction::Forward => iou(&ideal_fold(&demo.recorded[0], &demo.keypoints[0]), &last.mask),
+            Direction::Forward => iou(
+                &ideal_fold(&demo.recorded[0], &demo.keypoints[0]),
+                &last.mask,
+            ),
         };
         // a real fold lands within a pixel or so of the ideal one (measured 0.88–0.9)
-        let need_iou = if task.direction() == Direction::Forward { 0.85 } else { 0.9 };
+        let need_iou = if task.direction() == Direction::Forward {
+            0.85
+        } else {
+            0.9
+        };
         worst_target = worst_target.min(target_iou);
-        assert!(target_iou >= need_iou, "{task:?} seed {seed}: last sub-goal vs target IoU {target_iou:.3}");
+        assert!(
+            target_iou >= need_iou,
+            "{task:?} seed {seed}: last sub-goal vs target IoU {target_iou:.3}"
+        );
     }
     let rate = reached as f64 / SEEDS as f64;
     eprintln!(
@@ -100,6 +115,9 @@ fn cloth_unfold_one() {
         let v = judge(&demo);
         eprintln!("  seed {seed}: strict {} ({})", v.reached, v.detail);
         assert!(v.area_ratio < 0.4, "seed {seed}: {}", v.detail);
-        assert!(v.max_consecutive_iou < DISTINCT_IOU, "seed {seed}: sub-goals alike");
+        assert!(
+            v.max_consecutive_iou < DISTINCT_IOU,
+            "seed {seed}: sub-goals alike"
+        );
     }
 }
