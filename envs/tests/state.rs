@@ -110,3 +110,34 @@ fn same_seed_same_episode_and_unseeded_reset_continues_the_stream() {
     assert_eq!(a1, b1, "unseeded resets continue the same stream");
     assert_ne!(a1, a0);
 }
+
+#[test]
+fn placed_reset_moves_and_turns_the_flat_object_exactly() {
+    for scene in [
+        drape_envs::scenes::SceneKind::Rope,
+        drape_envs::scenes::SceneKind::Cloth,
+    ] {
+        let mut env = common::flat_env(scene);
+        let (shift, turn) = ([0.013, -0.007], 0.2f64);
+        let obs = env.reset_placed(4, shift, turn).unwrap();
+        assert_eq!(
+            env.goal(),
+            Some(&obs),
+            "the placed configuration is the goal"
+        );
+        let (s, c) = turn.sin_cos();
+        for (p, q) in env.scene().points.clone().iter().zip(env.vertices()) {
+            let want = [
+                c * p[0] - s * p[1] + shift[0],
+                s * p[0] + c * p[1] + shift[1],
+                p[2],
+            ];
+            for k in 0..3 {
+                assert!(
+                    (want[k] - q[k]).abs() < 1e-9,
+                    "{scene:?}: vertex at {q:?}, expected {want:?}"
+                );
+            }
+        }
+    }
+}

@@ -193,3 +193,41 @@ pub fn rope_endpoints(obs: &Observation) -> Option<[Keypoint; 2]> {
         Keypoint::at(obs, b % w, b / w),
     ])
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn corners_of_a_square_and_ends_of_an_l() {
+        let mut obs = Observation::blank(32, 32);
+        for r in 8..24 {
+            for c in 10..26 {
+                obs.mask[[r, c]] = 1;
+            }
+        }
+        let k = cloth_corners(&obs).unwrap();
+        let at: Vec<_> = k.iter().map(|k| (k.col, k.row)).collect();
+        assert_eq!(at, vec![(10, 8), (25, 8), (25, 23), (10, 23)]);
+        // an L-shaped rope two pixels wide
+        let mut rope = Observation::blank(32, 32);
+        for c in 4..20 {
+            rope.mask[[5, c]] = 1;
+            rope.mask[[6, c]] = 1;
+        }
+        for r in 5..28 {
+            rope.mask[[r, 18]] = 1;
+            rope.mask[[r, 19]] = 1;
+        }
+        let [a, b] = rope_endpoints(&rope).unwrap();
+        let mut ends = [(a.col, a.row), (b.col, b.row)];
+        ends.sort();
+        assert!(ends[0].0 == 4 && (5..=6).contains(&ends[0].1), "{ends:?}");
+        assert!(
+            (18..=19).contains(&ends[1].0) && ends[1].1 == 27,
+            "{ends:?}"
+        );
+        assert!(rope_endpoints(&Observation::blank(8, 8)).is_none());
+        assert!(cloth_corners(&Observation::blank(8, 8)).is_none());
+    }
+}

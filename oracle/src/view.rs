@@ -121,3 +121,57 @@ impl View {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use drape_envs::scenes::SceneKind;
+
+    /// A flat cloth-sized square mask at the table's depth.
+    fn square_obs(size: usize, depth: f32) -> Observation {
+        let mut obs = Observation::blank(size, size);
+        for r in size / 4..3 * size / 4 {
+            for c in size / 4..3 * size / 4 {
+                obs.mask[[r, c]] = 1;
+                obs.depth[[r, c]] = depth;
+            }
+        }
+        obs
+    }
+
+    #[test]
+    fn planned_place_is_where_the_env_puts_it() {
+        for kind in [SceneKind::Rope, SceneKind::Cloth] {
+            let scene = kind.spec();
+            let view = View::new(&scene, 64);
+            let depth = (scene.camera_height - scene.radius) as f32;
+            let obs = square_obs(64, depth);
+            let pick = view.snap(&obs, (20.0, 30.0)).unwrap();
+            // one target within reach, one beyond it (the pull stops short), one outside the
+            // workspace (clamped)
+            for to in [[0.03, -0.02], [0.4, 0.1], [-0.5, 0.5]] {
+                let plan = view.pull(pick, to, -1.0, 0.0);
+                plan.action.validate().unwrap();
+                let (_, place, (col, row)) =
+                    drape_envs::pickpull::targets(&plan.action, &obs, view.camera(), &scene.pull);
+                assert_eq!((col, row), (pick.col, pick.row));
+                assert!(
+                    (place[0] - plan.place[0]).abs() < 1e-5
+                        && (place[1] - plan.place[1]).abs() < 1e-5,
+                    "{kind:?} to {to:?}: env places at {place:?}, the oracle expected {:?}",
+                    plan.place
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn snap_prefers_the_top_layer() {
+        let scene = SceneKind::Cloth.spec();
+        let view = View::new(&scene, 64);
+        let mut obs = square_obs(64, 0.49);
+        obs.depth[[30, 21]] = 0.48; // a layer on top, next to the nearest pixel
+        let k = view.snap(&obs, (20.5, 30.5)).unwrap();
+        assert_eq!((k.col, k.row), (21, 30));
+    }
+}

@@ -156,10 +156,6 @@ fn tracking_env_without_references_says_how_to_get_them() {
 fn conform(id: &str) {
     let mut env = drape_oracle::make(id, &EnvConfig::default()).unwrap();
     let spec = env.spec().unwrap().clone();
-    assert_eq!(
-        spec.task.horizon,
-        env.subgoals().len() * env.stage_budget().unwrap()
-    );
     // one reference: every seed starts from the same state; the time limit is checked on the
     // rope (80 actions), the cloth's 4 × 40 would take minutes
     let opts = drape_envs::CheckOptions {
@@ -170,7 +166,15 @@ fn conform(id: &str) {
             .then_some(spec.task.horizon),
     };
     drape_envs::check_env(&mut env, &opts).unwrap_or_else(|e| panic!("{id}: {e}"));
-    assert_eq!(spec.task.horizon, env.subgoals().len() * env.stage_budget().unwrap());
+    // after a reset the env carries its sub-goals
+    assert_eq!(
+        spec.task.horizon,
+        env.subgoals().len() * env.stage_budget().unwrap()
+    );
+    assert_eq!(
+        spec.task.horizon,
+        env.subgoals().len() * env.stage_budget().unwrap()
+    );
 }
 
 #[test]
