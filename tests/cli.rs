@@ -6,6 +6,17 @@ fn drape() -> Command {
     Command::new(env!("CARGO_BIN_EXE_drape"))
 }
 
+/// Runs `drape` with `args` and `path` appended, asserts success and returns its stdout.
+fn run_ok(args: &[&str], path: &std::path::Path) -> String {
+    let out = drape().args(args).arg(path).output().unwrap();
+    assert!(
+        out.status.success(),
+        "drape {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
 #[test]
 fn envs_lists_every_registered_id() {
     let out = drape().arg("envs").output().unwrap();
@@ -19,8 +30,8 @@ fn envs_lists_every_registered_id() {
 #[test]
 fn rollout_writes_gif_strip_and_summary() {
     let dir = std::env::temp_dir().join(format!("drape-rollout-{}", std::process::id()));
-    let out = drape()
-        .args([
+    run_ok(
+        &[
             "rollout",
             "--env",
             "drape/FlattenRope-v0",
@@ -31,14 +42,8 @@ fn rollout_writes_gif_strip_and_summary() {
             "--picture-size",
             "96",
             "--out",
-        ])
-        .arg(&dir)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+        ],
+        &dir,
     );
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
@@ -60,8 +65,8 @@ fn rollout_writes_gif_strip_and_summary() {
     assert!(strip.width() > 96 && strip.height() >= 96);
     // same seed, same episode
     let again = std::env::temp_dir().join(format!("drape-rollout-again-{}", std::process::id()));
-    let out = drape()
-        .args([
+    run_ok(
+        &[
             "rollout",
             "--env",
             "drape/FlattenRope-v0",
@@ -70,11 +75,9 @@ fn rollout_writes_gif_strip_and_summary() {
             "--picture-size",
             "96",
             "--out",
-        ])
-        .arg(&again)
-        .output()
-        .unwrap();
-    assert!(out.status.success());
+        ],
+        &again,
+    );
     assert_eq!(
         std::fs::read(dir.join("summary.json")).unwrap(),
         std::fs::read(again.join("summary.json")).unwrap()
@@ -107,8 +110,8 @@ fn a_misspelt_env_id_fails_and_lists_the_ids() {
 fn oracle_generate_then_show() {
     let dir = std::env::temp_dir().join(format!("drape-oracle-cli-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
-    let out = drape()
-        .args([
+    let text = run_ok(
+        &[
             "oracle",
             "generate",
             "--task",
@@ -118,15 +121,8 @@ fn oracle_generate_then_show() {
             "--seed",
             "7",
             "--out",
-        ])
-        .arg(&dir)
-        .output()
-        .unwrap();
-    let text = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+        ],
+        &dir,
     );
     assert!(text.contains("reached in 2/2"), "{text}");
     let manifest: serde_json::Value =
@@ -143,13 +139,10 @@ fn oracle_generate_then_show() {
         assert!(demo.join(f).exists(), "{f} missing");
     }
     let png = dir.join("show.png");
-    let out = drape()
-        .args(["oracle", "show", "--scale", "2", "--demo"])
-        .arg(&demo)
-        .arg("--out")
-        .arg(&png)
-        .output()
-        .unwrap();
+    let mut show = drape();
+    show.args(["oracle", "show", "--scale", "2", "--out"])
+        .arg(&png);
+    let out = show.arg("--demo").arg(&demo).output().unwrap();
     assert!(
         out.status.success(),
         "{}",
@@ -198,8 +191,8 @@ fn oracle_names_the_tasks_on_a_typo() {
 #[test]
 fn rollout_runs_a_tracking_task() {
     let dir = std::env::temp_dir().join(format!("drape-rollout-track-{}", std::process::id()));
-    let out = drape()
-        .args([
+    run_ok(
+        &[
             "rollout",
             "--env",
             "drape/RopeUnloop-v0",
@@ -208,14 +201,8 @@ fn rollout_runs_a_tracking_task() {
             "--picture-size",
             "64",
             "--out",
-        ])
-        .arg(&dir)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+        ],
+        &dir,
     );
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();

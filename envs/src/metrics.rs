@@ -4,7 +4,28 @@
 use ndarray::Array2;
 
 use crate::camera::Vec3;
+use crate::obs::Observation;
 use crate::scenes::{SceneKind, cloth};
+
+/// Share of the object's pixels in `folded` that lie nearer the camera than the flat object's
+/// surface in `flat` by more than `margin` metres: how much of a folded cloth shows a second
+/// layer in depth.
+pub fn upper_layer_share(flat: &Observation, folded: &Observation, margin: f32) -> f64 {
+    let surface = flat
+        .depth
+        .iter()
+        .zip(&flat.mask)
+        .filter(|(_, m)| **m != 0)
+        .map(|(d, _)| *d)
+        .fold(0.0f32, f32::max);
+    let upper = folded
+        .depth
+        .iter()
+        .zip(&folded.mask)
+        .filter(|(d, m)| **m != 0 && **d < surface - margin)
+        .count();
+    upper as f64 / folded.mask_area().max(1) as f64
+}
 
 /// Intersection over union of two binary masks of the same shape; 1 when both are empty.
 pub fn iou(a: &Array2<u8>, b: &Array2<u8>) -> f64 {

@@ -27,21 +27,7 @@ fn fold(from: (usize, usize), to: (usize, usize)) {
         "folded mask area is {ratio:.3} of flat; a fold halves it"
     );
     // depth shows a second layer: most of the folded mask is nearer the camera than the flat cloth
-    let flat_depth = flat
-        .depth
-        .iter()
-        .zip(&flat.mask)
-        .filter(|(_, m)| **m != 0)
-        .map(|(d, _)| *d)
-        .fold(0.0f32, f32::max);
-    let upper = step
-        .obs
-        .depth
-        .iter()
-        .zip(&step.obs.mask)
-        .filter(|(d, m)| **m != 0 && **d < flat_depth - 0.004)
-        .count();
-    let share = upper as f64 / step.obs.mask_area() as f64;
+    let share = drape_envs::metrics::upper_layer_share(&flat, &step.obs, 0.004);
     assert!(
         share > 0.6,
         "only {share:.2} of the folded cloth shows a second layer in depth"

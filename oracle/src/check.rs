@@ -4,7 +4,7 @@
 
 use drape_envs::Observation;
 use drape_envs::camera::Vec3;
-use drape_envs::metrics::iou;
+use drape_envs::metrics::{iou, upper_layer_share};
 use drape_envs::scenes::cloth::{GRID, vertex};
 use drape_envs::tasks::TrackingTask;
 use serde::{Deserialize, Serialize};
@@ -79,7 +79,7 @@ pub fn judge(demo: &Demonstration) -> Verdict {
             )
         }
         TrackingTask::ClothFold => {
-            let layers = two_layer_share(flat, obs);
+            let layers = upper_layer_share(flat, obs, 0.004);
             (
                 (0.4..=0.62).contains(&area_ratio) && layers >= 0.6,
                 format!(
@@ -152,24 +152,6 @@ fn depth_layers(obs: &Observation, gap: f32) -> usize {
         last = x;
     }
     levels + usize::from(run >= min)
-}
-
-/// Share of the folded mask nearer the camera than the flat cloth's surface (a second layer).
-fn two_layer_share(flat: &Observation, folded: &Observation) -> f64 {
-    let surface = flat
-        .depth
-        .iter()
-        .zip(&flat.mask)
-        .filter(|(_, m)| **m != 0)
-        .map(|(d, _)| *d)
-        .fold(0.0f32, f32::max);
-    let upper = folded
-        .depth
-        .iter()
-        .zip(&folded.mask)
-        .filter(|(d, m)| **m != 0 && **d < surface - 0.004)
-        .count();
-    upper as f64 / folded.mask_area().max(1) as f64
 }
 
 /// Pairs of non-neighbouring rope segments that cross in the top view.
