@@ -1,0 +1,26 @@
+//! Errors of the real-robot side.
+
+/// What can go wrong.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum RealError {
+    /// The configuration file is malformed or has a bad value.
+    #[error("robot configuration: {0}")]
+    Config(String),
+    /// A target lies outside the safety envelope; nothing was sent to the robot.
+    #[error(
+        "unsafe target {point:?} (metres, robot base frame): {reason}; nothing was sent to the robot"
+    )]
+    Unsafe {
+        /// The offending point.
+        point: [f64; 3],
+        /// Which limit it breaks and what is allowed.
+        reason: String,
+    },
+    /// A geometric computation has no answer (a ray parallel to the table, a singular pose).
+    #[error("geometry: {0}")]
+    Geometry(String),
+}
+
+/// Result of the real-robot side.
+pub type Result<T> = std::result::Result<T, RealError>;
