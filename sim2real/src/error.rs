@@ -17,6 +17,22 @@ pub enum RealError {
         /// Which limit it breaks and what is allowed.
         reason: String,
     },
+    /// The ROS 2 middleware failed (participant, topic, publisher or subscription creation, or
+    /// a write).
+    #[error("ROS 2: {0}")]
+    Ros(String),
+    /// A message did not arrive in time.
+    #[error("no {what} on {topic} within {waited_s:.1} s: {hint}")]
+    Timeout {
+        /// What was awaited.
+        what: String,
+        /// The topic.
+        topic: String,
+        /// How long it waited (s).
+        waited_s: f64,
+        /// What to check.
+        hint: String,
+    },
     /// A geometric computation has no answer (a ray parallel to the table, a singular pose).
     #[error("geometry: {0}")]
     Geometry(String),

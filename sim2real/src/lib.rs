@@ -1,8 +1,9 @@
 //! The real-robot side of drape (thesis chapter 5): the configuration of a real cell, camera
 //! calibration through an AprilTag, pick-and-place motion generation and the safety envelope.
 //!
-//! These are the parts of the real-robot environment that do not depend on the transport; the
-//! ROS 2 node, perception and bag recording build on them.
+//! Modules: [`config`] (the cell's TOML), [`geometry`] (poses, intrinsics, tag calibration),
+//! [`motion`] (pick-and-place trajectories), [`safety`] (the envelope), [`msgs`] (ROS 2 message
+//! types), [`ros`] (the ROS 2 link over DDS, with bounded waits).
 //!
 //! ```
 //! use drape_sim2real::config::RealConfig;
@@ -16,6 +17,8 @@ pub mod config;
 pub mod error;
 pub mod geometry;
 pub mod motion;
+pub mod msgs;
+pub mod ros;
 pub mod safety;
 
 pub use error::{RealError, Result};

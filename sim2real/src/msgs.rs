@@ -1,0 +1,173 @@
+//! ROS 2 messages used by the real cell, as serde structs whose fields follow the `.msg`
+//! definitions in order (that order is the CDR wire layout).
+
+use serde::{Deserialize, Serialize};
+
+/// `builtin_interfaces/Time`.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+pub struct Time {
+    /// Seconds.
+    pub sec: i32,
+    /// Nanoseconds within the second.
+    pub nanosec: u32,
+}
+
+impl Time {
+    /// The time `seconds` after zero.
+    pub fn from_secs_f64(seconds: f64) -> Self {
+        let sec = seconds.floor();
+        Self {
+            sec: sec as i32,
+            nanosec: ((seconds - sec) * 1e9).round().min(999_999_999.0) as u32,
+        }
+    }
+
+    /// Seconds as a float.
+    pub fn as_secs_f64(&self) -> f64 {
+        f64::from(self.sec) + f64::from(self.nanosec) * 1e-9
+    }
+}
+
+/// `std_msgs/Header`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Header {
+    /// Time stamp.
+    pub stamp: Time,
+    /// Coordinate frame.
+    pub frame_id: String,
+}
+
+/// `sensor_msgs/Image`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Image {
+    /// Stamp and camera frame.
+    pub header: Header,
+    /// Rows.
+    pub height: u32,
+    /// Columns.
+    pub width: u32,
+    /// Pixel encoding (`rgb8`, `bgr8`, `16UC1`, `32FC1`).
+    pub encoding: String,
+    /// 1 if multi-byte values are big-endian.
+    pub is_bigendian: u8,
+    /// Bytes per row.
+    pub step: u32,
+    /// Pixel data, row-major.
+    pub data: Vec<u8>,
+}
+
+/// `sensor_msgs/RegionOfInterest`.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct RegionOfInterest {
+    /// Left column.
+    pub x_offset: u32,
+    /// Top row.
+    pub y_offset: u32,
+    /// Rows.
+    pub height: u32,
+    /// Columns.
+    pub width: u32,
+    /// Whether a rectified image is wanted.
+    pub do_rectify: bool,
+}
+
+/// `sensor_msgs/CameraInfo`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct CameraInfo {
+    /// Stamp and camera frame.
+    pub header: Header,
+    /// Image rows.
+    pub height: u32,
+    /// Image columns.
+    pub width: u32,
+    /// Distortion model (`plumb_bob`, `rational_polynomial`).
+    pub distortion_model: String,
+    /// Distortion coefficients.
+    pub d: Vec<f64>,
+    /// Intrinsic matrix, row-major.
+    pub k: [f64; 9],
+    /// Rectification matrix.
+    pub r: [f64; 9],
+    /// Projection matrix.
+    pub p: [f64; 12],
+    /// Horizontal binning.
+    pub binning_x: u32,
+    /// Vertical binning.
+    pub binning_y: u32,
+    /// Region of interest.
+    pub roi: RegionOfInterest,
+}
+
+/// `geometry_msgs/Point`.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Point {
+    /// x (m).
+    pub x: f64,
+    /// y (m).
+    pub y: f64,
+    /// z (m).
+    pub z: f64,
+}
+
+/// `geometry_msgs/Quaternion`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Quaternion {
+    /// x.
+    pub x: f64,
+    /// y.
+    pub y: f64,
+    /// z.
+    pub z: f64,
+    /// w.
+    pub w: f64,
+}
+
+/// `geometry_msgs/Pose`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Pose {
+    /// Position.
+    pub position: Point,
+    /// Orientation.
+    pub orientation: Quaternion,
+}
+
+/// `geometry_msgs/PoseStamped`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PoseStamped {
+    /// Stamp and frame (the robot base frame).
+    pub header: Header,
+    /// The pose.
+    pub pose: Pose,
+}
+
+/// `control_msgs/GripperCommand`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct GripperCommand {
+    /// Finger opening (m).
+    pub position: f64,
+    /// Largest force (N).
+    pub max_effort: f64,
+}
+
+/// The ROS 2 type name of each message, for topic creation.
+pub trait RosMessage: ros2_client::Message + std::fmt::Debug + 'static {
+    /// Package (`sensor_msgs`).
+    const PACKAGE: &'static str;
+    /// Type (`Image`).
+    const TYPE: &'static str;
+}
+
+macro_rules! ros_message {
+    ($t:ty, $pkg:literal, $name:literal) => {
+        impl RosMessage for $t {
+            const PACKAGE: &'static str = $pkg;
+            const TYPE: &'static str = $name;
+        }
+        impl ros2_client::Message for $t {}
+    };
+}
+
+ros_message!(Image, "sensor_msgs", "Image");
+ros_message!(CameraInfo, "sensor_msgs", "CameraInfo");
+ros_message!(PoseStamped, "geometry_msgs", "PoseStamped");
+ros_message!(GripperCommand, "control_msgs", "GripperCommand");

@@ -1,0 +1,173 @@
+//! The ROS 2 link: a node on a DDS participant (pure Rust, no ROS installation), with typed
+//! publishers and subscriptions and bounded waits. Every wait has a deadline; a message that
+//! does not come is a [`RealError::Timeout`] naming the topic, never a hang.
+//!
+//! [`LinkOptions::loopback_only`] restricts the participant to 127.0.0.1 (tests, and a simulated
+//! robot on the same machine).
+
+use std::net::{IpAddr, Ipv4Addr};
+use std::time::{Duration, Instant};
+
+use ros2_client::dds::rustdds::DomainParticipantBuilder;
+use ros2_client::{
+    Context, DEFAULT_PUBLISHER_QOS, MessageTypeName, Name, Node, NodeName, NodeOptions, Publisher,
+    QosProfile, Subscription,
+};
+
+use crate::error::{RealError, Result};
+use crate::msgs::RosMessage;
+
+/// How to join the ROS 2 graph.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct LinkOptions {
+    /// DDS domain (ROS_DOMAIN_ID).
+    pub domain_id: u16,
+    /// Use only the loopback interface.
+    pub loopback_only: bool,
+    /// Node name (letters, digits, `_`).
+    pub node_name: String,
+}
+
+/// A node and the participant it lives on.
+pub struct RosLink {
+    node: Node,
+    _context: Context,
+}
+
+impl std::fmt::Debug for RosLink {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("RosLink").finish_non_exhaustive()
+    }
+}
+
+fn ros(e: impl std::fmt::Debug) -> RealError {
+    RealError::Ros(format!("{e:?}"))
+}
+
+/// The QoS of the image and command topics: reliable, the latest few messages kept.
+pub fn stream_qos(depth: usize) -> QosProfile {
+    DEFAULT_PUBLISHER_QOS.history(ros2_client::qos::History::KeepLast { depth })
+}
+
+/// Splits `/a/b/c` into a ROS name (namespace `/a/b`, base `c`).
+fn topic_name(topic: &str) -> Result<Name> {
+    let (ns, base) = match topic.rsplit_once('/') {
+        Some(("", base)) => ("/", base),
+        Some((ns, base)) => (ns, base),
+        None => ("/", topic),
+    };
+    Name::new(ns, base).map_err(|e| {
+        RealError::Config(format!(
+            "topic '{topic}' is not a valid ROS 2 name ({e:?}); use /segments/of_letters_digits_and_underscores"
+        ))
+    })
+}
+
+impl RosLink {
+    /// Creates the participant and the node.
+    pub fn new(opts: &LinkOptions) -> Result<Self> {
+        let mut builder = DomainParticipantBuilder::new(opts.domain_id);
+        if opts.loopback_only {
+            builder = builder.with_only_networks([IpAddr::V4(Ipv4Addr::LOCALHOST)]);
+        }
+        let participant = builder.build().map_err(ros)?;
+        let context = Context::from_domain_participant(participant).map_err(ros)?;
+        let name = NodeName::new("/drape", &opts.node_name).map_err(|e| {
+            RealError::Config(format!(
+                "node name '{}' is not allowed ({e:?}); use letters, digits and _",
+                opts.node_name
+            ))
+        })?;
+        let node = context.new_node(name, NodeOptions::new()).map_err(ros)?;
+        Ok(Self {
+            node,
+            _context: context,
+        })
+    }
+
+    /// A publisher of `M` on `topic`.
+    pub fn publisher<M: RosMessage>(
+        &mut self,
+        topic: &str,
+        qos: QosProfile,
+    ) -> Result<Publisher<M>> {
+        let t = self
+            .node
+            .create_topic(
+                &topic_name(topic)?,
+                MessageTypeName::new(M::PACKAGE, M::TYPE),
+                &qos,
+            )
+            .map_err(ros)?;
+        self.node.create_publisher(&t, None).map_err(ros)
+    }
+
+    /// A subscription to `M` on `topic`.
+    pub fn subscription<M: RosMessage>(
+        &mut self,
+        topic: &str,
+        qos: QosProfile,
+    ) -> Result<Subscription<M>> {
+        let t = self
+            .node
+            .create_topic(
+                &topic_name(topic)?,
+                MessageTypeName::new(M::PACKAGE, M::TYPE),
+                &qos,
+            )
+            .map_err(ros)?;
+        self.node.create_subscription(&t, None).map_err(ros)
+    }
+}
+
+/// Publishes `message`, naming the topic on failure.
+pub fn publish<M: RosMessage>(publisher: &Publisher<M>, topic: &str, message: M) -> Result<()> {
+    publisher
+        .publish(message)
+        .map_err(|e| RealError::Ros(format!("publishing on {topic}: {e:?}")))
+}
+
+/// How often a wait looks for new messages.
+const POLL: Duration = Duration::from_millis(2);
+
+/// Waits at most `timeout` for the next message on `sub`.
+pub fn wait_next<M: RosMessage>(
+    sub: &Subscription<M>,
+    topic: &str,
+    what: &str,
+    timeout: Duration,
+) -> Result<M> {
+    let start = Instant::now();
+    loop {
+        match sub.take() {
+            Ok(Some((m, _))) => return Ok(m),
+            Ok(None) => {}
+            Err(e) => return Err(RealError::Ros(format!("reading {topic}: {e:?}"))),
+        }
+        if start.elapsed() >= timeout {
+            return Err(RealError::Timeout {
+                what: what.into(),
+                topic: topic.into(),
+                waited_s: start.elapsed().as_secs_f64(),
+                hint: "is the camera/robot node running, on the same ROS_DOMAIN_ID and network?"
+                    .into(),
+            });
+        }
+        std::thread::sleep(POLL);
+    }
+}
+
+/// Waits at most `timeout` for a message on `sub`, then returns the newest one that arrived
+/// without waiting further (older ones are dropped).
+pub fn wait_latest<M: RosMessage>(
+    sub: &Subscription<M>,
+    topic: &str,
+    what: &str,
+    timeout: Duration,
+) -> Result<M> {
+    let mut newest = wait_next(sub, topic, what, timeout)?;
+    while let Ok(Some((m, _))) = sub.take() {
+        newest = m;
+    }
+    Ok(newest)
+}
