@@ -220,7 +220,7 @@ impl RealConfig {
         }
         let w = &self.workspace;
         for k in 0..3 {
-            if !(w.min[k] < w.max[k]) {
+            if w.min[k] >= w.max[k] || w.min[k].is_nan() || w.max[k].is_nan() {
                 return Err(RealError::Config(format!(
                     "workspace.min[{k}] = {} must be below workspace.max[{k}] = {}",
                     w.min[k], w.max[k]

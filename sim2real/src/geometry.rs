@@ -32,7 +32,7 @@ impl Pose {
     /// translation `t`. Errors on a zero quaternion.
     pub fn from_quaternion(q: [f64; 4], t: Vec3) -> Result<Self> {
         let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
-        if !(n > 1e-9) || !n.is_finite() {
+        if n.is_nan() || n <= 1e-9 || !n.is_finite() {
             return Err(RealError::Geometry(format!(
                 "quaternion {q:?} has no direction; give (w, x, y, z) with a non-zero norm"
             )));
