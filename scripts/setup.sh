@@ -32,6 +32,12 @@ if ! .venv/bin/python -c "import mujoco, sys; sys.exit(mujoco.__version__ != '$M
   say "installing mujoco==$MUJOCO_VERSION into .venv"
   .venv/bin/pip install -q --disable-pip-version-check "mujoco==$MUJOCO_VERSION"
 fi
+# rosbags: the bag tests cross-check drape's ROS 2 bags with an independent reader
+ROSBAGS_VERSION=0.11.9
+if ! .venv/bin/python -c "import importlib.metadata as m, sys; sys.exit(m.version('rosbags') != '$ROSBAGS_VERSION')" >/dev/null 2>&1; then
+  say "installing rosbags==$ROSBAGS_VERSION into .venv"
+  .venv/bin/pip install -q --disable-pip-version-check "rosbags==$ROSBAGS_VERSION"
+fi
 SITE="$(.venv/bin/python -c 'import mujoco, os; print(os.path.dirname(mujoco.__file__))')"
 LIB="$SITE/libmujoco.so.$MUJOCO_VERSION"
 [ -f "$LIB" ] || { echo "[setup] $LIB not found in the mujoco wheel" >&2; exit 1; }

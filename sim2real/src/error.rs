@@ -33,6 +33,9 @@ pub enum RealError {
         /// What to check.
         hint: String,
     },
+    /// Writing or reading a bag failed.
+    #[error("bag {0}")]
+    Bag(String),
     /// A geometric computation has no answer (a ray parallel to the table, a singular pose).
     #[error("geometry: {0}")]
     Geometry(String),

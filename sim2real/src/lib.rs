@@ -3,7 +3,7 @@
 //!
 //! Modules: [`config`] (the cell's TOML), [`geometry`] (poses, intrinsics, tag calibration),
 //! [`motion`] (pick-and-place trajectories), [`safety`] (the envelope), [`msgs`] (ROS 2 message
-//! types), [`ros`] (the ROS 2 link over DDS, with bounded waits).
+//! types), [`ros`] (the ROS 2 link over DDS, with bounded waits), [`bag`] (ROS 2 bags in MCAP).
 //!
 //! ```
 //! use drape_sim2real::config::RealConfig;
@@ -13,6 +13,7 @@
 //! ```
 #![deny(missing_docs)]
 
+pub mod bag;
 pub mod config;
 pub mod error;
 pub mod geometry;

@@ -149,25 +149,86 @@ pub struct GripperCommand {
     pub max_effort: f64,
 }
 
-/// The ROS 2 type name of each message, for topic creation.
+/// The ROS 2 type of each message: its name, for topics, and its `.msg` definition with those
+/// of the types it uses, for bag files (the `ros2msg` schema encoding).
 pub trait RosMessage: ros2_client::Message + std::fmt::Debug + 'static {
     /// Package (`sensor_msgs`).
     const PACKAGE: &'static str;
     /// Type (`Image`).
     const TYPE: &'static str;
+    /// The definition, then each dependency as `MSG: pkg/Type` after a line of 80 `=`.
+    fn definition() -> String;
+    /// `pkg/msg/Type`, as bags name types.
+    fn full_name() -> String {
+        format!("{}/msg/{}", Self::PACKAGE, Self::TYPE)
+    }
+}
+
+const TIME: (&str, &str) = ("builtin_interfaces/Time", "int32 sec\nuint32 nanosec\n");
+const HEADER: (&str, &str) = (
+    "std_msgs/Header",
+    "builtin_interfaces/Time stamp\nstring frame_id\n",
+);
+const ROI: (&str, &str) = (
+    "sensor_msgs/RegionOfInterest",
+    "uint32 x_offset\nuint32 y_offset\nuint32 height\nuint32 width\nbool do_rectify\n",
+);
+const POSE: (&str, &str) = (
+    "geometry_msgs/Pose",
+    "geometry_msgs/Point position\ngeometry_msgs/Quaternion orientation\n",
+);
+const POINT: (&str, &str) = ("geometry_msgs/Point", "float64 x\nfloat64 y\nfloat64 z\n");
+const QUATERNION: (&str, &str) = (
+    "geometry_msgs/Quaternion",
+    "float64 x\nfloat64 y\nfloat64 z\nfloat64 w\n",
+);
+
+fn with_dependencies(main: &str, deps: &[(&str, &str)]) -> String {
+    let mut s = main.to_string();
+    for (name, def) in deps {
+        s.push_str(&format!("{}\nMSG: {name}\n{def}", "=".repeat(80)));
+    }
+    s
 }
 
 macro_rules! ros_message {
-    ($t:ty, $pkg:literal, $name:literal) => {
+    ($t:ty, $pkg:literal, $name:literal, $def:expr, [$($dep:expr),*]) => {
         impl RosMessage for $t {
             const PACKAGE: &'static str = $pkg;
             const TYPE: &'static str = $name;
+            fn definition() -> String {
+                with_dependencies($def, &[$($dep),*])
+            }
         }
         impl ros2_client::Message for $t {}
     };
 }
 
-ros_message!(Image, "sensor_msgs", "Image");
-ros_message!(CameraInfo, "sensor_msgs", "CameraInfo");
-ros_message!(PoseStamped, "geometry_msgs", "PoseStamped");
-ros_message!(GripperCommand, "control_msgs", "GripperCommand");
+ros_message!(
+    Image,
+    "sensor_msgs",
+    "Image",
+    "std_msgs/Header header\nuint32 height\nuint32 width\nstring encoding\nuint8 is_bigendian\nuint32 step\nuint8[] data\n",
+    [HEADER, TIME]
+);
+ros_message!(
+    CameraInfo,
+    "sensor_msgs",
+    "CameraInfo",
+    "std_msgs/Header header\nuint32 height\nuint32 width\nstring distortion_model\nfloat64[] d\nfloat64[9] k\nfloat64[9] r\nfloat64[12] p\nuint32 binning_x\nuint32 binning_y\nsensor_msgs/RegionOfInterest roi\n",
+    [HEADER, TIME, ROI]
+);
+ros_message!(
+    PoseStamped,
+    "geometry_msgs",
+    "PoseStamped",
+    "std_msgs/Header header\ngeometry_msgs/Pose pose\n",
+    [HEADER, TIME, POSE, POINT, QUATERNION]
+);
+ros_message!(
+    GripperCommand,
+    "control_msgs",
+    "GripperCommand",
+    "float64 position\nfloat64 max_effort\n",
+    []
+);
