@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up everything drape needs on a fresh Debian machine; safe to run again (idempotent).
-#   - Debian packages: python3-venv (only if Python cannot make a venv)
+#   - Debian packages: python3-venv (only if Python cannot make a venv); OpenCV and clang for
+#     the real-robot crate's perception (libopencv-dev clang libclang-dev, only if missing)
 #   - the project venv .venv with the MuJoCo 3.17.0 wheel (it carries libmujoco.so.3.17.0)
 #   - .venv/mujoco-lib/libmujoco.so for linking (.cargo/config.toml points mujoco-rs there)
 #   - the dynamic loader told about that folder (/etc/ld.so.conf.d/drape-mujoco.conf), so
@@ -17,6 +18,13 @@ say() { printf '[setup] %s\n' "$*"; }
 if ! command -v cargo >/dev/null 2>&1; then
   echo "[setup] cargo is missing: install the Rust toolchain (rustup) first, then run this again" >&2
   exit 1
+fi
+# OpenCV 4 (with the contrib aruco module) and libclang, which the opencv crate's bindings need
+if ! pkg-config --exists opencv4 2>/dev/null || ! command -v clang >/dev/null 2>&1 \
+  || ! ls /usr/lib/llvm-*/lib/libclang*.so* >/dev/null 2>&1; then
+  say "installing OpenCV and clang (Debian: libopencv-dev clang libclang-dev)"
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends libopencv-dev clang libclang-dev pkg-config
 fi
 PYTHON="${PYTHON:-python3}"
 if ! "$PYTHON" -m venv --help >/dev/null 2>&1 || ! "$PYTHON" -c "import ensurepip" >/dev/null 2>&1; then

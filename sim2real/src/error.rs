@@ -33,6 +33,9 @@ pub enum RealError {
         /// What to check.
         hint: String,
     },
+    /// Perception (OpenCV) failed or got a malformed frame.
+    #[error("perception: {0}")]
+    Perception(String),
     /// Writing or reading a bag failed.
     #[error("bag {0}")]
     Bag(String),

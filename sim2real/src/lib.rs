@@ -19,6 +19,7 @@ pub mod error;
 pub mod geometry;
 pub mod motion;
 pub mod msgs;
+pub mod perception;
 pub mod ros;
 pub mod safety;
 
