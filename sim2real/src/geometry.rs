@@ -147,7 +147,10 @@ impl Pose {
     }
 }
 
-/// Pinhole intrinsics of the (undistorted) camera image, as in `sensor_msgs/CameraInfo`'s `K`.
+/// Pinhole intrinsics of the (undistorted) camera image, as in `sensor_msgs/CameraInfo`'s `K`,
+/// in OpenCV's pixel convention: pixel centres at integer coordinates. (drape's simulator
+/// [`Camera`](drape_envs::Camera) puts them at `+0.5`; [`Calibration::observation_camera`] and
+/// [`ImageMap`] convert.)
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Intrinsics {
@@ -184,7 +187,9 @@ impl Intrinsics {
 }
 
 /// How observation pixels relate to the native camera image: a square crop, then a downsize
-/// by `scale` (native pixels per observation pixel).
+/// by `scale` (native pixels per observation pixel). Observation coordinates follow drape's
+/// convention (pixel `(c, r)` spans `[c, c+1) × [r, r+1)`), native ones OpenCV's (pixel centres
+/// at integers).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ImageMap {
     /// Left column of the crop in the native image.
@@ -196,19 +201,19 @@ pub struct ImageMap {
 }
 
 impl ImageMap {
-    /// The native image point of observation point `(u, v)` (pixel centres map to centres).
+    /// The native image point (OpenCV convention) of observation point `(u, v)`.
     pub fn native(&self, u: f64, v: f64) -> (f64, f64) {
         (
-            f64::from(self.crop_x) + u * self.scale,
-            f64::from(self.crop_y) + v * self.scale,
+            f64::from(self.crop_x) + u * self.scale - 0.5,
+            f64::from(self.crop_y) + v * self.scale - 0.5,
         )
     }
 
-    /// The observation point of native image point `(u, v)`.
+    /// The observation point of native image point `(u, v)` (OpenCV convention).
     pub fn observation(&self, u: f64, v: f64) -> (f64, f64) {
         (
-            (u - f64::from(self.crop_x)) / self.scale,
-            (v - f64::from(self.crop_y)) / self.scale,
+            (u + 0.5 - f64::from(self.crop_x)) / self.scale,
+            (v + 0.5 - f64::from(self.crop_y)) / self.scale,
         )
     }
 }
@@ -256,8 +261,8 @@ impl Calibration {
             height: size,
             fx: i.fx / map.scale,
             fy: i.fy / map.scale,
-            cx: (i.cx - f64::from(map.crop_x)) / map.scale,
-            cy: (i.cy - f64::from(map.crop_y)) / map.scale,
+            cx: (i.cx + 0.5 - f64::from(map.crop_x)) / map.scale,
+            cy: (i.cy + 0.5 - f64::from(map.crop_y)) / map.scale,
             rotation: tag_t_camera.rotation,
             position: tag_t_camera.translation,
         }
@@ -382,7 +387,10 @@ mod tests {
             let p_base = base_t_tag.apply(p_tag);
             let (nu, nv, nd) = cal.base_to_pixel(p_base).unwrap();
             let (ou, ov) = map.observation(nu, nv);
-            assert!((u - ou).abs() < 1e-9 && (v - ov).abs() < 1e-9 && (d - nd).abs() < 1e-12);
+            assert!(
+                (u - ou).abs() < 1e-9 && (v - ov).abs() < 1e-9 && (d - nd).abs() < 1e-12,
+                "{u} {ou} {v} {ov} {d} {nd}"
+            );
             assert!(close(
                 base_t_tag.apply(cam.deproject(u, v, d)),
                 cal.pixel_to_base(nu, nv, nd),

@@ -1,7 +1,8 @@
 //! The real-robot side of drape (thesis chapter 5): the configuration of a real cell, camera
 //! calibration through an AprilTag, pick-and-place motion generation and the safety envelope.
 //!
-//! Modules: [`config`] (the cell's TOML), [`geometry`] (poses, intrinsics, tag calibration),
+//! Modules: [`config`] (the cell's TOML), [`geometry`] (poses, intrinsics, the calibration chain), [`calibration`] (AprilTag
+//! detection and `solvePnP`), [`perception`] (OpenCV: the observation from a native frame),
 //! [`motion`] (pick-and-place trajectories), [`safety`] (the envelope), [`msgs`] (ROS 2 message
 //! types), [`ros`] (the ROS 2 link over DDS, with bounded waits), [`bag`] (ROS 2 bags in MCAP).
 //!
@@ -14,6 +15,7 @@
 #![deny(missing_docs)]
 
 pub mod bag;
+pub mod calibration;
 pub mod config;
 pub mod error;
 pub mod geometry;
