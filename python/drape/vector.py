@@ -1,0 +1,177 @@
+"""``DrapeVectorEnv``: several drape environments stepped in parallel on Rust threads, as a
+Gymnasium ``VectorEnv`` (what ``gym.make_vec("drape/...", n)`` builds by default)."""
+
+from __future__ import annotations
+
+from typing import Any, Sequence
+
+import numpy as np
+from gymnasium.vector import AutoresetMode, VectorEnv
+from gymnasium.vector.utils import batch_space
+
+from drape import _drape
+from drape.spaces import action_space, as_action, as_seed, observation_space
+
+_MODES = {
+    AutoresetMode.NEXT_STEP: "next_step",
+    AutoresetMode.SAME_STEP: "same_step",
+    AutoresetMode.DISABLED: "disabled",
+}
+
+
+class DrapeVectorEnv(VectorEnv):
+    """``num_envs`` copies of one drape env, each on its own Rust worker thread; a step runs
+    them in parallel with the GIL released.
+
+    Observations are batched dicts (``rgb`` ``(n, H, W, 3)``, ``depth`` and ``mask``
+    ``(n, H, W)``), rewards/terminations/truncations arrays of length ``n``, and ``infos``
+    Gymnasium's vector form (each key an array, with a ``_key`` mask). ``infos["goal"]`` holds
+    every sub-env's active goal; after a reset of a tracking task ``infos["subgoals"]`` its
+    sub-goals. Episodes end at the task's horizon (``max_episode_steps``), truncated.
+
+    Seeding follows Gymnasium: ``reset(seed=s)`` seeds sub-env ``i`` with ``s + i`` (a list
+    seeds each sub-env with its own entry); ``reset()`` continues every sub-env's stream.
+
+    Autoreset: ``autoreset_mode`` is Gymnasium's ``AutoresetMode`` (default ``NEXT_STEP``: the
+    step after an episode ended resets that sub-env and ignores its action; ``SAME_STEP``: it
+    is reset within the step and ``infos["final_obs"]``/``infos["final_info"]`` hold the last
+    observation and info; ``DISABLED``: call ``reset(options={"reset_mask": mask})``).
+
+    Args:
+        env_id: the registered id.
+        num_envs: number of sub-environments (threads).
+        autoreset_mode: an ``AutoresetMode`` or its value as a string.
+        image_size: observation size in pixels.
+        domain_randomization: randomise the domain per episode.
+        max_episode_steps: episode length; ``None`` is the task's horizon.
+        render_mode: only ``None`` (render a single :class:`drape.DrapeEnv` for pictures).
+    """
+
+    def __init__(
+        self,
+        env_id: str,
+        num_envs: int = 1,
+        *,
+        autoreset_mode: AutoresetMode | str = AutoresetMode.NEXT_STEP,
+        image_size: int = 64,
+        domain_randomization: bool = False,
+        max_episode_steps: int | None = None,
+        render_mode: str | None = None,
+    ) -> None:
+        if render_mode is not None:
+            raise ValueError(
+                f"render_mode {render_mode!r} is not supported by DrapeVectorEnv; use None "
+                "(render a single drape.DrapeEnv for pictures)"
+            )
+        try:
+            mode = AutoresetMode(autoreset_mode)
+        except ValueError as e:
+            raise ValueError(
+                f"autoreset_mode {autoreset_mode!r} is not known; use one of "
+                f"{[m.value for m in AutoresetMode]}"
+            ) from e
+        self._env = _drape.RustVectorEnv(
+            env_id,
+            int(num_envs),
+            autoreset=_MODES[mode],
+            image_size=int(image_size),
+            domain_randomization=bool(domain_randomization),
+            max_episode_steps=max_episode_steps,
+        )
+        self.num_envs = int(num_envs)
+        self.render_mode = None
+        self.metadata = {"autoreset_mode": mode, "render_modes": []}
+        self.single_observation_space = observation_space(
+            self._env.height, self._env.width, self._env.max_depth
+        )
+        self.single_action_space = action_space()
+        self.observation_space = batch_space(self.single_observation_space, self.num_envs)
+        self.action_space = batch_space(self.single_action_space, self.num_envs)
+        self._autoreset_mode = mode
+
+    def reset(
+        self,
+        *,
+        seed: int | Sequence[int] | None = None,
+        options: dict[str, Any] | None = None,
+    ) -> tuple[dict, dict]:
+        """Resets sub-envs; ``options={"reset_mask": mask}`` resets only those where ``mask``
+        is true (``AutoresetMode.DISABLED``), every other option is an error."""
+        mask = None
+        if options:
+            unknown = set(options) - {"reset_mask"}
+            if unknown:
+                raise ValueError(
+                    f"unknown reset options {sorted(unknown)}; the only option is 'reset_mask'"
+                )
+            mask = np.asarray(options["reset_mask"], dtype=bool)
+            if mask.shape != (self.num_envs,):
+                raise ValueError(
+                    f"reset_mask has shape {mask.shape}, expected ({self.num_envs},)"
+                )
+        if isinstance(seed, (list, tuple)) or mask is not None:
+            return self._reset_each(seed, mask)
+        super().reset(seed=seed)
+        obs, infos, goals, subgoals = self._env.reset(as_seed(seed))
+        return obs, self._infos(infos, goals, subgoals)
+
+    def _reset_each(self, seed: Any, mask: np.ndarray | None) -> tuple[dict, dict]:
+        """Resets sub-envs one by one (a seed list, or a reset mask)."""
+        super().reset(seed=None if isinstance(seed, (list, tuple)) else seed)
+        if isinstance(seed, (list, tuple)):
+            if len(seed) != self.num_envs:
+                raise ValueError(
+                    f"{len(seed)} seeds given for {self.num_envs} sub-environments; give one each"
+                )
+            seeds = [as_seed(s) for s in seed]
+        else:
+            s = as_seed(seed)
+            seeds = [None if s is None else s + i for i in range(self.num_envs)]
+        if mask is None:
+            mask = np.ones(self.num_envs, dtype=bool)
+        rows: list[dict | None] = [None] * self.num_envs
+        infos: dict = {}
+        for i in np.flatnonzero(mask):
+            o, info, goal, sub = self._env.reset_one(int(i), seeds[i])
+            rows[i] = o
+            info["goal"] = goal
+            if sub is not None:
+                info["subgoals"] = sub
+            infos = self._add_info(infos, info, int(i))
+        obs = {
+            key: np.stack(
+                [
+                    r[key] if r is not None else np.zeros(space.shape, space.dtype)
+                    for r in rows
+                ]
+            )
+            for key, space in self.single_observation_space.spaces.items()
+        }
+        return obs, infos
+
+    def step(self, actions: Any) -> tuple[dict, np.ndarray, np.ndarray, np.ndarray, dict]:
+        """Steps every sub-env with its row of ``actions`` (shape ``(num_envs, 6)``)."""
+        a = as_action(actions, (self.num_envs,))
+        obs, rewards, terminated, truncated, infos, goals, subgoals, finals = self._env.step(a)
+        if self._autoreset_mode == AutoresetMode.SAME_STEP:
+            merged: dict = {}
+            for i, info in enumerate(infos):
+                info["goal"] = goals[i]
+                if finals[i] is not None:
+                    merged = self._add_info(
+                        merged, {"final_obs": finals[i], "final_info": info}, i
+                    )
+                else:
+                    merged = self._add_info(merged, info, i)
+            return obs, rewards, terminated, truncated, merged
+        return obs, rewards, terminated, truncated, self._infos(infos, goals, subgoals)
+
+    def _infos(self, infos: list[dict], goals: list, subgoals: list) -> dict:
+        out: dict = {}
+        for i, info in enumerate(infos):
+            info["goal"] = goals[i]
+            if subgoals[i] is not None:
+                info["subgoals"] = subgoals[i]
+            out = self._add_info(out, info, i)
+        return out
+

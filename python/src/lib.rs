@@ -1,0 +1,55 @@
+//! `drape._drape`: the Rust half of the `drape` Python package.
+//!
+//! It exposes the environments of `drape-envs` (every id, the tracking ones built with the
+//! oracle's reference demonstrations through `drape_oracle::make`) as two small classes,
+//! [`env::RustEnv`] and [`vector::RustVectorEnv`], that the Python half (`drape/env.py`,
+//! `drape/vector.py`) wraps into Gymnasium's `Env` and `VectorEnv`. The split keeps the
+//! Gymnasium protocol (spaces, seeding bookkeeping, wrappers) in Python, where Gymnasium's own
+//! checker sees it, and everything that costs time in Rust, with the GIL released.
+//!
+//! Design decisions:
+//! - Observations are handed to numpy without copying (`into_pyarray` takes ownership of the
+//!   `ndarray` buffers), so a step costs one small allocation per image on the Python side.
+//! - `info` is converted from its JSON form value by value (numbers, strings, lists, dicts).
+//! - Errors are mapped to Python exceptions by kind in [`error`]: bad actions and bad
+//!   arguments raise `ValueError`, a step that needs a reset raises `RuntimeError`, anything
+//!   else `drape.DrapeError`.
+#![deny(missing_docs)]
+
+use pyo3::prelude::*;
+
+pub mod bench;
+pub mod convert;
+pub mod env;
+pub mod error;
+pub mod vector;
+
+/// Every registered environment as `(id, description, horizon, stages, stage_budget)`;
+/// `stages` and `stage_budget` are `None` for the short-horizon tasks.
+#[pyfunction]
+fn registry() -> Vec<(String, String, usize, Option<usize>, Option<usize>)> {
+    drape_envs::registry()
+        .into_iter()
+        .map(|s| {
+            let tracking = s.task.tracking;
+            (
+                s.id,
+                s.description,
+                s.task.horizon,
+                tracking.map(|t| t.stages()),
+                tracking.map(|t| t.budget()),
+            )
+        })
+        .collect()
+}
+
+/// The Python module `drape._drape`.
+#[pymodule]
+fn _drape(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("DrapeError", m.py().get_type::<error::DrapeError>())?;
+    m.add_class::<env::RustEnv>()?;
+    m.add_class::<vector::RustVectorEnv>()?;
+    m.add_function(wrap_pyfunction!(registry, m)?)?;
+    m.add_function(wrap_pyfunction!(bench::rust_step_loop, m)?)?;
+    Ok(())
+}
