@@ -1,0 +1,99 @@
+"""Vector envs: the Rust-threaded DrapeVectorEnv and Gymnasium's sync vector env."""
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.vector import AutoresetMode
+
+import drape
+from conftest import ROPE_ID, TRACKING_ID, assert_obs_equal
+
+N = 3
+
+
+def test_make_vec_defaults_to_rust_threads_and_batches():
+    envs = gym.make_vec(ROPE_ID, num_envs=N)
+    assert isinstance(envs, drape.DrapeVectorEnv)
+    obs, infos = envs.reset(seed=10)
+    assert obs["rgb"].shape == (N, 64, 64, 3) and obs["rgb"].dtype == np.uint8
+    assert obs["depth"].shape == (N, 64, 64) and obs["depth"].dtype == np.float32
+    assert obs["mask"].shape == (N, 64, 64) and obs["mask"].dtype == np.uint8
+    assert obs in envs.observation_space
+    assert infos["iou"].shape == (N,) and infos["_iou"].all()
+    assert infos["goal"]["mask"].shape == (N, 64, 64)
+    obs, rewards, term, trunc, infos = envs.step(envs.action_space.sample())
+    assert rewards.shape == (N,) and rewards.dtype == np.float64
+    assert term.shape == trunc.shape == (N,) and term.dtype == bool
+    np.testing.assert_array_equal(rewards, infos["iou"])
+    envs.close()
+
+
+def test_vector_matches_single_envs_seeded_with_seed_plus_i():
+    envs = drape.DrapeVectorEnv(ROPE_ID, N)
+    obs, _ = envs.reset(seed=20)
+    actions = np.random.default_rng(0).uniform(-1, 1, (N, 6)).astype(np.float32)
+    vobs, vrew, *_ = envs.step(actions)
+    for i in range(N):
+        single = drape.DrapeEnv(ROPE_ID)
+        o, _ = single.reset(seed=20 + i)
+        assert_obs_equal(o, {k: v[i] for k, v in obs.items()})
+        o, r, *_ = single.step(actions[i])
+        assert_obs_equal(o, {k: v[i] for k, v in vobs.items()})
+        assert r == vrew[i]
+
+
+def test_sync_vector_env_gives_the_same_batches():
+    rust = gym.make_vec(ROPE_ID, num_envs=2)
+    sync = gym.make_vec(ROPE_ID, num_envs=2, vectorization_mode="sync")
+    a, _ = rust.reset(seed=4)
+    b, _ = sync.reset(seed=4)
+    assert_obs_equal(a, b)
+    actions = np.random.default_rng(1).uniform(-1, 1, (2, 6)).astype(np.float32)
+    a, ra, *_ = rust.step(actions)
+    b, rb, *_ = sync.step(actions)
+    assert_obs_equal(a, b)
+    np.testing.assert_array_equal(ra, rb)
+
+
+def test_seed_list_and_reset_mask():
+    envs = drape.DrapeVectorEnv(ROPE_ID, 2, autoreset_mode=AutoresetMode.DISABLED)
+    a, _ = envs.reset(seed=[5, 9])
+    b, _ = envs.reset(seed=5)
+    assert_obs_equal({k: v[0] for k, v in a.items()}, {k: v[0] for k, v in b.items()})
+    c, infos = envs.reset(seed=8, options={"reset_mask": [False, True]})
+    assert infos["_iou"].tolist() == [False, True]  # sub-env 1 got seed 8 + 1
+    assert_obs_equal({k: v[1] for k, v in a.items()}, {k: v[1] for k, v in c.items()})
+
+
+@pytest.mark.parametrize("mode", [AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP])
+def test_autoreset_at_the_horizon(mode):
+    envs = drape.DrapeVectorEnv(ROPE_ID, 2, autoreset_mode=mode, max_episode_steps=2)
+    envs.reset(seed=0)
+    zero = np.zeros((2, 6), np.float32) + 0.9  # picks off the rope: no physics
+    envs.step(zero)
+    obs, rewards, term, trunc, infos = envs.step(zero)
+    assert trunc.all()
+    if mode == AutoresetMode.SAME_STEP:
+        assert infos["_final_obs"].all()
+        assert infos["final_obs"][0]["mask"].shape == (64, 64)
+    else:
+        obs, rewards, term, trunc, infos = envs.step(zero)  # the reset step
+        assert not trunc.any() and (rewards == 0).all()
+    obs, rewards, term, trunc, infos = envs.step(zero)
+    assert not trunc.any()
+
+
+def test_tracking_vector_env_carries_subgoals():
+    envs = gym.make_vec(TRACKING_ID, num_envs=2)
+    _, infos = envs.reset(seed=0)
+    assert infos["subgoals"]["rgb"].shape == (2, 4, 64, 64, 3)
+    assert infos["goal"]["rgb"].shape == (2, 64, 64, 3)
+
+
+def test_bad_vector_actions():
+    envs = drape.DrapeVectorEnv(ROPE_ID, 2)
+    envs.reset(seed=0)
+    with pytest.raises(ValueError, match=r"expected \(2, 6\)"):
+        envs.step(np.zeros((3, 6)))
+    with pytest.raises(ValueError, match="finite number in"):
+        envs.step(np.full((2, 6), np.nan))
