@@ -71,6 +71,11 @@ pub enum EnvError {
     /// The environment checker found a violation of the `Env` contract.
     #[error("check_env: {0}")]
     Check(String),
+    /// A Python environment driven through the `python` feature raised an exception (its text
+    /// and traceback), or its spaces cannot be represented.
+    #[cfg(feature = "python")]
+    #[error("python: {0}")]
+    Python(String),
 }
 
 /// Result alias for this crate.

@@ -26,6 +26,8 @@ pub mod metrics;
 pub mod obs;
 pub mod physics;
 pub mod pickpull;
+#[cfg(feature = "python")]
+pub mod python;
 pub mod registry;
 pub mod render;
 pub mod scenes;

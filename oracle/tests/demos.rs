@@ -170,7 +170,10 @@ fn conform(id: &str) {
             .then_some(spec.task.horizon),
     };
     drape_envs::check_env(&mut env, &opts).unwrap_or_else(|e| panic!("{id}: {e}"));
-    assert_eq!(spec.task.horizon, env.subgoals().len() * env.stage_budget().unwrap());
+    assert_eq!(
+        spec.task.horizon,
+        env.subgoals().len() * env.stage_budget().unwrap()
+    );
 }
 
 #[test]

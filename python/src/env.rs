@@ -48,15 +48,15 @@ pub struct RustEnv {
 
 impl RustEnv {
     fn env_mut(&mut self) -> PyResult<&mut ManipEnv> {
-        self.env
-            .get_mut()
-            .map_err(|_| PyRuntimeError::new_err("the environment panicked earlier; make a new one"))
+        self.env.get_mut().map_err(|_| {
+            PyRuntimeError::new_err("the environment panicked earlier; make a new one")
+        })
     }
 
     fn env_ref(&self) -> PyResult<MutexGuard<'_, ManipEnv>> {
-        self.env
-            .lock()
-            .map_err(|_| PyRuntimeError::new_err("the environment panicked earlier; make a new one"))
+        self.env.lock().map_err(|_| {
+            PyRuntimeError::new_err("the environment panicked earlier; make a new one")
+        })
     }
 }
 

@@ -137,7 +137,10 @@ pub struct RustVectorEnv {
 }
 
 /// Per sub-env extras a reply carries: goal and sub-goals, as Python dicts (or None).
-type Extras<'py> = (Vec<Option<Bound<'py, PyDict>>>, Vec<Option<Bound<'py, PyDict>>>);
+type Extras<'py> = (
+    Vec<Option<Bound<'py, PyDict>>>,
+    Vec<Option<Bound<'py, PyDict>>>,
+);
 
 impl RustVectorEnv {
     fn env_mut(&mut self) -> PyResult<&mut VectorEnv<WithGoal>> {
