@@ -5,6 +5,9 @@
 #   - .venv/mujoco-lib/libmujoco.so for linking (.cargo/config.toml points mujoco-rs there)
 #   - the dynamic loader told about that folder (/etc/ld.so.conf.d/drape-mujoco.conf), so
 #     plain `cargo build/test/run` and the built binaries work with no exported variables.
+#   - the Python side: gymnasium, maturin and pytest (pinned) in .venv, and the `drape` Python
+#     package (python/) built with maturin and installed into .venv, rebuilt only when its
+#     sources (or those of the crates it wraps) changed.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
@@ -44,4 +47,24 @@ if [ "$(cat "$CONF" 2>/dev/null)" != "$ROOT/.venv/mujoco-lib" ]; then
   echo "$ROOT/.venv/mujoco-lib" | $SUDO tee "$CONF" >/dev/null
 fi
 $SUDO ldconfig
-say "ready: MuJoCo $MUJOCO_VERSION at $LIB"
+
+PY_PINS=(gymnasium==1.4.0 maturin==1.16.0 pytest==9.2.0)
+if ! .venv/bin/python -c 'import importlib.metadata as m, sys
+sys.exit(any(m.version(n) != v for n, v in (p.split("==") for p in sys.argv[1:])))' "${PY_PINS[@]}" >/dev/null 2>&1; then
+  say "installing ${PY_PINS[*]} into .venv"
+  .venv/bin/pip install -q --disable-pip-version-check "${PY_PINS[@]}"
+fi
+# the drape Python package: rebuilt when the hash of everything it is built from changes
+STAMP=.venv/drape-python.stamp
+HASH="$(find Cargo.toml Cargo.lock python/Cargo.toml python/pyproject.toml python/build.rs \
+  python/src python/drape envs/Cargo.toml envs/src oracle/Cargo.toml oracle/src \
+  -type f ! -name '*.pyc' ! -name '*.so' -print0 | sort -z | xargs -0 sha256sum | sha256sum | cut -d' ' -f1)"
+if [ "$(cat "$STAMP" 2>/dev/null)" != "$HASH" ] || ! (cd / && "$ROOT/.venv/bin/python" -c "import drape") >/dev/null 2>&1; then
+  say "building the drape Python package (maturin, release) into .venv"
+  rm -rf target/wheels/drape
+  .venv/bin/maturin build --quiet --release -m python/Cargo.toml -i "$ROOT/.venv/bin/python" \
+    -o target/wheels/drape
+  .venv/bin/pip install -q --disable-pip-version-check --no-deps --force-reinstall target/wheels/drape/drape-*.whl
+  echo "$HASH" > "$STAMP"
+fi
+say "ready: MuJoCo $MUJOCO_VERSION at $LIB; Python package drape in .venv"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up what is missing, then runs every test: unit, integration, CLI end-to-end, doc tests,
-# examples (compiled), and the long random-action stability runs.
+# examples (compiled), the long random-action stability runs, the Python adapter of drape-envs
+# (feature `python`) and the Python package's pytest suite.
 #   DRAPE_ROPE_ACTIONS (default 10000) and DRAPE_CLOTH_ACTIONS (default 300) size the
 #   stability runs; the cloth runs at about 2 actions/s on one core, so its default is short.
 set -euo pipefail
@@ -10,3 +11,5 @@ cargo test --workspace --all-targets
 cargo test --workspace --doc
 DRAPE_ROPE_ACTIONS="${DRAPE_ROPE_ACTIONS:-10000}" DRAPE_CLOTH_ACTIONS="${DRAPE_CLOTH_ACTIONS:-300}" \
   cargo test -p drape-envs --test stability -- --ignored
+cargo test -p drape-envs --features python --test python_adapter
+.venv/bin/python -m pytest -q python/tests
