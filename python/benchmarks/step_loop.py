@@ -6,6 +6,10 @@ from Python; the Rust loop plays the same actions on the same env entirely in Ru
 ends, so both simulate exactly the same trajectory (their reward sums are compared). The ratio
 python/rust is the cost of crossing into Python per step.
 
+Both loops run on the calling thread (the Rust one with the GIL released), so besides wall time
+each also reports the thread's CPU time, which other load on a shared machine disturbs much less;
+each figure is the minimum over interleaved repeats.
+
     .venv/bin/python python/benchmarks/step_loop.py --json out/step_loop.json
 """
 
@@ -13,7 +17,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import statistics
 import time
 
 import gymnasium as gym
@@ -43,9 +46,10 @@ def record_actions(env_id: str, seed: int, n: int) -> np.ndarray:
     return out
 
 
-def python_loop(env_id: str, seed: int, actions: np.ndarray) -> tuple[float, float]:
+def python_loop(env_id: str, seed: int, actions: np.ndarray) -> tuple[float, float, float]:
+    """`(wall seconds, thread CPU seconds, sum of rewards)` of the loop in Python."""
     env = gym.make(env_id)
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.thread_time()
     total = 0.0
     env.reset(seed=seed)
     for a in actions:
@@ -53,7 +57,7 @@ def python_loop(env_id: str, seed: int, actions: np.ndarray) -> tuple[float, flo
         total += r
         if term or trunc:
             env.reset()
-    return time.perf_counter() - start, total
+    return time.perf_counter() - start, time.thread_time() - cpu, total
 
 
 def main() -> None:
@@ -68,69 +72,46 @@ def main() -> None:
     args = p.parse_args()
     ids = args.env or ["drape/FlattenRope-v0", "drape/SmoothCloth-v0"]
     results = []
+
+    def measure(env_id: str, actions: np.ndarray, label: str) -> dict:
+        n = len(actions)
+        rust, py = [], []
+        for _ in range(args.repeats):  # interleaved, so machine load hits both alike
+            rust.append(_drape.rust_step_loop(env_id, args.seed, actions))
+            py.append(python_loop(env_id, args.seed, actions))
+            if rust[-1][2] != py[-1][2]:
+                raise SystemExit(f"{env_id}: the loops diverged ({rust[-1][2]} vs {py[-1][2]})")
+        row = {"env": env_id, "actions": label, "n": n, "repeats": args.repeats}
+        for k, clock in (("wall", 0), ("cpu", 1)):
+            r = min(x[clock] for x in rust)
+            q = min(x[clock] for x in py)
+            row[f"rust_{k}_ms_per_step"] = 1e3 * r / n
+            row[f"python_{k}_ms_per_step"] = 1e3 * q / n
+            row[f"{k}_overhead_us_per_step"] = 1e6 * (q - r) / n
+            row[f"{k}_ratio"] = q / r
+        row["rust_all"] = rust
+        row["python_all"] = py
+        print(
+            f"{env_id:22s} {label:13s} {n:5d} steps | CPU: rust {row['rust_cpu_ms_per_step']:8.3f}"
+            f" python {row['python_cpu_ms_per_step']:8.3f} ms/step, ratio {row['cpu_ratio']:.4f}"
+            f" ({row['cpu_overhead_us_per_step']:+.1f} us/step) | wall: ratio {row['wall_ratio']:.4f}",
+            flush=True,
+        )
+        return row
+
     for env_id in ids:
         n = args.rope_actions if "Rope" in env_id else args.cloth_actions
         actions = record_actions(env_id, args.seed, n)  # also warms up caches
-        rust_t, py_t = [], []
-        for _ in range(args.repeats):  # interleaved, so machine load hits both alike
-            t, rust_sum = _drape.rust_step_loop(env_id, args.seed, actions)
-            rust_t.append(t)
-            t, py_sum = python_loop(env_id, args.seed, actions)
-            py_t.append(t)
-            if not np.isclose(rust_sum, py_sum, rtol=0, atol=1e-12):
-                raise SystemExit(f"{env_id}: the loops diverged (rewards {rust_sum} vs {py_sum})")
-        # the minimum is the estimate least disturbed by other load on the machine
-        r, q = min(rust_t), min(py_t)
-        row = {
-            "env": env_id,
-            "actions": n,
-            "repeats": args.repeats,
-            "rust_s": r,
-            "python_s": q,
-            "rust_ms_per_step": 1e3 * r / n,
-            "python_ms_per_step": 1e3 * q / n,
-            "overhead_us_per_step": 1e6 * (q - r) / n,
-            "ratio": q / r,
-            "rust_all_s": rust_t,
-            "python_all_s": py_t,
-        }
-        results.append(row)
-        print(
-            f"{env_id:28s} {n:4d} actions  rust {row['rust_ms_per_step']:8.2f} ms/step  "
-            f"python {row['python_ms_per_step']:8.2f} ms/step  "
-            f"overhead {row['overhead_us_per_step']:7.1f} us/step  ratio {row['ratio']:.4f}"
-        )
+        results.append(measure(env_id, actions, "mask picks"))
     # the pure per-step cost of Python: picks that miss the object take no physics step, so a
     # step is only the render, the checks and the conversions
     for env_id in ids[:1]:
-        n = args.miss_actions
-        actions = np.tile(np.array([0.98, 0.98, -1, 0, 0, 0], np.float32), (n, 1))
+        actions = np.tile(np.array([0.98, 0.98, -1, 0, 0, 0], np.float32), (args.miss_actions, 1))
         probe = gym.make(env_id)
         probe.reset(seed=args.seed)
         if probe.step(actions[0])[4]["grasped"]:
             raise SystemExit(f"{env_id}: the corner pick grasped the object; pick elsewhere")
-        rust_t, py_t = [], []
-        for _ in range(args.repeats):
-            rust_t.append(_drape.rust_step_loop(env_id, args.seed, actions)[0])
-            py_t.append(python_loop(env_id, args.seed, actions)[0])
-        r, q = min(rust_t), min(py_t)
-        row = {
-            "env": env_id + " (missed picks: no physics)",
-            "actions": n,
-            "repeats": args.repeats,
-            "rust_s": r,
-            "python_s": q,
-            "rust_ms_per_step": 1e3 * r / n,
-            "python_ms_per_step": 1e3 * q / n,
-            "overhead_us_per_step": 1e6 * (q - r) / n,
-            "ratio": q / r,
-        }
-        results.append(row)
-        print(
-            f"{env_id} missed picks, {n} actions: rust {row['rust_ms_per_step']:.3f} ms/step, "
-            f"python {row['python_ms_per_step']:.3f} ms/step: "
-            f"Python costs {row['overhead_us_per_step']:.1f} us per step"
-        )
+        results.append(measure(env_id, actions, "missed picks"))
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"drape": drape.__name__, "results": results}, f, indent=2)

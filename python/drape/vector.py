@@ -166,6 +166,10 @@ class DrapeVectorEnv(VectorEnv):
             return obs, rewards, terminated, truncated, merged
         return obs, rewards, terminated, truncated, self._infos(infos, goals, subgoals)
 
+    def close_extras(self, **kwargs: Any) -> None:
+        """Stops the worker threads (the sub-environments are dropped)."""
+        self._env = None
+
     def _infos(self, infos: list[dict], goals: list, subgoals: list) -> dict:
         out: dict = {}
         for i, info in enumerate(infos):
