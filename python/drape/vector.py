@@ -88,6 +88,7 @@ class DrapeVectorEnv(VectorEnv):
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         self._autoreset_mode = mode
+        self._last_obs: dict | None = None
 
     def reset(
         self,
@@ -113,6 +114,7 @@ class DrapeVectorEnv(VectorEnv):
             return self._reset_each(seed, mask)
         super().reset(seed=seed)
         obs, infos, goals, subgoals = self._env.reset(as_seed(seed))
+        self._last_obs = obs
         return obs, self._infos(infos, goals, subgoals)
 
     def _reset_each(self, seed: Any, mask: np.ndarray | None) -> tuple[dict, dict]:
@@ -138,21 +140,27 @@ class DrapeVectorEnv(VectorEnv):
             if sub is not None:
                 info["subgoals"] = sub
             infos = self._add_info(infos, info, int(i))
+        # sub-envs not reset keep their last observation (zeros before any)
+        last = self._last_obs
         obs = {
             key: np.stack(
                 [
-                    r[key] if r is not None else np.zeros(space.shape, space.dtype)
-                    for r in rows
+                    r[key]
+                    if r is not None
+                    else (last[key][i] if last is not None else np.zeros(space.shape, space.dtype))
+                    for i, r in enumerate(rows)
                 ]
             )
             for key, space in self.single_observation_space.spaces.items()
         }
+        self._last_obs = obs
         return obs, infos
 
     def step(self, actions: Any) -> tuple[dict, np.ndarray, np.ndarray, np.ndarray, dict]:
         """Steps every sub-env with its row of ``actions`` (shape ``(num_envs, 6)``)."""
         a = as_action(actions, (self.num_envs,))
         obs, rewards, terminated, truncated, infos, goals, subgoals, finals = self._env.step(a)
+        self._last_obs = obs
         if self._autoreset_mode == AutoresetMode.SAME_STEP:
             merged: dict = {}
             for i, info in enumerate(infos):

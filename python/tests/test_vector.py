@@ -63,6 +63,19 @@ def test_seed_list_and_reset_mask():
     c, infos = envs.reset(seed=8, options={"reset_mask": [False, True]})
     assert infos["_iou"].tolist() == [False, True]  # sub-env 1 got seed 8 + 1
     assert_obs_equal({k: v[1] for k, v in a.items()}, {k: v[1] for k, v in c.items()})
+    # the sub-env not reset keeps its observation
+    assert_obs_equal({k: v[0] for k, v in b.items()}, {k: v[0] for k, v in c.items()})
+
+
+def test_async_vector_env_works():
+    envs = gym.make_vec(ROPE_ID, num_envs=2, vectorization_mode="async")
+    obs, _ = envs.reset(seed=3)
+    single = drape.DrapeEnv(ROPE_ID)
+    o, _ = single.reset(seed=4)
+    assert_obs_equal(o, {k: v[1] for k, v in obs.items()})
+    obs, rewards, *_ = envs.step(np.zeros((2, 6), np.float32))
+    assert rewards.shape == (2,)
+    envs.close()
 
 
 @pytest.mark.parametrize("mode", [AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP])
