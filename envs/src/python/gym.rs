@@ -37,6 +37,8 @@ impl GymValue {
 }
 
 /// A Gymnasium space in a generic form.
+// `Box` is larger than the other variants; a space is built once per env, so that costs nothing.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq)]
 pub enum GymSpace {
     /// `Box(low, high, shape, dtype)`.
@@ -339,4 +341,3 @@ fn value_from_py(obs: &Bound<'_, PyAny>, space: &GymSpace) -> Result<GymValue> {
         _ => to_f64_array(obs).map(GymValue::Array),
     }
 }
-

@@ -72,4 +72,3 @@ impl Codec for ManipulationCodec {
         Ok(act.0.to_pyarray(py).into_any())
     }
 }
-
