@@ -162,15 +162,16 @@ class DrapeVectorEnv(VectorEnv):
         obs, rewards, terminated, truncated, infos, goals, subgoals, finals = self._env.step(a)
         self._last_obs = obs
         if self._autoreset_mode == AutoresetMode.SAME_STEP:
+            # an ended sub-env was reset within the step: its obs and "goal" are the new
+            # episode's, "final_obs"/"final_info" the last of the old one
             merged: dict = {}
             for i, info in enumerate(infos):
-                info["goal"] = goals[i]
                 if finals[i] is not None:
-                    merged = self._add_info(
-                        merged, {"final_obs": finals[i], "final_info": info}, i
-                    )
-                else:
-                    merged = self._add_info(merged, info, i)
+                    info = {"final_obs": finals[i], "final_info": info}
+                    if subgoals[i] is not None:
+                        info["subgoals"] = subgoals[i]
+                info["goal"] = goals[i]
+                merged = self._add_info(merged, info, i)
             return obs, rewards, terminated, truncated, merged
         return obs, rewards, terminated, truncated, self._infos(infos, goals, subgoals)
 
