@@ -1,0 +1,25 @@
+//! The real-robot side of drape (thesis chapter 5): the configuration of a real cell, camera
+//! calibration through an AprilTag, pick-and-place motion generation and the safety envelope.
+//!
+//! Modules: [`config`] (the cell's TOML), [`geometry`] (poses, intrinsics, tag calibration),
+//! [`motion`] (pick-and-place trajectories), [`safety`] (the envelope), [`msgs`] (ROS 2 message
+//! types), [`ros`] (the ROS 2 link over DDS, with bounded waits), [`bag`] (ROS 2 bags in MCAP).
+//!
+//! ```
+//! use drape_sim2real::config::RealConfig;
+//! let config = RealConfig::from_toml(include_str!("../config/example.toml"))?;
+//! assert_eq!(config.image_size, 64);
+//! # Ok::<(), drape_sim2real::RealError>(())
+//! ```
+#![deny(missing_docs)]
+
+pub mod bag;
+pub mod config;
+pub mod error;
+pub mod geometry;
+pub mod motion;
+pub mod msgs;
+pub mod ros;
+pub mod safety;
+
+pub use error::{RealError, Result};
