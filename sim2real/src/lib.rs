@@ -2,7 +2,8 @@
 //! calibration through an AprilTag, pick-and-place motion generation and the safety envelope.
 //!
 //! Modules: [`config`] (the cell's TOML), [`geometry`] (poses, intrinsics, the calibration chain), [`calibration`] (AprilTag
-//! detection and `solvePnP`), [`perception`] (OpenCV: the observation from a native frame),
+//! detection and `solvePnP`), [`perception`] (OpenCV: the observation from a native frame), [`camera_msgs`] (camera
+//! messages to frames and intrinsics),
 //! [`motion`] (pick-and-place trajectories), [`safety`] (the envelope), [`msgs`] (ROS 2 message
 //! types), [`ros`] (the ROS 2 link over DDS, with bounded waits), [`bag`] (ROS 2 bags in MCAP).
 //!
@@ -16,6 +17,7 @@
 
 pub mod bag;
 pub mod calibration;
+pub mod camera_msgs;
 pub mod config;
 pub mod error;
 pub mod geometry;
