@@ -31,6 +31,12 @@ enum Command {
     /// Performance benchmarks.
     #[command(subcommand)]
     Perf(PerfCommand),
+    /// Collect a random-policy dataset (sharded .npy files with a manifest; resumable).
+    Collect(commands::collect::CollectArgs),
+    /// Train a contrastive forward model on a collected dataset (checkpointed; resumable).
+    Train(commands::train::TrainArgs),
+    /// Print a trained model's held-out metrics on a dataset.
+    EvalModel(commands::eval_model::EvalModelArgs),
 }
 
 #[derive(Debug, Subcommand)]
@@ -38,6 +44,9 @@ enum PerfCommand {
     /// Pick-pulls/s, physics steps/s, env overhead over raw mj_step and 64x64 render time, for
     /// rope and cloth on one core.
     Env(commands::perf::PerfEnvArgs),
+    /// Training samples/s and single-image encode latency of the contrastive forward model on
+    /// random inputs.
+    Model(commands::perf_model::PerfModelArgs),
 }
 
 fn main() -> Result<()> {
@@ -46,6 +55,10 @@ fn main() -> Result<()> {
         Command::Envs => commands::envs::run(),
         Command::Rollout(a) => commands::rollout::run(&a)?,
         Command::Perf(PerfCommand::Env(a)) => commands::perf::run(&a)?,
+        Command::Perf(PerfCommand::Model(a)) => commands::perf_model::run(&a)?,
+        Command::Collect(a) => commands::collect::run(&a)?,
+        Command::Train(a) => commands::train::run(&a)?,
+        Command::EvalModel(a) => commands::eval_model::run(&a)?,
     }
     Ok(())
 }

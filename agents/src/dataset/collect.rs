@@ -1,0 +1,295 @@
+//! Collection of random-policy trajectories into sharded `.npy` files, in parallel over worker
+//! threads, resumable and deterministic for a seed.
+//!
+//! Shard `i` is collected from its own seed [`shard_seed`]`(seed, i)`, so its content does not
+//! depend on which worker runs it or in which order. Each trajectory resets the environment
+//! (a random start, with fresh domain randomisation if enabled) and applies `traj_len` random
+//! pick-pulls; an episode that terminates early (the object left the view, or the simulation
+//! diverged) is thrown away and replaced by the next episode seed, and the count is recorded.
+
+use std::collections::BTreeMap;
+use std::fs;
+use std::path::Path;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::mpsc;
+
+use drape_envs::{Env, EnvConfig, Observation, PickPull, PickPullSpace, Space, make};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+use super::error::DatasetError;
+use super::manifest::{
+    CollectConfig, FileRecord, MANIFEST_FILE, Manifest, ShardRecord, sha256_file, shard_file,
+    shard_path, shard_seed, splitmix,
+};
+use super::npy::{self, DType};
+use crate::progress::Progress;
+
+/// Most episodes thrown away per trajectory before the collection gives up.
+const MAX_ATTEMPTS_PER_TRAJECTORY: usize = 20;
+
+/// The arrays of one shard before they are written.
+struct ShardData {
+    rgb: Vec<u8>,
+    depth: Vec<f32>,
+    mask: Vec<u8>,
+    actions: Vec<f32>,
+    discarded: usize,
+}
+
+/// What [`collect`] did.
+#[derive(Debug, Clone)]
+pub struct CollectReport {
+    /// The final manifest.
+    pub manifest: Manifest,
+    /// Shards that were already finished and verified, hence skipped.
+    pub resumed_shards: usize,
+    /// Shards collected by this call.
+    pub collected_shards: usize,
+}
+
+/// Collects the dataset of `config` into `out` with `workers` threads.
+///
+/// A folder that already holds a manifest of the same settings is resumed: its finished shards
+/// are verified (sha256) and skipped, the rest is collected. A manifest of other settings, or a
+/// finished shard that fails verification, is an error that names the file.
+pub fn collect(
+    config: &CollectConfig,
+    out: &Path,
+    workers: usize,
+    progress: &dyn Progress,
+) -> Result<CollectReport, DatasetError> {
+    config.validate()?;
+    fs::create_dir_all(out).map_err(|e| DatasetError::io(out, e))?;
+    let manifest = if out.join(MANIFEST_FILE).exists() {
+        let m = Manifest::read(out)?;
+        if let Some(difference) = m.config.difference(config) {
+            return Err(DatasetError::ConfigMismatch {
+                path: out.join(MANIFEST_FILE),
+                difference,
+            });
+        }
+        for shard in &m.shards {
+            Manifest::verify_shard(out, shard)?;
+        }
+        m
+    } else {
+        let m = Manifest::new(config);
+        m.write(out)?;
+        m
+    };
+    let done: Vec<usize> = manifest.shards.iter().map(|s| s.index).collect();
+    let pending: Vec<usize> = (0..config.shards()).filter(|i| !done.contains(i)).collect();
+    let resumed_shards = done.len();
+    progress.start(config.trajectories() as u64, "trajectories");
+    progress.advance(done.iter().map(|&i| config.shard_len(i) as u64).sum());
+    if resumed_shards > 0 {
+        progress.message(&format!("resumed: {resumed_shards} shards verified"));
+    }
+
+    let next = AtomicUsize::new(0);
+    let manifest = Mutex::new(manifest);
+    let workers = workers.clamp(1, pending.len().max(1));
+    let (tx, rx) = mpsc::channel::<Result<ShardRecord, DatasetError>>();
+    let first_error = std::thread::scope(|scope| {
+        for _ in 0..workers {
+            let tx = tx.clone();
+            let (next, pending) = (&next, &pending);
+            scope.spawn(move || {
+                let mut env = None;
+                loop {
+                    let k = next.fetch_add(1, Ordering::Relaxed);
+                    let Some(&shard) = pending.get(k) else { break };
+                    let result = collect_shard(config, shard, &mut env, progress)
+                        .and_then(|data| write_shard(config, out, shard, data));
+                    let failed = result.is_err();
+                    if tx.send(result).is_err() || failed {
+                        // Stop taking new shards: the collection is failing.
+                        next.store(pending.len(), Ordering::Relaxed);
+                        break;
+                    }
+                }
+            });
+        }
+        drop(tx);
+        let mut first_error = None;
+        for result in rx {
+            match result {
+                Ok(record) => {
+                    let mut m = manifest.lock().unwrap_or_else(|p| p.into_inner());
+                    m.shards.push(record);
+                    m.shards.sort_by_key(|s| s.index);
+                    if let Err(e) = m.write(out) {
+                        first_error.get_or_insert(e);
+                        next.store(pending.len(), Ordering::Relaxed);
+                    }
+                }
+                Err(e) => {
+                    first_error.get_or_insert(e);
+                }
+            }
+        }
+        first_error
+    });
+    progress.finish();
+    if let Some(e) = first_error {
+        return Err(e);
+    }
+    let manifest = manifest.into_inner().unwrap_or_else(|p| p.into_inner());
+    Ok(CollectReport {
+        collected_shards: manifest.shards.len() - resumed_shards,
+        resumed_shards,
+        manifest,
+    })
+}
+
+fn env_config(config: &CollectConfig) -> EnvConfig {
+    EnvConfig {
+        domain_randomization: config.domain_randomization,
+        image_size: config.image_size,
+        max_episode_steps: Some(config.traj_len),
+    }
+}
+
+fn push_obs(data: &mut ShardData, obs: &Observation) {
+    data.rgb.extend(obs.rgb.iter());
+    data.depth.extend(obs.depth.iter());
+    data.mask.extend(obs.mask.iter());
+}
+
+/// Runs the episodes of shard `shard`. `env` is the worker's environment, made on first use.
+fn collect_shard(
+    config: &CollectConfig,
+    shard: usize,
+    env: &mut Option<drape_envs::ManipEnv>,
+    progress: &dyn Progress,
+) -> Result<ShardData, DatasetError> {
+    let env_err = |source| DatasetError::Env { shard, source };
+    if env.is_none() {
+        *env = Some(make(config.scene.env_id(), &env_config(config)).map_err(env_err)?);
+    }
+    let env = env.as_mut().expect("made above");
+    let seed = shard_seed(config.seed, shard);
+    let n = config.shard_len(shard);
+    let frame = config.image_size * config.image_size;
+    let frames = n * (config.traj_len + 1);
+    let mut data = ShardData {
+        rgb: Vec::with_capacity(frames * frame * 3),
+        depth: Vec::with_capacity(frames * frame),
+        mask: Vec::with_capacity(frames * frame),
+        actions: Vec::with_capacity(n * config.traj_len * 6),
+        discarded: 0,
+    };
+    let mut episode = 0u64;
+    for _ in 0..n {
+        let mut attempts = 0;
+        loop {
+            let episode_seed = splitmix(seed ^ splitmix(episode));
+            episode += 1;
+            if let Some((frames, actions)) = run_episode(config, env, episode_seed, env_err)? {
+                for obs in &frames {
+                    push_obs(&mut data, obs);
+                }
+                data.actions.extend(actions.iter().flat_map(|a| a.0));
+                break;
+            }
+            data.discarded += 1;
+            attempts += 1;
+            if attempts >= MAX_ATTEMPTS_PER_TRAJECTORY {
+                return Err(DatasetError::InvalidConfig(format!(
+                    "shard {shard}: {attempts} episodes in a row ended before {} actions (the object left the view or the simulation diverged); use a shorter --traj-len",
+                    config.traj_len
+                )));
+            }
+        }
+        progress.advance(1);
+    }
+    Ok(data)
+}
+
+/// One episode of `traj_len` random actions, or `None` if it terminated early.
+#[allow(clippy::type_complexity)]
+fn run_episode(
+    config: &CollectConfig,
+    env: &mut drape_envs::ManipEnv,
+    seed: u64,
+    env_err: impl Fn(drape_envs::EnvError) -> DatasetError,
+) -> Result<Option<(Vec<Observation>, Vec<PickPull>)>, DatasetError> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let (mut obs, _) = env.reset(Some(seed), None).map_err(&env_err)?;
+    let mut frames = vec![obs.clone()];
+    let mut actions = Vec::with_capacity(config.traj_len);
+    for _ in 0..config.traj_len {
+        let action = if config.picks_on_mask {
+            PickPullSpace.sample_on_mask(&obs, &mut rng)
+        } else {
+            PickPullSpace.sample(&mut rng)
+        };
+        let step = env.step(&action).map_err(&env_err)?;
+        if step.terminated {
+            return Ok(None);
+        }
+        obs = step.obs;
+        frames.push(obs.clone());
+        actions.push(action);
+    }
+    Ok(Some((frames, actions)))
+}
+
+/// Writes the four arrays of a shard (through temporary names, renamed when all are written)
+/// and returns its record.
+fn write_shard(
+    config: &CollectConfig,
+    out: &Path,
+    shard: usize,
+    data: ShardData,
+) -> Result<ShardRecord, DatasetError> {
+    let n = config.shard_len(shard);
+    let (t, s) = (config.traj_len, config.image_size);
+    let arrays: [(&str, DType, Vec<usize>); 4] = [
+        ("rgb", DType::Uint8, vec![n, t + 1, s, s, 3]),
+        ("depth", DType::Float32, vec![n, t + 1, s, s]),
+        ("mask", DType::Uint8, vec![n, t + 1, s, s]),
+        ("actions", DType::Float32, vec![n, t, 6]),
+    ];
+    let mut files = BTreeMap::new();
+    for (name, dtype, shape) in arrays {
+        let tmp = out.join(format!("{}.tmp", shard_file(shard, name)));
+        match name {
+            "rgb" => npy::write_u8(&tmp, &shape, &data.rgb)?,
+            "depth" => npy::write_f32(&tmp, &shape, &data.depth)?,
+            "mask" => npy::write_u8(&tmp, &shape, &data.mask)?,
+            _ => npy::write_f32(&tmp, &shape, &data.actions)?,
+        }
+        let sha256 = sha256_file(&tmp)?;
+        files.insert(
+            name.to_string(),
+            (
+                tmp,
+                FileRecord {
+                    file: shard_file(shard, name),
+                    dtype,
+                    shape,
+                    sha256,
+                },
+            ),
+        );
+    }
+    let files = files
+        .into_iter()
+        .map(|(name, (tmp, rec))| {
+            let path = shard_path(out, shard, &name);
+            fs::rename(&tmp, &path).map_err(|e| DatasetError::io(&path, e))?;
+            Ok((name, rec))
+        })
+        .collect::<Result<BTreeMap<_, _>, DatasetError>>()?;
+    Ok(ShardRecord {
+        index: shard,
+        seed: shard_seed(config.seed, shard),
+        first_trajectory: shard * config.trajectories_per_shard,
+        trajectories: n,
+        discarded_episodes: data.discarded,
+        files,
+    })
+}

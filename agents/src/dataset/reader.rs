@@ -1,0 +1,189 @@
+//! Loading a collected dataset into memory, with every shard checked against the manifest
+//! (sha256, dtype, shape) before use.
+
+use std::path::{Path, PathBuf};
+
+use super::error::DatasetError;
+use super::manifest::{Manifest, ShardRecord};
+use super::npy::{self, NpyArray};
+
+/// A dataset in memory: all trajectories of all shards, in global trajectory order.
+#[derive(Debug, Clone)]
+pub struct Dataset {
+    /// The manifest it was read from.
+    pub manifest: Manifest,
+    /// The folder it was read from.
+    pub dir: PathBuf,
+    /// `[trajectories, traj_len + 1, size, size, 3]` colour frames.
+    rgb: Vec<u8>,
+    /// `[trajectories, traj_len + 1, size, size]` depth frames in metres.
+    depth: Vec<f32>,
+    /// `[trajectories, traj_len + 1, size, size]` object masks.
+    mask: Vec<u8>,
+    /// `[trajectories, traj_len, 6]` pick-pull actions.
+    actions: Vec<f32>,
+}
+
+impl Dataset {
+    /// Reads a complete dataset from `dir`.
+    pub fn load(dir: &Path) -> Result<Self, DatasetError> {
+        let manifest = Manifest::read(dir)?;
+        if !manifest.is_complete() {
+            return Err(DatasetError::Incomplete {
+                path: dir.to_path_buf(),
+                reason: format!(
+                    "only {} of {} shards are finished; run the same `drape collect` command again to finish it",
+                    manifest.shards.len(),
+                    manifest.shards_total
+                ),
+            });
+        }
+        let c = &manifest.config;
+        let frame = c.image_size * c.image_size;
+        let frames = manifest.trajectories * (c.traj_len + 1);
+        let mut ds = Dataset {
+            dir: dir.to_path_buf(),
+            rgb: Vec::with_capacity(frames * frame * 3),
+            depth: Vec::with_capacity(frames * frame),
+            mask: Vec::with_capacity(frames * frame),
+            actions: Vec::with_capacity(manifest.trajectories * c.traj_len * 6),
+            manifest: manifest.clone(),
+        };
+        for (i, shard) in manifest.shards.iter().enumerate() {
+            if shard.index != i || shard.trajectories != c.shard_len(i) {
+                return Err(DatasetError::Incomplete {
+                    path: dir.to_path_buf(),
+                    reason: format!(
+                        "the manifest's shard list is inconsistent at shard {i}; collect the dataset again"
+                    ),
+                });
+            }
+            Manifest::verify_shard(dir, shard)?;
+            ds.rgb.extend_from_slice(
+                read_checked(dir, shard, "rgb", c, 3)?
+                    .as_u8()
+                    .unwrap_or(&[]),
+            );
+            ds.mask.extend_from_slice(
+                read_checked(dir, shard, "mask", c, 0)?
+                    .as_u8()
+                    .unwrap_or(&[]),
+            );
+            ds.depth.extend(
+                read_checked(dir, shard, "depth", c, 0)?
+                    .to_f32()
+                    .unwrap_or_default(),
+            );
+            ds.actions.extend(
+                read_checked(dir, shard, "actions", c, 0)?
+                    .to_f32()
+                    .unwrap_or_default(),
+            );
+        }
+        Ok(ds)
+    }
+
+    /// Number of trajectories.
+    pub fn trajectories(&self) -> usize {
+        self.manifest.trajectories
+    }
+
+    /// Actions per trajectory.
+    pub fn traj_len(&self) -> usize {
+        self.manifest.config.traj_len
+    }
+
+    /// Side of the square images in pixels.
+    pub fn image_size(&self) -> usize {
+        self.manifest.config.image_size
+    }
+
+    fn frame_index(&self, traj: usize, t: usize) -> usize {
+        traj * (self.traj_len() + 1) + t
+    }
+
+    /// Colour frame `t` of trajectory `traj`, `size × size × 3`.
+    pub fn rgb(&self, traj: usize, t: usize) -> &[u8] {
+        let n = self.image_size() * self.image_size() * 3;
+        let i = self.frame_index(traj, t) * n;
+        &self.rgb[i..i + n]
+    }
+
+    /// Depth frame `t` of trajectory `traj` in metres, `size × size`.
+    pub fn depth(&self, traj: usize, t: usize) -> &[f32] {
+        let n = self.image_size() * self.image_size();
+        let i = self.frame_index(traj, t) * n;
+        &self.depth[i..i + n]
+    }
+
+    /// Object mask `t` of trajectory `traj`, `size × size`.
+    pub fn mask(&self, traj: usize, t: usize) -> &[u8] {
+        let n = self.image_size() * self.image_size();
+        let i = self.frame_index(traj, t) * n;
+        &self.mask[i..i + n]
+    }
+
+    /// Action `t` (taken between frames `t` and `t + 1`) of trajectory `traj`.
+    pub fn action(&self, traj: usize, t: usize) -> &[f32] {
+        let i = (traj * self.traj_len() + t) * 6;
+        &self.actions[i..i + 6]
+    }
+
+    /// Smallest and largest depth over the given trajectories (for normalisation).
+    pub fn depth_range(&self, trajectories: &[usize]) -> (f32, f32) {
+        let mut lo = f32::INFINITY;
+        let mut hi = f32::NEG_INFINITY;
+        for &tr in trajectories {
+            for t in 0..=self.traj_len() {
+                for &d in self.depth(tr, t) {
+                    lo = lo.min(d);
+                    hi = hi.max(d);
+                }
+            }
+        }
+        (lo, hi)
+    }
+}
+
+/// Reads one array of a shard and checks dtype and shape against the manifest and the
+/// collection settings.
+fn read_checked(
+    dir: &Path,
+    shard: &ShardRecord,
+    name: &str,
+    c: &super::manifest::CollectConfig,
+    channels: usize,
+) -> Result<NpyArray, DatasetError> {
+    let missing = || DatasetError::Format {
+        path: dir.join(super::manifest::MANIFEST_FILE),
+        reason: format!("shard {} has no '{name}' array", shard.index),
+    };
+    let rec = shard.files.get(name).ok_or_else(missing)?;
+    let path = dir.join(&rec.file);
+    let a = npy::read(&path)?;
+    let (n, t, s) = (shard.trajectories, c.traj_len, c.image_size);
+    let mut expected = match name {
+        "actions" => vec![n, t, 6],
+        _ => vec![n, t + 1, s, s],
+    };
+    if channels > 0 {
+        expected.push(channels);
+    }
+    if a.dtype != rec.dtype {
+        return Err(DatasetError::Shape {
+            path,
+            what: "dtype",
+            expected: format!("{:?}", rec.dtype),
+            actual: format!("{:?}", a.dtype),
+        });
+    }
+    if a.shape != expected || rec.shape != expected {
+        return Err(DatasetError::Shape {
+            path,
+            what: "shape",
+            expected: format!("{expected:?}"),
+            actual: format!("{:?}", a.shape),
+        });
+    }
+    Ok(a)
+}

@@ -1,0 +1,25 @@
+//! Learned state representations for planning on the drape environments: datasets of
+//! random-policy trajectories, contrastive forward models (encoder g, forward model f, decoder)
+//! in burn, and their training and evaluation.
+//!
+//! - [`dataset`]: `drape collect` — sharded, checksummed, resumable `.npy` datasets.
+//! - [`model`]: the CFM encoder (7-layer CNN), forward models (MLP or `W(z,u)·z`), decoder and
+//!   the InfoNCE loss.
+//! - [`train`]: `drape train` / `drape eval-model` — checkpointed, resumable training with
+//!   CSV and PNG curves.
+//!
+//! Design decisions: burn 0.22 picks its backend at run time through a `Device`
+//! ([`train::DeviceKind`]), so the models carry no backend type parameter; the CPU backend is
+//! `flex`, the GPU backend sits behind this crate's `cuda` feature. Nothing here depends on a
+//! terminal: long jobs report through the [`Progress`] trait.
+#![deny(missing_docs)]
+
+pub mod dataset;
+pub mod model;
+pub mod progress;
+pub mod train;
+
+pub use progress::{NoProgress, Progress};
+
+/// The burn version the models are built with, re-exported so users need no second copy.
+pub use burn;

@@ -1,0 +1,93 @@
+//! The InfoNCE (contrastive) loss of the CFM and the top-1 next-state retrieval accuracy.
+//!
+//! For a batch of transitions (o_i, u_i, o'_i) with z_i = g(o_i), z'_i = g(o'_i) and
+//! ẑ_i = f(z_i, u_i), the logits of row i are log μ(ẑ_i, z_j) for the negatives z_j of the
+//! other transitions (j ≠ i, and none from the same trajectory as i) and log μ(ẑ_i, z'_i) for
+//! the positive; the loss is the mean cross-entropy of picking the positive (temperature 1).
+
+use burn::tensor::activation::log_softmax;
+use burn::tensor::{Bool, Tensor, TensorData, s};
+
+use super::config::Similarity;
+
+/// Logits to give masked negatives: far below any real score, yet finite (no NaN in softmax).
+const MASKED: f32 = -1.0e9;
+
+/// `[B, k] × [B, k] → [B, B]` matrix of log μ(a_i, b_j).
+pub fn similarity_matrix(a: Tensor<2>, b: Tensor<2>, sim: Similarity) -> Tensor<2> {
+    let ab = a.clone().matmul(b.clone().transpose());
+    match sim {
+        Similarity::Dot => ab,
+        Similarity::NegSquaredL2 => {
+            let a2 = a.powi_scalar(2).sum_dim(1); // [B, 1]
+            let b2 = b.powi_scalar(2).sum_dim(1).transpose(); // [1, B]
+            ab.mul_scalar(2.0) - a2 - b2
+        }
+    }
+}
+
+/// `[B, k] × [B, k] → [B, 1]` log μ(a_i, b_i).
+pub fn similarity_rows(a: Tensor<2>, b: Tensor<2>, sim: Similarity) -> Tensor<2> {
+    match sim {
+        Similarity::Dot => (a * b).sum_dim(1),
+        Similarity::NegSquaredL2 => (a - b).powi_scalar(2).sum_dim(1).neg(),
+    }
+}
+
+/// The negatives mask: `true` where j is not a negative for row i (j = i, or the same
+/// trajectory). `trajectories[i]` is the trajectory of transition i.
+pub fn negatives_mask(trajectories: &[usize], device: &burn::tensor::Device) -> Tensor<2, Bool> {
+    let b = trajectories.len();
+    let mut m = Vec::with_capacity(b * b);
+    for &ti in trajectories {
+        for &tj in trajectories {
+            m.push(ti == tj);
+        }
+    }
+    Tensor::from_data(TensorData::new(m, [b, b]), device)
+}
+
+/// The InfoNCE loss (a scalar tensor `[1]`).
+///
+/// `pred` = f(z, u), `z` = g(o), `z_next` = g(o'), all `[B, k]`; `mask` from
+/// [`negatives_mask`].
+pub fn info_nce(
+    pred: Tensor<2>,
+    z: Tensor<2>,
+    z_next: Tensor<2>,
+    mask: Tensor<2, Bool>,
+    sim: Similarity,
+) -> Tensor<1> {
+    let b = pred.dims()[0];
+    let negatives = similarity_matrix(pred.clone(), z, sim).mask_fill(mask, MASKED);
+    let positive = similarity_rows(pred, z_next, sim);
+    let logits = Tensor::cat(vec![negatives, positive], 1);
+    log_softmax(logits, 1).slice(s![.., b..b + 1]).mean().neg()
+}
+
+/// Fraction of rows i whose highest-scoring candidate among all `z_next_j` of the batch is
+/// `z_next_i` (top-1 next-state retrieval; chance is 1/B).
+pub fn top1_accuracy(pred: Tensor<2>, z_next: Tensor<2>, sim: Similarity) -> f64 {
+    let b = pred.dims()[0];
+    let scores: Vec<f32> = similarity_matrix(pred, z_next, sim)
+        .into_data()
+        .try_to_vec::<f32>()
+        .unwrap_or_default();
+    let hits = (0..b)
+        .filter(|&i| {
+            let row = &scores[i * b..(i + 1) * b];
+            let best = row
+                .iter()
+                .enumerate()
+                .fold(
+                    (0, f32::NEG_INFINITY),
+                    |acc, (j, &v)| {
+                        if v > acc.1 { (j, v) } else { acc }
+                    },
+                )
+                .0;
+            best == i
+        })
+        .count();
+    hits as f64 / b.max(1) as f64
+}

@@ -1,0 +1,52 @@
+//! Helpers shared by the integration tests: tiny datasets collected with the real envs.
+
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+
+use drape_agents::NoProgress;
+use drape_agents::dataset::{CollectConfig, Scene, collect};
+
+/// A fresh empty folder under the system temp dir, removed when dropped.
+pub struct TempDir(pub PathBuf);
+
+impl TempDir {
+    pub fn new(name: &str) -> Self {
+        let p = std::env::temp_dir().join(format!(
+            "drape-agents-{name}-{}-{}",
+            std::process::id(),
+            std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map(|d| d.as_nanos())
+                .unwrap_or(0)
+        ));
+        let _ = std::fs::remove_dir_all(&p);
+        std::fs::create_dir_all(&p).unwrap();
+        Self(p)
+    }
+    pub fn path(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+/// A tiny rope dataset: `trajectories` trajectories of `traj_len` actions at 16 px, two per
+/// shard.
+pub fn tiny_config(trajectories: usize, traj_len: usize, seed: u64) -> CollectConfig {
+    CollectConfig {
+        traj_len,
+        image_size: 16,
+        trajectories_per_shard: 2,
+        ..CollectConfig::new(Scene::Rope, trajectories * (traj_len + 1), seed)
+    }
+}
+
+/// Collects `config` into `dir` with `workers` threads.
+pub fn collect_into(config: &CollectConfig, dir: &Path, workers: usize) {
+    collect(config, dir, workers, &NoProgress).expect("collection works");
+}

@@ -1,0 +1,118 @@
+//! Collection with the real rope env: deterministic for a seed whatever the worker count,
+//! resumable after an interruption, and every kind of damage is a typed error naming the file.
+
+mod common;
+
+use common::{TempDir, collect_into, tiny_config};
+use drape_agents::NoProgress;
+use drape_agents::dataset::manifest::{Manifest, shard_path};
+use drape_agents::dataset::{Dataset, DatasetError, collect};
+
+fn checksums(m: &Manifest) -> Vec<String> {
+    m.shards
+        .iter()
+        .flat_map(|s| s.files.values().map(|f| f.sha256.clone()))
+        .collect()
+}
+
+#[test]
+fn same_seed_gives_identical_files_with_one_or_two_workers() {
+    let config = tiny_config(5, 3, 7);
+    let (a, b) = (TempDir::new("det-a"), TempDir::new("det-b"));
+    collect_into(&config, a.path(), 1);
+    collect_into(&config, b.path(), 2);
+    let (ma, mb) = (
+        Manifest::read(a.path()).unwrap(),
+        Manifest::read(b.path()).unwrap(),
+    );
+    assert_eq!(ma.shards.len(), 3);
+    assert_eq!(checksums(&ma), checksums(&mb));
+    assert_eq!(ma.split, mb.split);
+
+    let other = TempDir::new("det-c");
+    collect_into(&tiny_config(5, 3, 8), other.path(), 2);
+    assert_ne!(
+        checksums(&ma),
+        checksums(&Manifest::read(other.path()).unwrap())
+    );
+
+    let ds = Dataset::load(a.path()).unwrap();
+    assert_eq!(ds.trajectories(), 5);
+    assert_eq!(ds.rgb(4, 3).len(), 16 * 16 * 3);
+    assert!(ds.action(2, 1).iter().all(|v| (-1.0..=1.0).contains(v)));
+    assert!(ds.mask(0, 0).iter().any(|&m| m == 1), "the rope is visible");
+    assert_ne!(ds.rgb(0, 0), ds.rgb(0, 3), "actions change the picture");
+    assert_eq!(
+        ds.manifest.split.train.len() + ds.manifest.split.test.len(),
+        5
+    );
+}
+
+#[test]
+fn interrupted_collection_resumes_to_the_same_files() {
+    let config = tiny_config(5, 2, 11);
+    let full = TempDir::new("resume-full");
+    collect_into(&config, full.path(), 2);
+
+    // Interrupt: the last shard never finished (its files may be half-written).
+    let part = TempDir::new("resume-part");
+    collect_into(&config, part.path(), 2);
+    let mut m = Manifest::read(part.path()).unwrap();
+    let lost = m.shards.pop().unwrap();
+    m.write(part.path()).unwrap();
+    std::fs::write(shard_path(part.path(), lost.index, "rgb"), b"half").unwrap();
+
+    let report = collect(&config, part.path(), 2, &NoProgress).unwrap();
+    assert_eq!((report.resumed_shards, report.collected_shards), (2, 1));
+    assert_eq!(
+        checksums(&report.manifest),
+        checksums(&Manifest::read(full.path()).unwrap())
+    );
+}
+
+#[test]
+fn damaged_or_foreign_data_gives_errors_that_name_the_file() {
+    let config = tiny_config(4, 2, 3);
+    let dir = TempDir::new("corrupt");
+    collect_into(&config, dir.path(), 2);
+
+    // Another configuration in the same folder.
+    let err = collect(&tiny_config(4, 2, 4), dir.path(), 1, &NoProgress).unwrap_err();
+    assert!(matches!(err, DatasetError::ConfigMismatch { .. }), "{err}");
+    assert!(err.to_string().contains("seed"), "{err}");
+    assert!(err.to_string().contains("manifest.json"), "{err}");
+
+    // A flipped byte.
+    let victim = shard_path(dir.path(), 1, "depth");
+    let mut bytes = std::fs::read(&victim).unwrap();
+    let last = bytes.len() - 1;
+    bytes[last] ^= 0xFF;
+    std::fs::write(&victim, &bytes).unwrap();
+    let err = Dataset::load(dir.path()).unwrap_err();
+    assert!(matches!(err, DatasetError::Checksum { .. }), "{err}");
+    let text = err.to_string();
+    assert!(
+        text.contains("shard-00001.depth.npy") && text.contains("drape collect"),
+        "{text}"
+    );
+    let err = collect(&config, dir.path(), 1, &NoProgress).unwrap_err();
+    assert!(matches!(err, DatasetError::Checksum { .. }), "{err}");
+
+    // A well-formed file of the wrong shape whose checksum was updated in the manifest.
+    bytes[last] ^= 0xFF;
+    std::fs::write(&victim, &bytes).unwrap();
+    let actions = shard_path(dir.path(), 0, "actions");
+    drape_agents::dataset::npy::write_f32(&actions, &[2, 6], &[0.0; 12]).unwrap();
+    let mut m = Manifest::read(dir.path()).unwrap();
+    let rec = m.shards[0].files.get_mut("actions").unwrap();
+    rec.sha256 = drape_agents::dataset::manifest::sha256_file(&actions).unwrap();
+    m.write(dir.path()).unwrap();
+    let err = Dataset::load(dir.path()).unwrap_err();
+    assert!(matches!(err, DatasetError::Shape { .. }), "{err}");
+    assert!(err.to_string().contains("shard-00000.actions.npy"), "{err}");
+
+    // A manifest that is not one.
+    std::fs::write(dir.path().join("manifest.json"), "{}").unwrap();
+    let err = Dataset::load(dir.path()).unwrap_err();
+    assert!(matches!(err, DatasetError::Format { .. }), "{err}");
+}

@@ -1,0 +1,160 @@
+//! Training on a tiny dataset collected with the real rope env: the contrastive loss goes
+//! down, a checkpoint reloads to bit-identical outputs, a finished run resumes instead of
+//! starting over, and a foreign checkpoint folder is refused.
+
+mod common;
+
+use burn::tensor::{Device, Tensor};
+use common::{TempDir, collect_into, tiny_config};
+use drape_agents::NoProgress;
+use drape_agents::dataset::Dataset;
+use drape_agents::model::{Cfm, Channels, ModelConfig, TransitionKind};
+use drape_agents::train::batch::{Pick, draw, stream_rng};
+use drape_agents::train::checkpoint::{files, load_module, save_module};
+use drape_agents::train::trainer::{contrastive_step, fit_to_data};
+use drape_agents::train::{
+    DeviceKind, Preset, TrainConfig, TrainError, TrainedModel, eval_model, train,
+};
+
+fn tiny_train_config(channels: Channels, steps: usize) -> TrainConfig {
+    let mut model = ModelConfig::new(8, channels);
+    model.image_size = 16;
+    let mut c = TrainConfig::preset(Preset::Cpu, model);
+    c.model.width = 0.25;
+    c.steps = steps;
+    c.decoder_steps = 3;
+    c.batch_size = 8;
+    c.eval_every = 5;
+    c.eval_batches = 1;
+    c.checkpoint_every = 5;
+    c
+}
+
+#[test]
+fn contrastive_loss_decreases_on_a_tiny_dataset() {
+    let dir = TempDir::new("loss");
+    collect_into(&tiny_config(10, 3, 1), dir.path(), 2);
+    let ds = Dataset::load(dir.path()).unwrap();
+    for transition in [TransitionKind::Mlp, TransitionKind::ReparamW] {
+        let mut config = tiny_train_config(Channels::Rgbd, 40);
+        config.model.transition = transition;
+        fit_to_data(&mut config, &ds);
+        let ad = Device::flex().autodiff();
+        ad.seed(0);
+        let mut cfm = Cfm::new(&config.model, &ad);
+        let mut optim = burn::optim::AdamConfig::new().init();
+        let picks: Vec<Pick> = draw(&ds.manifest.split.train, 3, 8, &mut stream_rng(0, 0));
+        let mut losses = Vec::new();
+        for _ in 0..40 {
+            let (loss, next) = contrastive_step(cfm, &mut optim, &ds, &picks, &config, &ad);
+            cfm = next;
+            losses.push(loss);
+        }
+        let first = losses[..3].iter().sum::<f64>() / 3.0;
+        let last = losses[37..].iter().sum::<f64>() / 3.0;
+        assert!(
+            losses.iter().all(|l| l.is_finite()),
+            "{transition:?}: {losses:?}"
+        );
+        assert!(
+            last < 0.5 * first,
+            "{transition:?}: loss {first:.3} -> {last:.3} ({losses:?})"
+        );
+    }
+}
+
+#[test]
+fn saved_weights_reload_to_bit_identical_outputs() {
+    let dir = TempDir::new("roundtrip");
+    let device = Device::flex();
+    device.seed(5);
+    let mut config = ModelConfig::new(16, Channels::Rgb);
+    config.width = 0.25;
+    config.transition = TransitionKind::ReparamW;
+    let cfm = Cfm::new(&config, &device);
+    let path = dir.path().join("cfm.bpk");
+    save_module(&cfm, &path).unwrap();
+    device.seed(6);
+    let reloaded = load_module(Cfm::new(&config, &device), &path).unwrap();
+    let x = Tensor::<4>::random(
+        [3, 3, 64, 64],
+        burn::tensor::Distribution::Uniform(-1.0, 1.0),
+        &device,
+    );
+    let u = Tensor::<2>::random(
+        [3, 6],
+        burn::tensor::Distribution::Uniform(-1.0, 1.0),
+        &device,
+    );
+    let out = |m: &Cfm| -> Vec<u32> {
+        let z = m.encoder.forward(x.clone());
+        let p = m.transition.forward(z.clone(), u.clone());
+        let v: Vec<f32> = Tensor::cat(vec![z, p], 1)
+            .into_data()
+            .try_to_vec::<f32>()
+            .unwrap();
+        v.into_iter().map(f32::to_bits).collect()
+    };
+    assert_eq!(out(&cfm), out(&reloaded));
+    device.seed(6);
+    let fresh = Cfm::new(&config, &device);
+    assert_ne!(
+        out(&cfm),
+        out(&fresh),
+        "a different init gives different outputs"
+    );
+}
+
+#[test]
+fn train_writes_a_checkpoint_that_evaluates_and_resumes() {
+    let data = TempDir::new("train-data");
+    collect_into(&tiny_config(8, 2, 2), data.path(), 2);
+    let out = TempDir::new("train-out");
+    let config = tiny_train_config(Channels::Depth, 6);
+    let report = train(
+        data.path(),
+        out.path(),
+        config.clone(),
+        DeviceKind::Cpu,
+        &NoProgress,
+    )
+    .unwrap();
+    assert_eq!((report.started_at, report.step), (0, 9));
+    assert!(report.test.recon_mse.is_some_and(f64::is_finite));
+    for f in [
+        files::CONFIG,
+        files::DATASET,
+        files::STATE,
+        files::CFM,
+        files::DECODER,
+        files::METRICS,
+        files::PLOT,
+    ] {
+        assert!(out.path().join(f).exists(), "{f} written");
+    }
+    let csv = std::fs::read_to_string(out.path().join(files::METRICS)).unwrap();
+    assert!(csv.lines().count() >= 5, "{csv}");
+    let png = image::open(out.path().join(files::PLOT)).unwrap();
+    assert_eq!((png.width(), png.height()), (960, 720));
+
+    let model = TrainedModel::load(out.path(), &Device::flex()).unwrap();
+    assert_eq!(model.step, 9);
+    let eval = eval_model(out.path(), data.path(), 8, 2, DeviceKind::Cpu).unwrap();
+    assert!(eval.metrics.top1 >= 0.0 && eval.metrics.pred_mse.is_some());
+
+    let again = train(
+        data.path(),
+        out.path(),
+        config.clone(),
+        DeviceKind::Cpu,
+        &NoProgress,
+    )
+    .unwrap();
+    assert_eq!((again.started_at, again.step), (9, 9));
+
+    let mut other = config;
+    other.model.k = 4;
+    let err = train(data.path(), out.path(), other, DeviceKind::Cpu, &NoProgress).unwrap_err();
+    assert!(matches!(err, TrainError::ConfigMismatch { .. }), "{err}");
+    assert!(err.to_string().contains("model.k"), "{err}");
+}

@@ -1,0 +1,74 @@
+//! `drape collect`: a random-policy dataset of rope or cloth trajectories.
+
+use std::path::PathBuf;
+
+use anyhow::Result;
+use clap::Args;
+use drape_agents::dataset::{CollectConfig, Scene, collect};
+
+use super::progress_bar::Bar;
+
+/// Options of `drape collect`.
+#[derive(Debug, Args)]
+pub struct CollectArgs {
+    /// Which object: rope (drape/FlattenRope-v0 starts) or cloth (drape/SmoothCloth-v0 starts).
+    #[arg(long)]
+    pub scene: Scene,
+    /// Observations to collect (trajectories = ceil(samples / (traj-len + 1))).
+    #[arg(long)]
+    pub samples: usize,
+    /// Random pick-pulls per trajectory.
+    #[arg(long, default_value_t = 10)]
+    pub traj_len: usize,
+    /// Per-episode domain randomisation (lighting, colours, mass, friction, damping).
+    #[arg(long)]
+    pub dr: bool,
+    /// Draw pick pixels anywhere in the image instead of on the object mask.
+    #[arg(long)]
+    pub picks_anywhere: bool,
+    /// Worker threads (each runs its own environment).
+    #[arg(long, default_value_t = 2)]
+    pub workers: usize,
+    /// Base seed: the same seed and settings give the same files.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Observation size in pixels.
+    #[arg(long, default_value_t = 64)]
+    pub image_size: usize,
+    /// Trajectories per shard file.
+    #[arg(long, default_value_t = 32)]
+    pub shard_size: usize,
+    /// Output folder; an unfinished collection there with the same settings is resumed.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// Collects (or resumes) the dataset and prints a summary.
+pub fn run(args: &CollectArgs) -> Result<()> {
+    let config = CollectConfig {
+        traj_len: args.traj_len,
+        domain_randomization: args.dr,
+        picks_on_mask: !args.picks_anywhere,
+        image_size: args.image_size,
+        trajectories_per_shard: args.shard_size,
+        ..CollectConfig::new(args.scene, args.samples, args.seed)
+    };
+    let start = std::time::Instant::now();
+    let report = collect(&config, &args.out, args.workers, &Bar::new())?;
+    let m = &report.manifest;
+    let discarded: usize = m.shards.iter().map(|s| s.discarded_episodes).sum();
+    println!(
+        "{}: {} trajectories × {} observations in {} shards ({} resumed, {} collected) in {:.1} s; {} train / {} test trajectories; {} early-terminated episodes replaced",
+        args.out.display(),
+        m.trajectories,
+        config.traj_len + 1,
+        m.shards.len(),
+        report.resumed_shards,
+        report.collected_shards,
+        start.elapsed().as_secs_f64(),
+        m.split.train.len(),
+        m.split.test.len(),
+        discarded
+    );
+    Ok(())
+}

@@ -1,0 +1,59 @@
+//! `drape eval-model`: held-out metrics of a trained model.
+
+use std::path::PathBuf;
+
+use anyhow::Result;
+use clap::Args;
+use drape_agents::train::{DeviceKind, Metrics, eval_model};
+
+/// Options of `drape eval-model`.
+#[derive(Debug, Args)]
+pub struct EvalModelArgs {
+    /// Checkpoint folder made by `drape train`.
+    #[arg(long)]
+    pub model: PathBuf,
+    /// Dataset folder made by `drape collect` (its test split is used).
+    #[arg(long)]
+    pub data: PathBuf,
+    /// Transitions per retrieval batch (chance = 1 / batch).
+    #[arg(long, default_value_t = 128)]
+    pub batch: usize,
+    /// Number of batches.
+    #[arg(long, default_value_t = 8)]
+    pub batches: usize,
+    /// cpu or cuda.
+    #[arg(long, default_value = "cpu")]
+    pub device: DeviceKind,
+    /// Also write the report as JSON to this file.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+}
+
+/// Prints metrics as aligned lines.
+pub fn print_metrics(m: &Metrics, batch: usize) {
+    let opt = |v: Option<f64>| v.map_or("n/a (decoder not trained)".into(), |v| format!("{v:.5}"));
+    println!("held-out contrastive loss   {:.4}", m.contrastive_loss);
+    println!(
+        "held-out top-1 retrieval    {:.3} (chance {:.3}, batch {batch})",
+        m.top1, m.chance
+    );
+    println!("held-out reconstruction MSE {}", opt(m.recon_mse));
+    println!("held-out prediction MSE     {}", opt(m.pred_mse));
+}
+
+/// Evaluates and prints.
+pub fn run(args: &EvalModelArgs) -> Result<()> {
+    let report = eval_model(
+        &args.model,
+        &args.data,
+        args.batch,
+        args.batches,
+        args.device,
+    )?;
+    println!("{} held-out transitions", report.transitions);
+    print_metrics(&report.metrics, report.batch_size);
+    if let Some(p) = &args.json {
+        std::fs::write(p, serde_json::to_string_pretty(&report)?)?;
+    }
+    Ok(())
+}
