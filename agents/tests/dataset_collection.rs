@@ -116,3 +116,51 @@ fn damaged_or_foreign_data_gives_errors_that_name_the_file() {
     let err = Dataset::load(dir.path()).unwrap_err();
     assert!(matches!(err, DatasetError::Format { .. }), "{err}");
 }
+
+/// The documented Python snippet (numpy alone) reads the arrays and the checksums match.
+#[test]
+fn numpy_reads_the_shards() {
+    let python = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../.venv/bin/python");
+    if !python.exists() {
+        eprintln!(
+            "skipped: no project venv at {} (run scripts/setup.sh)",
+            python.display()
+        );
+        return;
+    }
+    let config = tiny_config(3, 2, 5);
+    let dir = TempDir::new("numpy");
+    collect_into(&config, dir.path(), 1);
+    let ds = Dataset::load(dir.path()).unwrap();
+    let script = r#"
+import hashlib, json, pathlib, sys
+import numpy as np
+root = pathlib.Path(sys.argv[1])
+m = json.loads((root / "manifest.json").read_text())
+for s in m["shards"]:
+    for f in s["files"].values():
+        assert hashlib.sha256((root / f["file"]).read_bytes()).hexdigest() == f["sha256"]
+rgb = np.concatenate([np.load(root / s["files"]["rgb"]["file"]) for s in m["shards"]])
+depth = np.concatenate([np.load(root / s["files"]["depth"]["file"]) for s in m["shards"]])
+actions = np.concatenate([np.load(root / s["files"]["actions"]["file"]) for s in m["shards"]])
+assert rgb.dtype == np.uint8 and depth.dtype == np.float32 and actions.dtype == np.float32
+print(rgb.shape, depth.shape, actions.shape, int(rgb[2, 1].sum()), repr(float(depth[1, 2, 5, 7])), repr(float(actions[2, 1, 3])))
+"#;
+    let out = std::process::Command::new(&python)
+        .args(["-c", script])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let rgb_sum: u64 = ds.rgb(2, 1).iter().map(|&v| v as u64).sum();
+    let expected = format!(
+        "(3, 3, 16, 16, 3) (3, 3, 16, 16) (3, 2, 6) {rgb_sum} {:?} {:?}",
+        ds.depth(1, 2)[5 * 16 + 7] as f64,
+        ds.action(2, 1)[3] as f64
+    );
+    assert_eq!(String::from_utf8_lossy(&out.stdout).trim(), expected);
+}

@@ -8,6 +8,7 @@ pub mod config;
 pub mod device;
 pub mod error;
 pub mod eval;
+pub mod glyphs;
 pub mod metrics;
 pub mod plot;
 pub mod trainer;

@@ -2,15 +2,16 @@
 //! reconstruction MSE, prediction MSE) against the step, training rows blue, held-out rows
 //! red, the chance level of top-1 grey.
 //!
-//! Drawn with plotters' bitmap backend and encoded with `image`. The panels carry no text,
-//! so no font (and no fontconfig) is needed: panel order and colours are fixed and
-//! documented, and `metrics.csv` has the numbers.
+//! Drawn with plotters' bitmap backend and encoded with `image`. Labels (panel title, y range,
+//! last step, legend) use the built-in pixel font of [`super::glyphs`], so no font file and no
+//! fontconfig are needed; `metrics.csv` has the exact numbers.
 
 use std::path::Path;
 
 use plotters::prelude::*;
 
 use super::error::TrainError;
+use super::glyphs::{draw_text, format_number, text_width};
 use super::metrics::MetricsRow;
 
 /// Picture size in pixels.
@@ -37,7 +38,7 @@ pub fn plot_curves(rows: &[MetricsRow], path: &Path) -> Result<(), TrainError> {
         let root = BitMapBackend::with_buffer(&mut buf, SIZE).into_drawing_area();
         root.fill(&WHITE).map_err(|e| err(&e))?;
         let max_step = rows.iter().map(|r| r.step).max().unwrap_or(1).max(1) as f64;
-        for (area, (_, get)) in root.split_evenly((2, 2)).iter().zip(PANELS) {
+        for (area, (title, get)) in root.split_evenly((2, 2)).iter().zip(PANELS) {
             let series = |split: &str| -> Vec<(f64, f64)> {
                 rows.iter()
                     .filter(|r| r.split == split)
@@ -57,8 +58,11 @@ pub fn plot_curves(rows: &[MetricsRow], path: &Path) -> Result<(), TrainError> {
             };
             let mut chart = ChartBuilder::on(area)
                 .margin(16)
+                .margin_top(34)
+                .margin_bottom(26)
                 .build_cartesian_2d(0.0..max_step, lo..hi)
                 .map_err(|e| err(&e))?;
+            label_panel(area, title, (lo, hi), max_step).map_err(|e| err(&e))?;
             chart
                 .plotting_area()
                 .draw(&Rectangle::new(
@@ -90,6 +94,39 @@ pub fn plot_curves(rows: &[MetricsRow], path: &Path) -> Result<(), TrainError> {
     }
     image::save_buffer(path, &buf, SIZE.0, SIZE.1, image::ExtendedColorType::Rgb8)
         .map_err(|e| err(&e))
+}
+
+/// Title and legend above the panel, y range at its left edge, last step under it.
+fn label_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    title: &str,
+    (lo, hi): (f64, f64),
+    max_step: f64,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let (w, h) = area.dim_in_pixel();
+    let (w, h) = (w as i32, h as i32);
+    let black = RGBColor(0, 0, 0);
+    draw_text(area, title, (16, 10), 3, black)?;
+    let legend_x = w - 16 - text_width("TRAIN  TEST", 3);
+    draw_text(area, "TRAIN", (legend_x, 10), 3, BLUE)?;
+    draw_text(
+        area,
+        "TEST",
+        (legend_x + text_width("TRAIN  ", 3), 10),
+        3,
+        RED,
+    )?;
+    draw_text(area, &format_number(hi), (20, 38), 2, black)?;
+    draw_text(area, &format_number(lo), (20, h - 26 - 14), 2, black)?;
+    draw_text(area, "0", (16, h - 20), 2, black)?;
+    let steps = format!("STEP {}", max_step as usize);
+    draw_text(
+        area,
+        &steps,
+        (w - 16 - text_width(&steps, 2), h - 20),
+        2,
+        black,
+    )
 }
 
 /// Names of the panels in reading order (for documentation and the command line).
