@@ -49,7 +49,10 @@ pub fn plot_curves(rows: &[MetricsRow], path: &Path) -> Result<(), TrainError> {
             let values = train.iter().chain(&test).map(|p| p.1);
             let lo = values.clone().fold(f64::INFINITY, f64::min);
             let hi = values.fold(f64::NEG_INFINITY, f64::max);
-            let (lo, hi) = if lo.is_finite() && hi > lo {
+            let top1 = std::ptr::fn_addr_eq(get, PANELS[1].1);
+            let (lo, hi) = if top1 {
+                (0.0, 1.0)
+            } else if lo.is_finite() && hi > lo {
                 (lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo))
             } else if lo.is_finite() {
                 (lo - 0.5, lo + 0.5)
@@ -75,7 +78,7 @@ pub fn plot_curves(rows: &[MetricsRow], path: &Path) -> Result<(), TrainError> {
                 .filter(|r| r.split == "test")
                 .map(|r| (r.step as f64, r.metrics.chance))
                 .collect();
-            if std::ptr::fn_addr_eq(get, PANELS[1].1) && !chance.is_empty() {
+            if top1 && !chance.is_empty() {
                 chart
                     .draw_series(LineSeries::new(
                         chance,
