@@ -40,7 +40,7 @@ fn same_seed_gives_identical_files_with_one_or_two_workers() {
     assert_eq!(ds.trajectories(), 5);
     assert_eq!(ds.rgb(4, 3).len(), 16 * 16 * 3);
     assert!(ds.action(2, 1).iter().all(|v| (-1.0..=1.0).contains(v)));
-    assert!(ds.mask(0, 0).iter().any(|&m| m == 1), "the rope is visible");
+    assert!(ds.mask(0, 0).contains(&1), "the rope is visible");
     assert_ne!(ds.rgb(0, 0), ds.rgb(0, 3), "actions change the picture");
     assert_eq!(
         ds.manifest.split.train.len() + ds.manifest.split.test.len(),

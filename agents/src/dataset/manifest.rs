@@ -267,6 +267,7 @@ impl Manifest {
             version: FORMAT_VERSION,
             versions: Versions {
                 drape_agents: env!("CARGO_PKG_VERSION").into(),
+                // The workspace gives all its crates one version.
                 drape_envs: env!("CARGO_PKG_VERSION").into(),
             },
             env_id: config.scene.env_id().into(),

@@ -116,7 +116,9 @@ impl ModelConfig {
         if self.hidden == 0 {
             return bad("forward-model hidden width must be at least 1".into());
         }
-        if !(self.depth_range[1] > self.depth_range[0]) {
+        if self.depth_range[1].partial_cmp(&self.depth_range[0])
+            != Some(std::cmp::Ordering::Greater)
+        {
             return bad(format!(
                 "depth range {:?} must be increasing",
                 self.depth_range

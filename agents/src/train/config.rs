@@ -109,7 +109,7 @@ impl TrainConfig {
         if self.eval_every == 0 || self.checkpoint_every == 0 || self.eval_batches == 0 {
             return bad("eval and checkpoint intervals and eval batches must be at least 1");
         }
-        if !(self.lr > 0.0) {
+        if !self.lr.is_finite() || self.lr <= 0.0 {
             return bad("learning rate must be positive");
         }
         Ok(())
