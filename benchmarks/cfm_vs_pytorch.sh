@@ -6,7 +6,8 @@
 #   bash benchmarks/cfm_vs_pytorch.sh [--channels 4] [--batch 64] [--width 1.0] [--steps 5]
 #
 # PyTorch is not a dependency of the project or its tests: the first run installs the `torch`
-# package from PyPI into the project venv (.venv), which takes a while and about 1 GB or more.
+# package from PyPI into the project venv (.venv): the Linux wheel brings its CUDA libraries,
+# several GB, and runs on the CPU where there is no GPU.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh >/dev/null
