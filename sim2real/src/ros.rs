@@ -85,20 +85,28 @@ impl RosLink {
         })
     }
 
+    /// The ROS topic `topic` of message type `M`.
+    fn topic<M: RosMessage>(
+        &mut self,
+        topic: &str,
+        qos: &QosProfile,
+    ) -> Result<ros2_client::dds::rustdds::Topic> {
+        self.node
+            .create_topic(
+                &topic_name(topic)?,
+                MessageTypeName::new(M::PACKAGE, M::TYPE),
+                qos,
+            )
+            .map_err(ros)
+    }
+
     /// A publisher of `M` on `topic`.
     pub fn publisher<M: RosMessage>(
         &mut self,
         topic: &str,
         qos: QosProfile,
     ) -> Result<Publisher<M>> {
-        let t = self
-            .node
-            .create_topic(
-                &topic_name(topic)?,
-                MessageTypeName::new(M::PACKAGE, M::TYPE),
-                &qos,
-            )
-            .map_err(ros)?;
+        let t = self.topic::<M>(topic, &qos)?;
         self.node.create_publisher(&t, None).map_err(ros)
     }
 
@@ -108,14 +116,7 @@ impl RosLink {
         topic: &str,
         qos: QosProfile,
     ) -> Result<Subscription<M>> {
-        let t = self
-            .node
-            .create_topic(
-                &topic_name(topic)?,
-                MessageTypeName::new(M::PACKAGE, M::TYPE),
-                &qos,
-            )
-            .map_err(ros)?;
+        let t = self.topic::<M>(topic, &qos)?;
         self.node.create_subscription(&t, None).map_err(ros)
     }
 }
