@@ -169,6 +169,19 @@ pub struct Intrinsics {
 }
 
 impl Intrinsics {
+    /// The intrinsics of a drape [`Camera`](drape_envs::Camera) (the simulator's renderer) in
+    /// OpenCV's convention: the principal point moves by half a pixel.
+    pub fn of_camera(camera: &drape_envs::Camera) -> Self {
+        Self {
+            fx: camera.fx,
+            fy: camera.fy,
+            cx: camera.cx - 0.5,
+            cy: camera.cy - 0.5,
+            width: camera.width as u32,
+            height: camera.height as u32,
+        }
+    }
+
     /// The camera-frame point (x right, y down, z forward; metres) seen at pixel `(u, v)` at
     /// depth `z` along the optical axis.
     pub fn deproject(&self, u: f64, v: f64, z: f64) -> Vec3 {

@@ -104,14 +104,7 @@ fn the_tag_pose_is_recovered_from_a_rendered_image() {
         let cam = camera(tilt, turn);
         let obs = Renderer::new().render(&cam, &shapes, &Lighting::default());
         let rgb: Vec<u8> = obs.rgb.iter().copied().collect();
-        let intrinsics = Intrinsics {
-            fx: cam.fx,
-            fy: cam.fy,
-            cx: cam.cx,
-            cy: cam.cy,
-            width: 640,
-            height: 480,
-        };
+        let intrinsics = Intrinsics::of_camera(&cam);
         let got = detect_tag(&rgb, 640, 480, &intrinsics, &[], &tag).unwrap();
         // truth: tag (= world) → camera
         let world_t_camera = Pose {
@@ -174,14 +167,7 @@ fn a_missing_tag_is_a_clear_error() {
     let cam = camera(0.0, 0.0);
     let obs = Renderer::new().render(&cam, &tag_shapes(&other), &Lighting::default());
     let rgb: Vec<u8> = obs.rgb.iter().copied().collect();
-    let k = Intrinsics {
-        fx: 600.0,
-        fy: 600.0,
-        cx: 320.0,
-        cy: 240.0,
-        width: 640,
-        height: 480,
-    };
+    let k = Intrinsics::of_camera(&cam);
     let e = detect_tag(&rgb, 640, 480, &k, &[], &tag)
         .unwrap_err()
         .to_string();

@@ -42,15 +42,7 @@ fn frame(obs: &Observation) -> Frame {
 
 /// The render camera's intrinsics at the native size.
 fn intrinsics(env: &drape_envs::ManipEnv) -> Intrinsics {
-    let cam = env.spec().unwrap().task.scene_spec().camera(NATIVE);
-    Intrinsics {
-        fx: cam.fx,
-        fy: cam.fy,
-        cx: cam.cx,
-        cy: cam.cy,
-        width: NATIVE as u32,
-        height: NATIVE as u32,
-    }
+    Intrinsics::of_camera(&env.spec().unwrap().task.scene_spec().camera(NATIVE))
 }
 
 #[test]
