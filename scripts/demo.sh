@@ -1,12 +1,11 @@
 #!/usr/bin/env bash
-# Sets up what is missing, then runs the main job: lists the environments, plays a random
-# episode of FlattenRope and of SmoothCloth (GIF, PNG strip, summary.json under out/demo/) and
-# measures environment throughput.
+# Sets up what is missing, then runs the main job: a quick leaderboard — random vs latent MPC
+# vs the coarse-to-fine hybrid, with the shipped models, 3 trials each on FlattenRope and
+# SmoothCloth — and prints the ranked table. Results, rollout GIFs and the HTML page land in
+# out/quick/ (open out/quick/leaderboard/index.html). Run it again to continue an interrupted
+# run; DRAPE_TRIALS and DRAPE_WORKERS change the size.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh
-cargo run --release --quiet -- envs
-cargo run --release --quiet -- rollout --env drape/FlattenRope-v0 --agent random --seed 0 --out out/demo/rope
-cargo run --release --quiet -- rollout --env drape/SmoothCloth-v0 --agent random --seed 0 --out out/demo/cloth
-cargo run --release --quiet -- perf env --actions 20
-echo "pictures: out/demo/rope/episode.gif, out/demo/cloth/episode.gif (and frames.png beside them)"
+cargo run --release --quiet --bin drape -- bench --suite quick --trials "${DRAPE_TRIALS:-3}" --workers "${DRAPE_WORKERS:-2}" --out out/quick
+cargo run --release --quiet --bin drape -- leaderboard out/quick --out out/quick/leaderboard

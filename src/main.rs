@@ -14,6 +14,7 @@ use clap::{Parser, Subcommand};
 ///   drape envs
 ///   drape rollout --env drape/SmoothCloth-v0 --agent random --seed 0 --out out/cloth
 ///   drape oracle generate --task ClothUnfoldII --n 20 --seed 0 --out out/demos
+///   drape bench --suite quick --trials 3 --out out/bench
 ///   drape perf env --actions 100
 #[derive(Debug, Parser)]
 #[command(name = "drape", version, verbatim_doc_comment)]
@@ -41,6 +42,12 @@ enum Command {
     Train(commands::train::TrainArgs),
     /// Print a trained model's held-out metrics on a dataset.
     EvalModel(commands::eval_model::EvalModelArgs),
+    /// Run a benchmark suite: agents × tasks × trials on worker threads, one JSON record per
+    /// trial in OUT/results.jsonl (resumable, shardable), rollout GIFs in OUT/rollouts/.
+    Bench(commands::bench::BenchArgs),
+    /// Merge `drape bench` results (runs and shards), rank the agents per task and write
+    /// Markdown, CSV and an HTML page with plots and rollout GIFs.
+    Leaderboard(commands::leaderboard::LeaderboardArgs),
 }
 
 #[derive(Debug, Subcommand)]
@@ -51,6 +58,9 @@ enum PerfCommand {
     /// Training samples/s and single-image encode latency of the contrastive forward model on
     /// random inputs.
     Model(commands::perf_model::PerfModelArgs),
+    /// Latency of one latent-MPC planning step (1000 candidates as one batch) and of encoding
+    /// the observation, for latent sizes 8 to 64.
+    Planner(commands::perf_planner::PerfPlannerArgs),
 }
 
 fn main() -> Result<()> {
@@ -61,9 +71,12 @@ fn main() -> Result<()> {
         Command::Oracle(c) => commands::oracle::run(&c)?,
         Command::Perf(PerfCommand::Env(a)) => commands::perf::run(&a)?,
         Command::Perf(PerfCommand::Model(a)) => commands::perf_model::run(&a)?,
+        Command::Perf(PerfCommand::Planner(a)) => commands::perf_planner::run(&a)?,
         Command::Collect(a) => commands::collect::run(&a)?,
         Command::Train(a) => commands::train::run(&a)?,
         Command::EvalModel(a) => commands::eval_model::run(&a)?,
+        Command::Bench(a) => commands::bench::run(&a)?,
+        Command::Leaderboard(a) => commands::leaderboard::run(&a)?,
     }
     Ok(())
 }

@@ -214,3 +214,70 @@ fn rollout_runs_a_tracking_task() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn bench_then_leaderboard_write_records_gifs_tables_and_the_page() {
+    let dir = std::env::temp_dir().join(format!("drape-bench-cli-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let models = concat!(env!("CARGO_MANIFEST_DIR"), "/models");
+    let out = run_ok(
+        &[
+            "bench",
+            "--suite",
+            "short",
+            "--agents",
+            "random,mpc:8",
+            "--trials",
+            "2",
+            "--max-actions",
+            "2",
+            "--workers",
+            "2",
+            "--models",
+            models,
+            "--out",
+        ],
+        &dir,
+    );
+    assert!(out.contains("ran now"), "{out}");
+    let lines = std::fs::read_to_string(dir.join("results.jsonl")).unwrap();
+    // mpc:8 needs a k = 8 model per scene: 4 tasks × random + the tasks with a shipped model
+    assert!(lines.lines().count() >= 4 + 2, "{lines}");
+    assert!(dir.join("rollouts/FlattenRope/mpc_8-0.gif").is_file());
+    assert!(
+        !dir.join("rollouts/FlattenRope/mpc_8-1.gif").exists(),
+        "only the first trial by default"
+    );
+    let board = dir.join("board");
+    let table = run_ok(&["leaderboard", dir.to_str().unwrap(), "--out"], &board);
+    assert!(
+        table.contains("## drape/FlattenRope-v0") && table.contains("| random |"),
+        "{table}"
+    );
+    for f in [
+        "leaderboard.md",
+        "leaderboard.csv",
+        "index.html",
+        "plots/FlattenRope-iou.png",
+        "rollouts/FlattenRope/random-0.gif",
+    ] {
+        assert!(board.join(f).is_file(), "{f} missing");
+    }
+    let html = std::fs::read_to_string(board.join("index.html")).unwrap();
+    assert!(
+        html.contains("rollouts/FlattenRope/random-0.gif")
+            && html.contains("plots/FlattenRope-iou.png")
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bench_refuses_an_unknown_agent_and_says_what_is_allowed() {
+    let out = drape()
+        .args(["bench", "--agents", "greedy", "--out", "/tmp/never-written"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("greedy") && err.contains("mpc:K"), "{err}");
+}

@@ -5,6 +5,8 @@
 //! - [`dataset`]: `drape collect` — sharded, checksummed, resumable `.npy` datasets.
 //! - [`model`]: the CFM encoder (7-layer CNN), forward models (MLP or `W(z,u)·z`), decoder and
 //!   the InfoNCE loss.
+//! - [`control`]: agents — random, latent MPC and CEM, the coarse-to-fine hybrid controller,
+//!   a privileged true-dynamics CEM and the oracle — and the episode loop.
 //! - [`train`]: `drape train` / `drape eval-model` — checkpointed, resumable training with
 //!   CSV and PNG curves.
 //!
@@ -14,6 +16,7 @@
 //! terminal: long jobs report through the [`Progress`] trait.
 #![deny(missing_docs)]
 
+pub mod control;
 pub mod dataset;
 pub mod model;
 pub mod progress;

@@ -1,11 +1,14 @@
 //! The `drape` subcommands, one file each.
 
+pub mod bench;
 pub mod collect;
 pub mod envs;
 pub mod eval_model;
+pub mod leaderboard;
 pub mod oracle;
 pub mod perf;
 pub mod perf_model;
+pub mod perf_planner;
 pub mod progress_bar;
 pub mod rollout;
 pub mod train;

@@ -11,6 +11,11 @@ impl Bar {
     pub fn new() -> Self {
         Self(ProgressBar::new(0))
     }
+
+    /// Prints a line above the bar.
+    pub fn println(&self, line: String) {
+        self.0.println(line);
+    }
 }
 
 impl Progress for Bar {

@@ -1,0 +1,260 @@
+//! The latent-space controller behind [`MpcAgent`](super::MpcAgent),
+//! [`CemAgent`](super::CemAgent) and [`HybridAgent`](super::HybridAgent): encodes the
+//! observation and the sub-goals, lets the mode selector pick the active model, searches
+//! action sequences through that model's forward model and acts on the first action of the
+//! best one — re-planning every step.
+
+use std::time::Instant;
+
+use drape_envs::Observation;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde_json::{Value, json};
+
+use super::agent::{Decision, EpisodeContext};
+use super::error::{AgentError, Result};
+use super::latent::LatentModel;
+use super::picks::MaskPicks;
+use super::search::{SearchConfig, search};
+use super::selector::ModeSelector;
+use super::trace::{PlanTiming, StepTrace, squared_distance};
+
+/// A planner over one or more latent models (coarse → fine).
+pub struct LatentAgent {
+    name: String,
+    models: Vec<Box<dyn LatentModel>>,
+    selector: Option<ModeSelector>,
+    search: SearchConfig,
+    episode: Option<Episode>,
+}
+
+/// The state of one episode.
+struct Episode {
+    context: EpisodeContext,
+    /// `goals[m][s]`: sub-goal `s` in model `m`'s latent space.
+    goals: Vec<Vec<Vec<f32>>>,
+    rng: ChaCha8Rng,
+    step: usize,
+    stage: usize,
+    /// Latents of the latest observation, per model, when already computed.
+    seen: Vec<Option<Vec<f32>>>,
+}
+
+impl LatentAgent {
+    /// A controller named `name` planning with `search` in `models` (coarsest first); a
+    /// `selector` switches between them, without one the first model plans alone.
+    pub fn new(
+        name: impl Into<String>,
+        models: Vec<Box<dyn LatentModel>>,
+        selector: Option<ModeSelector>,
+        search: SearchConfig,
+    ) -> Result<Self> {
+        search.validate()?;
+        if models.is_empty() {
+            return Err(AgentError::Config(
+                "a latent agent needs at least one model".into(),
+            ));
+        }
+        if selector.is_none() && models.len() > 1 {
+            return Err(AgentError::Config(
+                "several models need a mode selector to choose between them".into(),
+            ));
+        }
+        Ok(Self {
+            name: name.into(),
+            models,
+            selector,
+            search,
+            episode: None,
+        })
+    }
+
+    /// The agent's name.
+    pub fn name(&self) -> String {
+        self.name.clone()
+    }
+
+    /// The models, coarsest first.
+    pub fn models(&self) -> &[Box<dyn LatentModel>] {
+        &self.models
+    }
+
+    /// Settings for result records.
+    pub fn config(&self) -> Value {
+        json!({
+            "models": self.models.iter().map(|m| json!({"label": m.label(), "k": m.latent_size()})).collect::<Vec<_>>(),
+            "search": self.search,
+            "selector": self.selector.as_ref().map(|s| json!({"criterion": s.criterion(), "epsilon": s.epsilon()})),
+        })
+    }
+
+    /// Starts an episode: encodes every sub-goal with every model.
+    pub fn reset(&mut self, context: &EpisodeContext) -> Result<()> {
+        if context.subgoals.is_empty() {
+            return Err(self.episode_error("the episode has no goal; reset the env first"));
+        }
+        let refs: Vec<&Observation> = context.subgoals.iter().collect();
+        let mut goals = Vec::with_capacity(self.models.len());
+        for m in &self.models {
+            let flat = m.encode(&refs)?;
+            goals.push(flat.chunks(m.latent_size()).map(<[f32]>::to_vec).collect());
+        }
+        if let Some(s) = &mut self.selector {
+            s.reset();
+        }
+        self.episode = Some(Episode {
+            context: context.clone(),
+            goals,
+            rng: ChaCha8Rng::seed_from_u64(context.seed),
+            step: 0,
+            stage: 0,
+            seen: vec![None; self.models.len()],
+        });
+        Ok(())
+    }
+
+    /// Plans and returns the next action.
+    pub fn act(&mut self, obs: &Observation) -> Result<Decision> {
+        let Some(ep) = self.episode.as_mut() else {
+            return Err(self
+                .episode_error("act() before reset(); call reset with the episode's goals first"));
+        };
+        let stage = ep.context.stage(ep.step);
+        if stage != ep.stage {
+            ep.stage = stage;
+            if let Some(s) = &mut self.selector {
+                s.reset();
+            }
+        }
+        let started = Instant::now();
+        let z0 = latent_of(&self.models, &mut ep.seen, 0, obs)?;
+        let (active, selector_value) = match &mut self.selector {
+            Some(s) => s.select(&z0, &ep.goals[0][stage]),
+            None => (0, None),
+        };
+        let z = latent_of(&self.models, &mut ep.seen, active, obs)?;
+        let encode_ms = ms(started);
+
+        let started = Instant::now();
+        let model = &self.models[active];
+        let goal = &ep.goals[active][stage];
+        let picks = MaskPicks::new(obs);
+        let k = model.latent_size();
+        let h = self.search.horizon;
+        let best = search(&self.search, &picks, &mut ep.rng, |actions| {
+            let n = actions.len() / h;
+            let mut zs: Vec<f32> = z.iter().copied().cycle().take(n * k).collect();
+            for d in 0..h {
+                let step: Vec<[f32; 6]> = (0..n).map(|i| actions[i * h + d]).collect();
+                zs = model.predict(&zs, &step);
+            }
+            Ok(zs.chunks(k).map(|zn| squared_distance(zn, goal)).collect())
+        })?;
+        let stay_cost = squared_distance(&z, goal);
+        let no_op = picks.no_op().filter(|_| stay_cost <= best.cost);
+        let (action, predicted, cost) = match no_op {
+            Some(a) => (a, z.clone(), stay_cost),
+            None => {
+                let first = best.sequence[0];
+                (
+                    drape_envs::PickPull(first),
+                    model.predict(&z, &[first]),
+                    best.cost,
+                )
+            }
+        };
+        let trace = StepTrace {
+            step: ep.step,
+            stage,
+            model: Some(active),
+            latent_size: Some(k),
+            distance: Some(stay_cost),
+            selector_value,
+            action: action.0,
+            stay: no_op.is_some(),
+            cost: Some(cost),
+            predicted: Some(predicted),
+            actual: None,
+        };
+        let timing = PlanTiming {
+            encode_ms,
+            plan_ms: ms(started),
+        };
+        ep.step += 1;
+        ep.seen.iter_mut().for_each(|s| *s = None);
+        Ok(Decision {
+            action,
+            trace,
+            timing,
+        })
+    }
+
+    /// Encodes the next observation with the model that planned the last step.
+    pub fn observe(&mut self, next: &Observation, trace: &mut StepTrace) -> Result<()> {
+        let (Some(ep), Some(m)) = (self.episode.as_mut(), trace.model) else {
+            return Ok(());
+        };
+        trace.actual = Some(latent_of(&self.models, &mut ep.seen, m, next)?);
+        Ok(())
+    }
+
+    fn episode_error(&self, reason: &str) -> AgentError {
+        AgentError::Episode {
+            agent: self.name.clone(),
+            reason: reason.into(),
+        }
+    }
+}
+
+/// Model `m`'s latent of `obs`, computed once per observation.
+fn latent_of(
+    models: &[Box<dyn LatentModel>],
+    seen: &mut [Option<Vec<f32>>],
+    m: usize,
+    obs: &Observation,
+) -> Result<Vec<f32>> {
+    if let Some(z) = &seen[m] {
+        return Ok(z.clone());
+    }
+    let z = models[m].encode(&[obs])?;
+    seen[m] = Some(z.clone());
+    Ok(z)
+}
+
+fn ms(since: Instant) -> f64 {
+    since.elapsed().as_secs_f64() * 1e3
+}
+
+/// Implements [`Agent`](super::Agent) for a newtype over [`LatentAgent`].
+macro_rules! delegate_latent_agent {
+    ($t:ty) => {
+        impl $crate::control::Agent for $t {
+            fn name(&self) -> String {
+                self.0.name()
+            }
+            fn config(&self) -> serde_json::Value {
+                self.0.config()
+            }
+            fn reset(
+                &mut self,
+                episode: &$crate::control::EpisodeContext,
+            ) -> $crate::control::Result<()> {
+                self.0.reset(episode)
+            }
+            fn act(
+                &mut self,
+                obs: &drape_envs::Observation,
+            ) -> $crate::control::Result<$crate::control::Decision> {
+                self.0.act(obs)
+            }
+            fn observe(
+                &mut self,
+                next: &drape_envs::Observation,
+                trace: &mut $crate::control::StepTrace,
+            ) -> $crate::control::Result<()> {
+                self.0.observe(next, trace)
+            }
+        }
+    };
+}
+pub(crate) use delegate_latent_agent;

@@ -1,0 +1,103 @@
+//! End to end on the real environments: with a shipped model, latent MPC beats the random
+//! policy on SmoothCloth over seeded trials, and the privileged true-dynamics CEM beats both.
+//! The oracle agent completes a tracking task.
+
+use std::path::PathBuf;
+
+use drape_agents::control::{
+    Agent, CemConfig, CfmLatent, EpisodeSeeds, MpcAgent, MpcConfig, OracleAgent, RandomAgent,
+    TrueDynamicsCem, run_episode,
+};
+use drape_envs::{EnvConfig, make};
+
+const TASK: &str = "drape/SmoothCloth-v0";
+
+fn model_dir(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../models")
+        .join(name)
+}
+
+/// Mean final IoU of `agent` over `seeds`, each episode cut to `actions` actions.
+fn mean_final_iou(agent: &mut dyn Agent, seeds: &[u64], actions: usize) -> f64 {
+    let mut env = make(TASK, &EnvConfig::default()).unwrap();
+    let mut total = 0.0;
+    for &seed in seeds {
+        let out = run_episode(
+            &mut env,
+            agent,
+            EpisodeSeeds {
+                env: seed,
+                agent: seed,
+            },
+            Some(actions),
+        )
+        .unwrap();
+        assert_eq!(out.steps.len(), actions);
+        eprintln!(
+            "{} seed {seed}: IoU {:.3} → {:.3}",
+            agent.name(),
+            out.start_iou,
+            out.final_iou
+        );
+        total += out.final_iou;
+    }
+    total / seeds.len() as f64
+}
+
+#[test]
+fn mpc_beats_random_and_true_dynamics_beats_both_on_smooth_cloth() {
+    let seeds = [11, 12, 13, 14];
+    let actions = 8;
+    let model = CfmLatent::load(&model_dir("cloth-k8-c4")).unwrap();
+    let mut mpc = MpcAgent::new(Box::new(model), MpcConfig::default()).unwrap();
+    let mut random = RandomAgent::new();
+    let sim = make(TASK, &EnvConfig::default()).unwrap();
+    let mut oracle_cem = TrueDynamicsCem::new(
+        sim,
+        CemConfig {
+            population: 8,
+            elites: 2,
+            iterations: 2,
+            horizon: 1,
+        },
+    )
+    .unwrap();
+    let r = mean_final_iou(&mut random, &seeds, actions);
+    let m = mean_final_iou(&mut mpc, &seeds, actions);
+    let t = mean_final_iou(&mut oracle_cem, &seeds, actions);
+    eprintln!(
+        "SmoothCloth, {actions} actions, {} seeds: random {r:.3}, mpc {m:.3}, true-dynamics CEM {t:.3}",
+        seeds.len()
+    );
+    assert!(m > r + 0.05, "MPC {m:.3} must beat random {r:.3} by 0.05");
+    assert!(
+        t > m && t > r,
+        "true-dynamics CEM {t:.3} must beat MPC {m:.3} and random {r:.3}"
+    );
+}
+
+#[test]
+fn the_oracle_agent_tracks_the_sub_goals_of_cloth_fold() {
+    let id = "drape/ClothFold-v0";
+    let mut env = drape_oracle::make(id, &EnvConfig::default()).unwrap();
+    let spec = env.spec().unwrap().clone();
+    let mut agent = OracleAgent::for_env(&spec).unwrap();
+    let out = run_episode(
+        &mut env,
+        &mut agent,
+        EpisodeSeeds { env: 0, agent: 0 },
+        None,
+    )
+    .unwrap();
+    assert_eq!(out.steps.len(), spec.task.horizon);
+    let acted = out.steps.iter().filter(|s| !s.trace.stay).count();
+    eprintln!(
+        "oracle on {id}: {acted} pulls, final IoU {:.3}",
+        out.final_iou
+    );
+    assert!(acted <= 6, "at most 3 pulls per stage, got {acted}");
+    assert!(out.final_iou > 0.8, "final IoU {}", out.final_iou);
+    let short = make("drape/SmoothCloth-v0", &EnvConfig::default()).unwrap();
+    assert!(OracleAgent::for_env(short.spec().unwrap()).is_err());
+}

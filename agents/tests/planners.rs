@@ -1,0 +1,263 @@
+//! The planners on synthetic latent dynamics with a known optimal action: the latent is the
+//! object's mask centroid, and a pull moves it by half the pull (Δv, Δu). The optimal action
+//! is the pull that lands the centroid on the goal's.
+
+use drape_agents::control::{
+    Agent, CemAgent, CemConfig, Criterion, EpisodeContext, HybridAgent, HybridConfig, LatentModel,
+    MpcAgent, MpcConfig, Result, squared_distance,
+};
+use drape_envs::Observation;
+
+/// z = scale · (mean row, mean col) of the mask in [-1, 1]; f(z, u) = z + scale · gain · (Δv, Δu).
+struct Centroid {
+    scale: f32,
+}
+
+const GAIN: f32 = 0.5;
+
+impl LatentModel for Centroid {
+    fn latent_size(&self) -> usize {
+        2
+    }
+    fn label(&self) -> String {
+        format!("centroid-x{}", self.scale)
+    }
+    fn encode(&self, obs: &[&Observation]) -> Result<Vec<f32>> {
+        Ok(obs
+            .iter()
+            .flat_map(|o| centroid(o).map(|c| c * self.scale))
+            .collect())
+    }
+    fn predict(&self, z: &[f32], actions: &[[f32; 6]]) -> Vec<f32> {
+        z.chunks(2)
+            .zip(actions)
+            .flat_map(|(z, a)| {
+                [
+                    z[0] + self.scale * GAIN * a[3],
+                    z[1] + self.scale * GAIN * a[4],
+                ]
+            })
+            .collect()
+    }
+}
+
+fn centroid(o: &Observation) -> [f32; 2] {
+    let (mut r, mut c, mut n) = (0.0, 0.0, 0.0);
+    for ((row, col), m) in o.mask.indexed_iter() {
+        if *m != 0 {
+            r += row as f32;
+            c += col as f32;
+            n += 1.0;
+        }
+    }
+    let s = o.height() as f32 - 1.0;
+    [r / n / s * 2.0 - 1.0, c / n / s * 2.0 - 1.0]
+}
+
+/// A 5×5 blob centred on pixel (row, col) of a 64×64 image.
+fn blob(row: usize, col: usize) -> Observation {
+    let mut o = Observation::blank(64, 64);
+    for r in row - 2..=row + 2 {
+        for c in col - 2..=col + 2 {
+            o.mask[[r, c]] = 1;
+        }
+    }
+    o
+}
+
+fn context(goal: Observation) -> EpisodeContext {
+    EpisodeContext::single(goal, 20, 7)
+}
+
+/// The pull (Δv, Δu) that moves the blob from `obs` to `goal` under the synthetic dynamics.
+fn optimal(obs: &Observation, goal: &Observation) -> [f32; 2] {
+    let (a, b) = (centroid(obs), centroid(goal));
+    [(b[0] - a[0]) / GAIN, (b[1] - a[1]) / GAIN]
+}
+
+#[test]
+fn mpc_finds_the_known_optimal_pull_with_picks_on_the_object() {
+    let (obs, goal) = (blob(20, 20), blob(30, 36));
+    let [dv, du] = optimal(&obs, &goal);
+    let mut agent = MpcAgent::new(Box::new(Centroid { scale: 1.0 }), MpcConfig::default()).unwrap();
+    agent.reset(&context(goal.clone())).unwrap();
+    let d = agent.act(&obs).unwrap();
+    let a = d.action;
+    assert!(
+        (a.0[3] - dv).abs() < 0.1 && (a.0[4] - du).abs() < 0.1,
+        "{a:?} vs optimum ({dv}, {du})"
+    );
+    let (col, row) = (
+        ((a.u() + 1.0) * 32.0) as usize,
+        ((a.v() + 1.0) * 32.0) as usize,
+    );
+    assert_eq!(obs.mask[[row, col]], 1, "the pick is on the object");
+    assert!(!d.trace.stay);
+    assert_eq!(d.trace.latent_size, Some(2));
+    assert!(d.trace.cost.unwrap() < 0.01 * d.trace.distance.unwrap());
+    let predicted = d.trace.predicted.clone().unwrap();
+    assert!(squared_distance(&predicted, &centroid(&goal)) < 0.01);
+}
+
+#[test]
+fn mpc_stays_put_at_the_goal() {
+    let goal = blob(30, 36);
+    let mut agent = MpcAgent::new(Box::new(Centroid { scale: 1.0 }), MpcConfig::default()).unwrap();
+    agent.reset(&context(goal.clone())).unwrap();
+    let d = agent.act(&goal).unwrap();
+    assert!(d.trace.stay, "{:?}", d.trace);
+    let (col, row) = (
+        ((d.action.u() + 1.0) * 32.0) as usize,
+        ((d.action.v() + 1.0) * 32.0) as usize,
+    );
+    assert_eq!(goal.mask[[row, col]], 0, "the no-op picks off the object");
+}
+
+#[test]
+fn cem_beats_random_shooting_of_the_same_budget_and_plans_two_steps() {
+    let (obs, goal) = (blob(18, 18), blob(40, 40));
+    // one pull moves the centroid by at most 0.5 per axis; the goal is 0.7 away on both: two steps
+    let evaluations = 120;
+    let (mut mpc_err, mut cem_err) = (0.0, 0.0);
+    for seed in 0..6 {
+        let mut ctx = context(goal.clone());
+        ctx.seed = seed;
+        let mut mpc = MpcAgent::new(
+            Box::new(Centroid { scale: 1.0 }),
+            MpcConfig {
+                candidates: evaluations,
+                horizon: 2,
+            },
+        )
+        .unwrap();
+        let mut cem = CemAgent::new(
+            Box::new(Centroid { scale: 1.0 }),
+            CemConfig {
+                population: evaluations / 4,
+                elites: 5,
+                iterations: 4,
+                horizon: 2,
+            },
+        )
+        .unwrap();
+        mpc.reset(&ctx).unwrap();
+        cem.reset(&ctx).unwrap();
+        mpc_err += mpc.act(&obs).unwrap().trace.cost.unwrap();
+        cem_err += cem.act(&obs).unwrap().trace.cost.unwrap();
+    }
+    assert!(
+        cem_err < 0.5 * mpc_err,
+        "cem {cem_err} vs shooting {mpc_err}"
+    );
+    assert!(
+        cem_err / 6.0 < 0.02,
+        "two CEM steps reach the far goal: {cem_err}"
+    );
+}
+
+#[test]
+fn hybrid_switches_to_the_fine_model_near_the_goal_and_back_when_pushed_away() {
+    let goal = blob(32, 32);
+    let models: Vec<Box<dyn LatentModel>> = vec![
+        Box::new(Centroid { scale: 1.0 }),
+        Box::new(Centroid { scale: 4.0 }),
+    ];
+    let config = HybridConfig {
+        criterion: Criterion::Prox,
+        epsilon: 0.05,
+        candidates: 200,
+        horizon: 1,
+    };
+    let mut agent = HybridAgent::new(models, config).unwrap();
+    assert_eq!(agent.name(), "hybrid-prox0.05-k2-2");
+    agent.reset(&context(goal.clone())).unwrap();
+    // scripted observations: far, near, near, far again (d² = 0.40, 0.016, 0.004, 0.40)
+    let seen = [blob(12, 32), blob(28, 32), blob(30, 32), blob(12, 32)];
+    let mut used = Vec::new();
+    for (i, obs) in seen.iter().enumerate() {
+        let mut d = agent.act(obs).unwrap();
+        // the runner shows the agent the observation its next act() will get
+        agent
+            .observe(&seen[(i + 1).min(seen.len() - 1)], &mut d.trace)
+            .unwrap();
+        used.push(d.trace.model.unwrap());
+        let value = d.trace.selector_value.unwrap();
+        let z = centroid(obs);
+        assert!((value - squared_distance(&z, &centroid(&goal))).abs() < 1e-5);
+        assert_eq!(d.trace.actual.as_ref().unwrap().len(), 2);
+    }
+    assert_eq!(used, [0, 1, 1, 0]);
+}
+
+#[test]
+fn hybrid_conv_switches_once_the_coarse_latent_stops_moving() {
+    let goal = blob(50, 50);
+    let models: Vec<Box<dyn LatentModel>> = vec![
+        Box::new(Centroid { scale: 1.0 }),
+        Box::new(Centroid { scale: 4.0 }),
+    ];
+    let mut agent = HybridAgent::new(
+        models,
+        HybridConfig {
+            epsilon: 0.01,
+            ..HybridConfig::thesis(Criterion::Conv)
+        },
+    )
+    .unwrap();
+    agent.reset(&context(goal)).unwrap();
+    let seen = [
+        blob(10, 10),
+        blob(20, 10),
+        blob(21, 10),
+        blob(21, 11),
+        blob(40, 10),
+    ];
+    let used: Vec<usize> = seen
+        .iter()
+        .map(|o| agent.act(o).unwrap().trace.model.unwrap())
+        .collect();
+    assert_eq!(used, [0, 0, 1, 1, 0]);
+}
+
+#[test]
+fn stages_advance_with_the_budget() {
+    let goals = vec![blob(20, 20), blob(40, 40)];
+    let mut agent = MpcAgent::new(
+        Box::new(Centroid { scale: 1.0 }),
+        MpcConfig {
+            candidates: 50,
+            horizon: 1,
+        },
+    )
+    .unwrap();
+    agent
+        .reset(&EpisodeContext {
+            subgoals: goals,
+            stage_budget: 2,
+            seed: 0,
+        })
+        .unwrap();
+    let obs = blob(30, 30);
+    let stages: Vec<usize> = (0..5)
+        .map(|_| agent.act(&obs).unwrap().trace.stage)
+        .collect();
+    assert_eq!(stages, [0, 0, 1, 1, 1]);
+}
+
+#[test]
+fn act_before_reset_is_an_error_that_says_what_to_call() {
+    let mut agent = MpcAgent::new(Box::new(Centroid { scale: 1.0 }), MpcConfig::default()).unwrap();
+    let err = agent.act(&blob(20, 20)).unwrap_err().to_string();
+    assert!(err.contains("reset"), "{err}");
+    let err = MpcAgent::new(
+        Box::new(Centroid { scale: 1.0 }),
+        MpcConfig {
+            candidates: 0,
+            horizon: 1,
+        },
+    )
+    .err()
+    .unwrap()
+    .to_string();
+    assert!(err.contains("candidates"), "{err}");
+}

@@ -1,0 +1,144 @@
+//! The static HTML page: one section per task with its ranked table, plots (legends in the
+//! page) and the rollout GIFs the runs wrote.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use super::Leaderboard;
+use super::plots::{Plot, short};
+use crate::error::{BenchError, Result};
+
+/// A rollout GIF copied next to the page: (task short name, file relative to the page, label).
+pub type Gif = (String, String, String);
+
+/// Copies `rollouts/<task>/*.gif` of every results folder in `sources` to `out/rollouts/`.
+pub fn collect_gifs(sources: &[PathBuf], out: &Path) -> Result<Vec<Gif>> {
+    let mut gifs = Vec::new();
+    for src in sources.iter().filter(|s| s.is_dir()) {
+        let Ok(tasks) = std::fs::read_dir(src.join("rollouts")) else {
+            continue;
+        };
+        for task in tasks.filter_map(|e| e.ok()) {
+            let name = task.file_name().to_string_lossy().into_owned();
+            let Ok(files) = std::fs::read_dir(task.path()) else {
+                continue;
+            };
+            let mut files: Vec<PathBuf> = files
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.extension().is_some_and(|x| x == "gif"))
+                .collect();
+            files.sort();
+            let dir = out.join("rollouts").join(&name);
+            std::fs::create_dir_all(&dir).map_err(|e| BenchError::io(&dir, e))?;
+            for f in files {
+                let file = f
+                    .file_name()
+                    .expect("listed files have names")
+                    .to_string_lossy()
+                    .into_owned();
+                let to = dir.join(&file);
+                if std::fs::canonicalize(&f).ok() != std::fs::canonicalize(&to).ok() {
+                    std::fs::copy(&f, &to).map_err(|e| BenchError::io(&to, e))?;
+                }
+                let rel = format!("rollouts/{name}/{file}");
+                if !gifs.iter().any(|g: &Gif| g.1 == rel) {
+                    gifs.push((name.clone(), rel, file.trim_end_matches(".gif").to_string()));
+                }
+            }
+        }
+    }
+    Ok(gifs)
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+/// The page.
+pub fn page(board: &Leaderboard, plots: &[Plot], gifs: &[Gif]) -> String {
+    let mut h = String::new();
+    let _ = write!(
+        h,
+        "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>drape leaderboard</title>\n<style>\
+         body{{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}}\
+         table{{border-collapse:collapse;margin:1em 0}}td,th{{border:1px solid #ccc;padding:4px 10px;text-align:right}}\
+         td:nth-child(2),th:nth-child(2){{text-align:left}}figure{{display:inline-block;margin:0.5em}}\
+         .sw{{display:inline-block;width:14px;height:10px;margin:0 4px 0 12px}}img.gif{{image-rendering:pixelated;width:384px}}\
+         </style></head><body>\n<h1>drape leaderboard</h1>\n<p>{} trials. Score: IoU of the final object mask with the task's goal. \
+         CI: half-width of the 95&nbsp;% confidence interval of the mean. † = privileged (sees the simulator state).</p>\n",
+        board.trials
+    );
+    for t in &board.tasks {
+        let _ = write!(
+            h,
+            "<h2>{}</h2>\n<table><tr><th>rank</th><th>agent</th><th>final IoU</th><th>std</th><th>95 % CI</th><th>shape (cm)</th><th>trials</th></tr>\n",
+            esc(&t.task)
+        );
+        for (i, e) in t.entries.iter().enumerate() {
+            let s = &e.final_iou;
+            let ci = if s.ci95.is_finite() {
+                format!("± {:.3}", s.ci95)
+            } else {
+                "–".into()
+            };
+            let shape = e
+                .final_shape_distance
+                .map_or("–".into(), |d| format!("{:.2}", d.mean * 100.0));
+            let _ = writeln!(
+                h,
+                "<tr><td>{}</td><td>{}{}</td><td>{:.3}</td><td>{:.3}</td><td>{ci}</td><td>{shape}</td><td>{}</td></tr>",
+                i + 1,
+                esc(&e.agent),
+                if e.privileged { " †" } else { "" },
+                s.mean,
+                s.std,
+                s.n
+            );
+        }
+        h.push_str("</table>\n");
+        for p in plots.iter().filter(|p| p.task == t.task) {
+            let legend: String = p
+                .legend
+                .iter()
+                .map(|(label, c)| {
+                    format!(
+                        "<span class=\"sw\" style=\"background:{c}\"></span>{}",
+                        esc(label)
+                    )
+                })
+                .collect();
+            let _ = writeln!(
+                h,
+                "<figure><img src=\"{}\" width=\"640\"><figcaption>{}<br>{legend}</figcaption></figure>",
+                p.file,
+                esc(&p.caption)
+            );
+        }
+        let name = short(&t.task);
+        let mine: Vec<&Gif> = gifs.iter().filter(|g| g.0 == name).collect();
+        if !mine.is_empty() {
+            h.push_str(
+                "<h3>Rollouts (observation with the action, and the active sub-goal)</h3>\n",
+            );
+            for g in mine {
+                let _ = writeln!(
+                    h,
+                    "<figure><img class=\"gif\" src=\"{}\"><figcaption>{}</figcaption></figure>",
+                    g.1,
+                    esc(&g.2)
+                );
+            }
+        }
+    }
+    if !board.provenance.is_empty() {
+        let _ = writeln!(
+            h,
+            "<p>Records from: {}.</p>",
+            esc(&board.provenance.join("; "))
+        );
+    }
+    h.push_str("</body></html>\n");
+    h
+}

@@ -1,0 +1,18 @@
+//! The drape benchmark: [`suite`]s of tasks with their default agents, [`spec`] (agents named
+//! on the command line, e.g. `mpc:8` or `hybrid-prox:8,32`), the parallel, resumable,
+//! shardable [`runner`] writing one [`record`] per trial, and the [`leaderboard`] that merges
+//! and ranks them.
+#![deny(missing_docs)]
+
+pub mod error;
+pub mod leaderboard;
+pub mod record;
+pub mod runner;
+pub mod spec;
+pub mod suite;
+
+pub use error::{BenchError, Result};
+pub use record::{FORMAT_VERSION, TrialKey, TrialRecord};
+pub use runner::{RunOptions, Shard, run};
+pub use spec::AgentSpec;
+pub use suite::Suite;

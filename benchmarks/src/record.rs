@@ -1,0 +1,151 @@
+//! The result record of one trial — one JSON object per line in `results.jsonl` — written by
+//! the runner (`drape bench`) and by the Python harness (`drape.bench.run`), read by the
+//! leaderboard. Field order and names are the format; `FORMAT_VERSION` changes when they do.
+//!
+//! Everything outside [`TrialRecord::timing`] and [`TrialRecord::provenance`] is a function of
+//! the trial's key (suite, task, agent spec, trial index, base seed) and the code, so two
+//! runs with the same seeds give equal [`TrialRecord::outcome_eq`] records.
+
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+
+/// Version of the record format.
+pub const FORMAT_VERSION: u32 = 1;
+
+/// One trial: an agent's episode on a task.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrialRecord {
+    /// [`FORMAT_VERSION`].
+    pub format: u32,
+    /// The suite the trial belongs to (`short`, `tracking`, `thesis`, or a custom name).
+    pub suite: String,
+    /// The environment id, e.g. `drape/SmoothCloth-v0`.
+    pub task: String,
+    /// The agent as given to the runner, e.g. `mpc:k8` (what the leaderboard ranks).
+    pub agent: String,
+    /// The agent's own name, e.g. `mpc-k8`.
+    pub agent_name: String,
+    /// Every setting of the agent (models, planner, selector).
+    pub agent_config: Value,
+    /// Whether the agent saw the simulator's state (an upper bound, not a controller).
+    pub privileged: bool,
+    /// Trial index within (task, agent): 0, 1, ...
+    pub trial: usize,
+    /// Seed of the environment's reset (derived from the base seed and the trial index).
+    pub env_seed: u64,
+    /// Seed of the agent's own draws.
+    pub agent_seed: u64,
+    /// IoU with the task's final goal at the start.
+    pub start_iou: f64,
+    /// IoU with the task's final goal at the end: the leaderboard's score.
+    pub final_iou: f64,
+    /// Ground-truth shape distance to the final goal at the start (metres, symmetric).
+    pub start_shape_distance: Option<f64>,
+    /// Shape distance at the end.
+    pub final_shape_distance: Option<f64>,
+    /// Every step, in order.
+    pub steps: Vec<StepRecord>,
+    /// Wall-clock times (differ between runs).
+    pub timing: Timing,
+    /// Where and from what code the record came (differs between machines).
+    pub provenance: Provenance,
+}
+
+/// One step of a trial.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StepRecord {
+    /// The action `[u, v, d, Δv, Δu, Δd]`.
+    pub action: [f32; 6],
+    /// The environment's reward (IoU with the sub-goal active when the action was chosen).
+    pub reward: f64,
+    /// IoU with the final goal after the step.
+    pub iou: f64,
+    /// Shape distance to the final goal after the step.
+    pub shape_distance: Option<f64>,
+    /// The sub-goal being tracked (0 on short-horizon tasks).
+    pub stage: usize,
+    /// Whether the pick grasped the object.
+    pub grasped: Option<bool>,
+    /// Whether the agent chose to leave the object alone.
+    pub stay: bool,
+    /// Index of the active model in the agent's model set.
+    pub model: Option<usize>,
+    /// Its latent size k.
+    pub latent_size: Option<usize>,
+    /// ‖z − z_g‖² in the active model before acting.
+    pub distance: Option<f32>,
+    /// The value the hybrid's mode selector compared with ε.
+    pub selector_value: Option<f32>,
+    /// ‖ẑ' − z'‖²: prediction error of the active model on this step.
+    pub prediction_error: Option<f32>,
+}
+
+/// Wall-clock times of a trial.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct Timing {
+    /// The whole trial, reset included.
+    pub trial_s: f64,
+    /// Environment steps, summed.
+    pub env_s: f64,
+    /// Agent decisions, summed.
+    pub agent_s: f64,
+    /// Median planning time per decision (ms, encoding excluded), for model-based agents.
+    pub plan_ms_median: Option<f64>,
+    /// Median encoding time per decision (ms).
+    pub encode_ms_median: Option<f64>,
+}
+
+/// Where a record was made.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct Provenance {
+    /// The drape version.
+    pub drape_version: String,
+    /// The git commit of the code (`unknown` outside a checkout).
+    pub commit: String,
+    /// CPU model and core count, e.g. `Intel Xeon ... (2 cores)`.
+    pub machine: String,
+    /// The runner: `rust` or `python`.
+    pub runner: String,
+    /// Unix time the trial finished.
+    pub finished_unix: u64,
+}
+
+impl TrialRecord {
+    /// The trial's identity: records with equal keys are the same trial (resuming and
+    /// merging skip duplicates by it).
+    pub fn key(&self) -> TrialKey {
+        TrialKey {
+            suite: self.suite.clone(),
+            task: self.task.clone(),
+            agent: self.agent.clone(),
+            trial: self.trial,
+        }
+    }
+
+    /// Whether two records agree on everything but timing and provenance.
+    pub fn outcome_eq(&self, other: &Self) -> bool {
+        let strip = |r: &Self| Self {
+            timing: Timing::default(),
+            provenance: Provenance::default(),
+            ..r.clone()
+        };
+        strip(self) == strip(other)
+    }
+}
+
+/// What identifies a trial.
+#[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub struct TrialKey {
+    /// Suite.
+    pub suite: String,
+    /// Task id.
+    pub task: String,
+    /// Agent spec.
+    pub agent: String,
+    /// Trial index.
+    pub trial: usize,
+}

@@ -1,0 +1,304 @@
+//! Agents as named on the command line and in result records:
+//!
+//! | spec | agent |
+//! |---|---|
+//! | `random` | [`RandomAgent`] |
+//! | `mpc:8` | [`MpcAgent`] with the shipped model of latent size 8 for the task's scene |
+//! | `cem:8` | [`CemAgent`] with that model |
+//! | `hybrid-prox:8,32` | [`HybridAgent`], G-prox with the thesis's ε = 8, models k = 8 → 32 |
+//! | `hybrid-conv=0.5:8,64` | [`HybridAgent`], G-conv with ε = 0.5 |
+//! | `true-cem` | [`TrueDynamicsCem`] (privileged: simulates the true state) |
+//! | `oracle` | [`OracleAgent`] (tracking tasks) |
+//!
+//! Models are found in the models folder as `<scene>-k<k>-c<channels>` (RGB-D preferred, then
+//! RGB, then depth).
+
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+use drape_agents::control::{
+    Agent, CemAgent, CemConfig, CfmLatent, Criterion, HybridAgent, HybridConfig, LatentModel,
+    MpcAgent, MpcConfig, OracleAgent, RandomAgent, TrueDynamicsCem,
+};
+use drape_envs::scenes::SceneKind;
+use drape_envs::{EnvConfig, EnvSpec};
+
+use crate::error::{BenchError, Result};
+
+/// An agent of the benchmark.
+#[derive(Debug, Clone, PartialEq)]
+pub enum AgentSpec {
+    /// Random picks on the object, random pulls.
+    Random,
+    /// Random-shooting latent MPC with one model.
+    Mpc {
+        /// Latent size.
+        k: usize,
+    },
+    /// CEM in one model's latent space.
+    Cem {
+        /// Latent size.
+        k: usize,
+    },
+    /// The coarse-to-fine hybrid controller.
+    Hybrid {
+        /// G-prox or G-conv.
+        criterion: Criterion,
+        /// ε, or the thesis's default for the criterion.
+        epsilon: Option<f32>,
+        /// Latent sizes, coarse → fine.
+        ks: Vec<usize>,
+    },
+    /// Privileged CEM through the true simulator.
+    TrueCem,
+    /// The scripted oracle (tracking tasks).
+    Oracle,
+}
+
+impl std::str::FromStr for AgentSpec {
+    type Err = BenchError;
+
+    fn from_str(text: &str) -> Result<Self> {
+        let bad = |why: &str| {
+            BenchError::Usage(format!(
+                "agent '{text}': {why}; use random, mpc:K, cem:K, hybrid-prox:K1,K2, hybrid-conv=EPS:K1,K2, true-cem or oracle"
+            ))
+        };
+        let (head, ks) = match text.split_once(':') {
+            Some((h, ks)) => (h, Some(ks)),
+            None => (text, None),
+        };
+        let ks = ks
+            .map(|ks| {
+                ks.split(',')
+                    .map(|k| {
+                        k.trim()
+                            .parse::<usize>()
+                            .map_err(|_| bad("latent sizes are whole numbers"))
+                    })
+                    .collect::<Result<Vec<_>>>()
+            })
+            .transpose()?;
+        let (kind, epsilon) = match head.split_once('=') {
+            Some((kind, e)) => (
+                kind,
+                Some(e.parse::<f32>().map_err(|_| bad("ε must be a number"))?),
+            ),
+            None => (head, None),
+        };
+        let one = |ks: Option<Vec<usize>>| match ks.as_deref() {
+            Some([k]) => Ok(*k),
+            _ => Err(bad("give exactly one latent size, e.g. mpc:8")),
+        };
+        let spec = match kind {
+            "random" | "true-cem" | "oracle" if ks.is_none() && epsilon.is_none() => match kind {
+                "random" => Self::Random,
+                "true-cem" => Self::TrueCem,
+                _ => Self::Oracle,
+            },
+            "mpc" if epsilon.is_none() => Self::Mpc { k: one(ks)? },
+            "cem" if epsilon.is_none() => Self::Cem { k: one(ks)? },
+            "hybrid-prox" | "hybrid-conv" => {
+                let ks = ks
+                    .filter(|k| k.len() >= 2)
+                    .ok_or_else(|| bad("a hybrid needs at least two latent sizes, coarse first"))?;
+                if ks.windows(2).any(|w| w[0] >= w[1]) {
+                    return Err(bad("latent sizes must grow from coarse to fine"));
+                }
+                let criterion = if kind == "hybrid-prox" {
+                    Criterion::Prox
+                } else {
+                    Criterion::Conv
+                };
+                Self::Hybrid {
+                    criterion,
+                    epsilon,
+                    ks,
+                }
+            }
+            _ => return Err(bad("unknown agent")),
+        };
+        Ok(spec)
+    }
+}
+
+impl fmt::Display for AgentSpec {
+    /// The canonical spelling (what result records store).
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Random => write!(f, "random"),
+            Self::Mpc { k } => write!(f, "mpc:{k}"),
+            Self::Cem { k } => write!(f, "cem:{k}"),
+            Self::Hybrid {
+                criterion,
+                epsilon,
+                ks,
+            } => {
+                let c = match criterion {
+                    Criterion::Prox => "prox",
+                    Criterion::Conv => "conv",
+                };
+                let ks: Vec<String> = ks.iter().map(usize::to_string).collect();
+                match epsilon {
+                    Some(e) => write!(f, "hybrid-{c}={e}:{}", ks.join(",")),
+                    None => write!(f, "hybrid-{c}:{}", ks.join(",")),
+                }
+            }
+            Self::TrueCem => write!(f, "true-cem"),
+            Self::Oracle => write!(f, "oracle"),
+        }
+    }
+}
+
+/// Where agents find their models, and the settings of the environments they plan in.
+#[derive(Debug, Clone)]
+pub struct AgentContext {
+    /// The folder of model checkpoints (the repository's `models/`).
+    pub models: PathBuf,
+    /// Settings of the benchmark's environments (the privileged agent's simulator copy).
+    pub env_config: EnvConfig,
+}
+
+impl AgentSpec {
+    /// Whether the agent can run on `task` (the oracle only plans tracking tasks).
+    pub fn applies_to(&self, task: &EnvSpec) -> bool {
+        !matches!(self, Self::Oracle) || task.task.tracking.is_some()
+    }
+
+    /// Latent sizes of the models the agent needs.
+    pub fn latent_sizes(&self) -> Vec<usize> {
+        match self {
+            Self::Mpc { k } | Self::Cem { k } => vec![*k],
+            Self::Hybrid { ks, .. } => ks.clone(),
+            _ => Vec::new(),
+        }
+    }
+
+    /// Builds the agent for `task`.
+    pub fn build(&self, task: &EnvSpec, context: &AgentContext) -> Result<Box<dyn Agent>> {
+        let scene = task.task.scene;
+        let model = |k: usize| -> Result<Box<dyn LatentModel>> {
+            Ok(Box::new(CfmLatent::load(&find_model(
+                &context.models,
+                scene,
+                k,
+            )?)?))
+        };
+        Ok(match self {
+            Self::Random => Box::new(RandomAgent::new()),
+            Self::Mpc { k } => Box::new(MpcAgent::new(model(*k)?, MpcConfig::default())?),
+            Self::Cem { k } => Box::new(CemAgent::new(model(*k)?, CemConfig::default())?),
+            Self::Hybrid {
+                criterion,
+                epsilon,
+                ks,
+            } => {
+                let mut config = HybridConfig::thesis(*criterion);
+                if let Some(e) = epsilon {
+                    config.epsilon = *e;
+                }
+                let models = ks.iter().map(|&k| model(k)).collect::<Result<Vec<_>>>()?;
+                Box::new(HybridAgent::new(models, config)?)
+            }
+            Self::TrueCem => {
+                let sim = drape_oracle::make(&task.id, &context.env_config)?;
+                Box::new(TrueDynamicsCem::new(sim, TrueDynamicsCem::small())?)
+            }
+            Self::Oracle => Box::new(OracleAgent::for_env(task)?),
+        })
+    }
+}
+
+/// The checkpoint folder for `scene` at latent size `k` in `dir`: `<scene>-k<k>-c4`, else
+/// `-c3`, else `-c1`.
+pub fn find_model(dir: &Path, scene: SceneKind, k: usize) -> Result<PathBuf> {
+    let scene_name = match scene {
+        SceneKind::Rope => "rope",
+        SceneKind::Cloth => "cloth",
+    };
+    for c in [4, 3, 1] {
+        let p = dir.join(format!("{scene_name}-k{k}-c{c}"));
+        if p.join("cfm.bpk").is_file() {
+            return Ok(p);
+        }
+    }
+    let mut shipped: Vec<String> = std::fs::read_dir(dir)
+        .map(|rd| {
+            rd.filter_map(|e| e.ok())
+                .filter(|e| e.path().join("cfm.bpk").is_file())
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    shipped.sort();
+    Err(BenchError::Usage(format!(
+        "no {scene_name} model with k = {k} in {} (there: {}); train one with `drape train` as models/README.md shows, or pick another k",
+        dir.display(),
+        if shipped.is_empty() {
+            "none".into()
+        } else {
+            shipped.join(", ")
+        }
+    )))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn specs_parse_and_print_canonically() {
+        for text in [
+            "random",
+            "mpc:8",
+            "cem:32",
+            "hybrid-prox:8,32",
+            "hybrid-conv=0.5:8,64",
+            "true-cem",
+            "oracle",
+        ] {
+            let spec: AgentSpec = text.parse().unwrap();
+            assert_eq!(spec.to_string(), text);
+        }
+        assert_eq!(
+            "hybrid-prox=4:8,32".parse::<AgentSpec>().unwrap(),
+            AgentSpec::Hybrid {
+                criterion: Criterion::Prox,
+                epsilon: Some(4.0),
+                ks: vec![8, 32]
+            }
+        );
+    }
+
+    #[test]
+    fn bad_specs_say_what_is_allowed() {
+        for text in [
+            "mpc",
+            "mpc:8,16",
+            "hybrid-prox:32,8",
+            "hybrid-conv:8",
+            "greedy",
+            "random:8",
+            "hybrid-prox=x:8,16",
+        ] {
+            let err = text.parse::<AgentSpec>().unwrap_err().to_string();
+            assert!(
+                err.contains(text) && err.contains("use random, mpc:K"),
+                "{err}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_missing_model_names_the_shipped_ones_and_the_fix() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../models");
+        let err = find_model(&dir, SceneKind::Rope, 1000)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("rope-k8-c3") && err.contains("drape train"),
+            "{err}"
+        );
+        assert!(find_model(&dir, SceneKind::Rope, 8).is_ok());
+    }
+}

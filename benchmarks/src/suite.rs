@@ -1,0 +1,164 @@
+//! The benchmark suites: which tasks, and which agents run on them unless `--agents` says
+//! otherwise.
+
+use crate::error::{BenchError, Result};
+use crate::spec::AgentSpec;
+
+/// A named set of (task, agent) pairs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Suite {
+    /// Its name (`short`, `tracking`, `thesis`, `quick`).
+    pub name: String,
+    /// What it measures.
+    pub description: String,
+    /// Every pair the suite runs, in a stable order.
+    pub entries: Vec<(String, AgentSpec)>,
+}
+
+const SHORT: [&str; 4] = ["FlattenRope", "RandomRope", "SmoothCloth", "RandomCloth"];
+const TRACKING: [&str; 5] = [
+    "RopeUnloop",
+    "ClothUnfoldI",
+    "ClothUnfoldII",
+    "ClothFold",
+    "ClothCover",
+];
+
+fn id(name: &str) -> String {
+    format!("drape/{name}-v0")
+}
+
+fn specs(texts: &[&str]) -> Vec<AgentSpec> {
+    texts
+        .iter()
+        .map(|t| t.parse().expect("suite specs parse"))
+        .collect()
+}
+
+fn cross(tasks: &[&str], agents: &[AgentSpec]) -> Vec<(String, AgentSpec)> {
+    tasks
+        .iter()
+        .flat_map(|t| agents.iter().map(move |a| (id(t), a.clone())))
+        .collect()
+}
+
+impl Suite {
+    /// The names of the built-in suites.
+    pub const NAMES: [&'static str; 4] = ["quick", "short", "tracking", "thesis"];
+
+    /// A built-in suite, with `agents` replacing its default agents if given.
+    pub fn named(name: &str, agents: Option<&[AgentSpec]>) -> Result<Self> {
+        let pick = |default: &[&str]| agents.map_or_else(|| specs(default), <[AgentSpec]>::to_vec);
+        let (description, entries) = match name {
+            "quick" => (
+                "a few minutes on two cores: random vs latent MPC vs the hybrid on one rope and one cloth task",
+                cross(
+                    &["FlattenRope", "SmoothCloth"],
+                    &pick(&["random", "mpc:8", "hybrid-prox:8,32"]),
+                ),
+            ),
+            "short" => (
+                "the short-horizon tasks (rope 20 actions, cloth 40)",
+                cross(
+                    &SHORT,
+                    &pick(&[
+                        "random",
+                        "mpc:8",
+                        "cem:8",
+                        "hybrid-prox:8,32",
+                        "hybrid-conv:8,32",
+                    ]),
+                ),
+            ),
+            "tracking" => (
+                "the multi-stage tracking tasks along the oracle's sub-goals",
+                cross(
+                    &TRACKING,
+                    &pick(&["random", "mpc:8", "mpc:32", "hybrid-prox=4:8,32", "oracle"]),
+                ),
+            ),
+            "thesis" => (
+                "the controller/model configurations of the thesis's Tables 4.1, 4.3 and 4.4",
+                match agents {
+                    Some(a) => cross(
+                        &[
+                            "FlattenRope",
+                            "SmoothCloth",
+                            "RopeUnloop",
+                            "ClothUnfoldI",
+                            "ClothUnfoldII",
+                        ],
+                        a,
+                    ),
+                    None => {
+                        let mut e = cross(
+                            &["FlattenRope", "SmoothCloth"],
+                            &specs(&[
+                                "mpc:8",
+                                "mpc:16",
+                                "mpc:32",
+                                "mpc:64",
+                                "hybrid-prox:8,16",
+                                "hybrid-prox:8,32",
+                                "hybrid-prox:8,64",
+                                "hybrid-conv:8,16",
+                                "hybrid-conv:8,32",
+                                "hybrid-conv:8,64",
+                            ]),
+                        );
+                        e.extend(cross(
+                            &["RopeUnloop", "ClothUnfoldI", "ClothUnfoldII"],
+                            &specs(&[
+                                "mpc:8",
+                                "mpc:32",
+                                "hybrid-prox=4:8,32",
+                                "hybrid-prox=4:32,64",
+                            ]),
+                        ));
+                        e
+                    }
+                },
+            ),
+            _ => {
+                return Err(BenchError::Usage(format!(
+                    "unknown suite '{name}'; use one of {}",
+                    Self::NAMES.join(", ")
+                )));
+            }
+        };
+        Ok(Self {
+            name: name.into(),
+            description: description.into(),
+            entries,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn suites_name_registered_tasks() {
+        let ids: Vec<String> = drape_envs::registry().into_iter().map(|s| s.id).collect();
+        for name in Suite::NAMES {
+            let s = Suite::named(name, None).unwrap();
+            assert!(!s.entries.is_empty());
+            for (task, _) in &s.entries {
+                assert!(ids.contains(task), "{name}: {task}");
+            }
+        }
+        assert_eq!(
+            Suite::named("thesis", None).unwrap().entries.len(),
+            2 * 10 + 3 * 4
+        );
+        let custom = Suite::named("short", Some(&specs(&["random"]))).unwrap();
+        assert_eq!(custom.entries.len(), 4);
+        assert!(
+            Suite::named("long", None)
+                .unwrap_err()
+                .to_string()
+                .contains("quick, short")
+        );
+    }
+}

@@ -1,0 +1,182 @@
+//! `drape bench`: run a suite's agents × tasks × trials and write one JSON record per trial
+//! (plus rollout GIFs of the first trials); `drape leaderboard` ranks them.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result};
+use clap::Args;
+use drape_bench::runner::TrialResult;
+use drape_bench::spec::AgentContext;
+use drape_bench::{AgentSpec, RunOptions, Shard, Suite};
+use drape_envs::EnvConfig;
+use image::Rgb;
+
+use drape_agents::Progress;
+
+use crate::pictures;
+
+/// Options of `drape bench`.
+#[derive(Debug, Args)]
+#[command(after_help = "Examples:
+  drape bench --suite quick --trials 3 --out out/bench
+  drape bench --suite short --agents random,mpc:8,hybrid-prox:8,32 --trials 20 --workers 2 --out out/short
+  drape bench --suite tracking --trials 50 --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT --out shared/tracking
+
+Agents: random, mpc:K, cem:K, hybrid-prox:K1,K2, hybrid-conv:K1,K2 (hybrid-prox=EPS:... sets ε),
+true-cem (privileged upper bound), oracle (tracking tasks). K picks models/<scene>-k<K>-c*.
+An interrupted run continues where it stopped when started again with the same --out.")]
+pub struct BenchArgs {
+    /// Suite: quick, short, tracking or thesis.
+    #[arg(long, default_value = "quick")]
+    pub suite: String,
+    /// Agents (comma-separated specs; see below), replacing the suite's defaults. A comma
+    /// inside a hybrid's latent sizes is part of that spec: hybrid-prox:8,32.
+    #[arg(long)]
+    pub agents: Option<String>,
+    /// Trials per task and agent; trial t starts from env seed SEED + t for every agent.
+    #[arg(long, default_value_t = 3)]
+    pub trials: usize,
+    /// Base seed.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Worker threads running trials in parallel.
+    #[arg(long, default_value_t = std::thread::available_parallelism().map_or(1, |n| n.get()))]
+    pub workers: usize,
+    /// Run only the i-th of n parts of the trials (0-based), e.g. 0/4.
+    #[arg(long, default_value = "0/1")]
+    pub shard: Shard,
+    /// Cut every episode after this many actions (quick looks; records say so by their length).
+    #[arg(long)]
+    pub max_actions: Option<usize>,
+    /// Write rollout GIFs of the first N trials of each task and agent.
+    #[arg(long, default_value_t = 1)]
+    pub gifs: usize,
+    /// Folder of the model checkpoints.
+    #[arg(long, default_value = "models")]
+    pub models: PathBuf,
+    /// Output folder (results.jsonl, rollouts/).
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// Splits `random,mpc:8,hybrid-prox:8,32` into specs (numbers after a comma continue a
+/// hybrid's list).
+pub fn parse_agents(text: &str) -> Result<Vec<AgentSpec>> {
+    let mut parts: Vec<String> = Vec::new();
+    for piece in text.split(',') {
+        let piece = piece.trim();
+        match parts.last_mut() {
+            Some(last) if piece.chars().all(|c| c.is_ascii_digit()) && !piece.is_empty() => {
+                last.push(',');
+                last.push_str(piece);
+            }
+            _ => parts.push(piece.to_string()),
+        }
+    }
+    Ok(parts
+        .iter()
+        .map(|p| p.parse())
+        .collect::<Result<Vec<AgentSpec>, _>>()?)
+}
+
+/// Runs the benchmark.
+pub fn run(args: &BenchArgs) -> Result<()> {
+    let agents = args.agents.as_deref().map(parse_agents).transpose()?;
+    let suite = Suite::named(&args.suite, agents.as_deref())?;
+    let options = RunOptions {
+        suite,
+        trials: args.trials,
+        seed: args.seed,
+        workers: args.workers,
+        shard: args.shard,
+        out: args.out.clone(),
+        agents: AgentContext {
+            models: args.models.clone(),
+            env_config: EnvConfig::default(),
+        },
+        max_actions: args.max_actions,
+        frames_for_trials: args.gifs,
+    };
+    let bar = super::progress_bar::Bar::new();
+    let summary = drape_bench::run(&options, |r, done, total| {
+        if done == 1 {
+            bar.start(total as u64, "trials");
+        }
+        bar.advance(1);
+        let rec = &r.record;
+        bar.println(format!(
+            "{:<24} {:<22} trial {:>3}: IoU {:.3} → {:.3} ({:.0} s)",
+            rec.task, rec.agent, rec.trial, rec.start_iou, rec.final_iou, rec.timing.trial_s
+        ));
+        if !r.frames.is_empty() {
+            if let Err(e) = save_rollout(&args.out, r) {
+                bar.println(format!("could not write the rollout GIF: {e:#}"));
+            }
+        }
+    })?;
+    bar.finish();
+    println!(
+        "{} trials in this shard: {} ran now, {} were already in {}",
+        summary.planned,
+        summary.ran,
+        summary.skipped,
+        options.shard.results_file(&args.out).display()
+    );
+    println!(
+        "rank them with: drape leaderboard {} --out {}/leaderboard",
+        args.out.display(),
+        args.out.display()
+    );
+    Ok(())
+}
+
+/// `rollouts/<task>/<agent>-<trial>.gif`: each frame the observation (left, with the action's
+/// arrow) next to the active sub-goal (right).
+fn save_rollout(out: &Path, r: &TrialResult) -> Result<()> {
+    let rec = &r.record;
+    let task = rec
+        .task
+        .trim_start_matches("drape/")
+        .trim_end_matches("-v0");
+    let dir = out.join("rollouts").join(task);
+    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
+    let spec = drape_envs::registry::spec(&rec.task)?;
+    let scene = spec.task.scene_spec();
+    let scale = 4;
+    let mut frames = Vec::with_capacity(r.frames.len());
+    for (i, obs) in r.frames.iter().enumerate() {
+        let mut left = pictures::scaled_rgb(obs, scale);
+        if let Some(step) = rec.steps.get(i) {
+            let action = drape_envs::PickPull(step.action);
+            let camera = scene.camera(obs.height());
+            let (pick, place, _) =
+                drape_envs::pickpull::targets(&action, obs, &camera, &scene.pull);
+            if let (Some(a), Some(b)) = (camera.project(pick), camera.project(place)) {
+                let s = f64::from(scale);
+                let color = if step.stay {
+                    Rgb([128, 128, 128])
+                } else {
+                    Rgb([255, 40, 40])
+                };
+                pictures::draw_arrow(
+                    &mut left,
+                    (a.0 * s, a.1 * s),
+                    (b.0 * s, b.1 * s),
+                    8.0,
+                    color,
+                );
+            }
+        }
+        let stage = rec
+            .steps
+            .get(i)
+            .map_or_else(|| rec.steps.last().map_or(0, |s| s.stage), |s| s.stage);
+        let goal = r.subgoals.get(stage).or(r.subgoals.last());
+        frames.push(match goal {
+            Some(g) => pictures::strip(&[left, pictures::scaled_rgb(g, scale)], 2),
+            None => left,
+        });
+    }
+    let agent = rec.agent.replace([':', ',', '='], "_");
+    pictures::save_gif(&frames, 50, &dir.join(format!("{agent}-{}.gif", rec.trial)))
+}
