@@ -61,6 +61,8 @@ enum PerfCommand {
     /// Latency of one latent-MPC planning step (1000 candidates as one batch) and of encoding
     /// the observation, for latent sizes 8 to 64.
     Planner(commands::perf_planner::PerfPlannerArgs),
+    /// Vector-env scaling: pick-pulls/s with 1 env and with one env per core on threads.
+    Vector(commands::perf_vector::PerfVectorArgs),
 }
 
 fn main() -> Result<()> {
@@ -72,6 +74,7 @@ fn main() -> Result<()> {
         Command::Perf(PerfCommand::Env(a)) => commands::perf::run(&a)?,
         Command::Perf(PerfCommand::Model(a)) => commands::perf_model::run(&a)?,
         Command::Perf(PerfCommand::Planner(a)) => commands::perf_planner::run(&a)?,
+        Command::Perf(PerfCommand::Vector(a)) => commands::perf_vector::run(&a)?,
         Command::Collect(a) => commands::collect::run(&a)?,
         Command::Train(a) => commands::train::run(&a)?,
         Command::EvalModel(a) => commands::eval_model::run(&a)?,

@@ -80,6 +80,10 @@ pub struct StepRecord {
     pub selector_value: Option<f32>,
     /// ‖ẑ' − z'‖²: prediction error of the active model on this step.
     pub prediction_error: Option<f32>,
+    /// The predicted next latent ẑ' = f(z, u) of the active model.
+    pub predicted: Option<Vec<f32>>,
+    /// The next observation's latent in the same model.
+    pub actual: Option<Vec<f32>>,
 }
 
 /// Wall-clock times of a trial.

@@ -364,6 +364,8 @@ fn to_record(
                 distance: s.trace.distance,
                 selector_value: s.trace.selector_value,
                 prediction_error: s.trace.prediction_error(),
+                predicted: s.trace.predicted.clone(),
+                actual: s.trace.actual.clone(),
             })
             .collect(),
         timing,

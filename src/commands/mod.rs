@@ -9,6 +9,7 @@ pub mod oracle;
 pub mod perf;
 pub mod perf_model;
 pub mod perf_planner;
+pub mod perf_vector;
 pub mod progress_bar;
 pub mod rollout;
 pub mod train;

@@ -1,0 +1,228 @@
+"""Benchmark a Python agent: :func:`run` plays the trials of a suite with a Python agent and
+writes result records in exactly the format ``drape bench`` writes (JSON lines, format 1;
+see docs/benchmark.md), so ``drape leaderboard`` ranks Python and Rust agents together.
+
+An agent is any object with::
+
+    name: str                                   # e.g. "py:greedy"
+    def reset(self, subgoals, stage_budget, seed): ...   # list of goal dicts, actions per sub-goal
+    def act(self, obs) -> action                # 6 floats in [-1, 1]
+
+and optionally ``config() -> dict``. Trial ``t`` resets the env with ``seed + t``, the same
+starts the Rust runner gives its agents, so results are paired.
+
+    >>> import drape.bench
+    >>> # drape.bench.run(MyAgent(), suite="quick", trials=3, out="out/py")
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+import subprocess
+import time
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+import drape  # noqa: F401  (registers the ids)
+
+FORMAT_VERSION = 1
+
+#: The tasks of each suite (the Rust runner's suites; a Rust test checks they agree).
+SUITES: dict[str, list[str]] = {
+    "quick": ["FlattenRope", "SmoothCloth"],
+    "short": ["FlattenRope", "RandomRope", "SmoothCloth", "RandomCloth"],
+    "tracking": ["RopeUnloop", "ClothUnfoldI", "ClothUnfoldII", "ClothFold", "ClothCover"],
+    "thesis": ["FlattenRope", "SmoothCloth", "RopeUnloop", "ClothUnfoldI", "ClothUnfoldII"],
+}
+
+
+def _task_id(name: str) -> str:
+    return f"drape/{name}-v0"
+
+
+def _agent_seed(seed: int, trial: int) -> int:
+    """The Rust runner's agent seed of trial ``trial`` (``runner::seeds_of``)."""
+    mask = (1 << 64) - 1
+    x = ((seed * 0x9E3779B97F4A7C15) & mask) + trial
+    x &= mask
+    return ((x << 17) | (x >> 47)) & mask
+
+
+def _commit() -> str:
+    if "DRAPE_COMMIT" in os.environ:
+        return os.environ["DRAPE_COMMIT"]
+    try:
+        out = subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], capture_output=True, text=True, check=True)
+        return out.stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def _machine() -> str:
+    model = platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return f"{model} ({os.cpu_count() or 1} cores)"
+
+
+def _final(info: dict[str, Any]) -> tuple[float, float | None]:
+    iou = info.get("final_iou", info.get("iou", 0.0))
+    shape = info.get("final_shape_distance", info.get("shape_distance"))
+    return float(iou), (None if shape is None else float(shape))
+
+
+def _subgoals(info: dict[str, Any]) -> list[dict[str, np.ndarray]]:
+    sub = info.get("subgoals")
+    if sub is None:
+        return [info["goal"]]
+    return [{k: v[i] for k, v in sub.items()} for i in range(len(sub["mask"]))]
+
+
+def _done_keys(path: Path) -> set[tuple[str, str, str, int]]:
+    """Keys of the records on file; a half-written last line is cut off (as the Rust runner does)."""
+    if not path.exists():
+        return set()
+    data = path.read_bytes()
+    keep = data.rfind(b"\n") + 1
+    if keep < len(data):
+        with open(path, "r+b") as f:
+            f.truncate(keep)
+    keys = set()
+    for n, line in enumerate(data[:keep].decode().splitlines(), 1):
+        if not line.strip():
+            continue
+        try:
+            r = json.loads(line)
+            keys.add((r["suite"], r["task"], r["agent"], r["trial"]))
+        except (json.JSONDecodeError, KeyError) as e:
+            raise ValueError(f"{path} line {n}: {e}; delete the line (or the file) to run those trials again") from e
+    return keys
+
+
+def run(
+    agent: Any,
+    suite: str = "quick",
+    trials: int = 3,
+    out: str | os.PathLike = "out/python-bench",
+    seed: int = 0,
+    max_actions: int | None = None,
+    tasks: list[str] | None = None,
+) -> Path:
+    """Plays ``trials`` episodes of ``agent`` on every task of ``suite`` and appends one record
+    per trial to ``out/results-python.jsonl`` (skipping trials already there). Returns the file.
+
+    ``tasks`` (short names such as ``"SmoothCloth"``) narrows the suite; ``max_actions`` cuts
+    episodes short, as ``drape bench --max-actions`` does.
+    """
+    if suite not in SUITES:
+        raise ValueError(f"unknown suite {suite!r}; use one of {', '.join(SUITES)}")
+    if trials < 1:
+        raise ValueError("trials must be at least 1")
+    names = SUITES[suite] if tasks is None else tasks
+    unknown = [t for t in names if t not in SUITES[suite]]
+    if unknown:
+        raise ValueError(f"{unknown} are not tasks of the {suite} suite: {SUITES[suite]}")
+    spec = str(agent.name)
+    out_dir = Path(out)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    path = out_dir / "results-python.jsonl"
+    done = _done_keys(path)
+    config = agent.config() if hasattr(agent, "config") else {}
+    provenance = {
+        "drape_version": "0.1.0",
+        "commit": _commit(),
+        "machine": _machine(),
+        "runner": "python",
+        "finished_unix": 0,
+    }
+    with open(path, "a") as f:
+        for name in names:
+            task = _task_id(name)
+            env = None
+            for trial in range(trials):
+                if (suite, task, spec, trial) in done:
+                    continue
+                if env is None:
+                    env = gym.make(task)
+                record = _trial(env, agent, suite, task, spec, config, trial, seed, max_actions, provenance)
+                f.write(json.dumps(record) + "\n")
+                f.flush()
+            if env is not None:
+                env.close()
+    return path
+
+
+def _trial(env, agent, suite, task, spec, config, trial, seed, max_actions, provenance) -> dict[str, Any]:
+    started = time.perf_counter()
+    env_seed, agent_seed = seed + trial, _agent_seed(seed, trial)
+    obs, info = env.reset(seed=env_seed)
+    base = env.unwrapped
+    budget = base.stage_budget or env.spec.max_episode_steps
+    agent.reset(_subgoals(info), budget, agent_seed)
+    start_iou, start_shape = _final(info)
+    final_iou, final_shape = start_iou, start_shape
+    steps, env_s, agent_s = [], 0.0, 0.0
+    while max_actions is None or len(steps) < max_actions:
+        t0 = time.perf_counter()
+        action = np.asarray(agent.act(obs), dtype=np.float32)
+        t1 = time.perf_counter()
+        obs, reward, terminated, truncated, info = env.step(action)
+        t2 = time.perf_counter()
+        agent_s += t1 - t0
+        env_s += t2 - t1
+        final_iou, final_shape = _final(info)
+        steps.append({
+            "action": [float(a) for a in action],
+            "reward": float(reward),
+            "iou": final_iou,
+            "shape_distance": final_shape,
+            "stage": int(info.get("stage", 0)),
+            "grasped": info.get("grasped"),
+            "stay": False,
+            "model": None,
+            "latent_size": None,
+            "distance": None,
+            "selector_value": None,
+            "prediction_error": None,
+            "predicted": None,
+            "actual": None,
+        })
+        if terminated or truncated:
+            break
+    prov = dict(provenance, finished_unix=int(time.time()))
+    return {
+        "format": FORMAT_VERSION,
+        "suite": suite,
+        "task": task,
+        "agent": spec,
+        "agent_name": spec,
+        "agent_config": config,
+        "privileged": False,
+        "trial": trial,
+        "env_seed": env_seed,
+        "agent_seed": agent_seed,
+        "start_iou": start_iou,
+        "final_iou": final_iou,
+        "start_shape_distance": start_shape,
+        "final_shape_distance": final_shape,
+        "steps": steps,
+        "timing": {
+            "trial_s": time.perf_counter() - started,
+            "env_s": env_s,
+            "agent_s": agent_s,
+            "plan_ms_median": None,
+            "encode_ms_median": None,
+        },
+        "provenance": prov,
+    }
