@@ -68,6 +68,11 @@ pub enum EnvError {
     /// A worker thread of a vector environment stopped.
     #[error("vector env worker {0} stopped unexpectedly (it panicked or its channel closed)")]
     WorkerLost(usize),
+    /// An environment backed by something outside this crate (a real robot, a recording)
+    /// failed; the source is that backend's own typed error (downcast it, e.g. to
+    /// `drape_sim2real::RealError`), and its message says what to fix.
+    #[error("{0}")]
+    Backend(#[source] Box<dyn std::error::Error + Send + Sync>),
     /// The environment checker found a violation of the `Env` contract.
     #[error("check_env: {0}")]
     Check(String),
