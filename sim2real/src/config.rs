@@ -19,8 +19,12 @@ pub struct Topics {
     pub camera_info: String,
     /// End-effector target stream (`geometry_msgs/PoseStamped`, robot base frame).
     pub ee_target: String,
-    /// Gripper command (`drape_msgs/GripperCommand`: width in m, force in N).
+    /// Gripper command (`control_msgs/GripperCommand`: width in m, force in N).
     pub gripper: String,
+    /// End of a motion (`drape_msgs/MotionEnd`, agent → robot): how many targets it had.
+    pub motion: String,
+    /// Robot status (`drape_msgs/RobotStatus`, robot → agent): idle, and done with a motion.
+    pub status: String,
 }
 
 /// Where the camera intrinsics come from.

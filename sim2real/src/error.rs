@@ -39,6 +39,10 @@ pub enum RealError {
     /// Writing or reading a bag failed.
     #[error("bag {0}")]
     Bag(String),
+    /// A replayed episode was given an action other than the recorded one, or the recording
+    /// lacks what a replay needs.
+    #[error("replay: {0}")]
+    Replay(String),
     /// A geometric computation has no answer (a ray parallel to the table, a singular pose).
     #[error("geometry: {0}")]
     Geometry(String),
@@ -46,3 +50,9 @@ pub enum RealError {
 
 /// Result of the real-robot side.
 pub type Result<T> = std::result::Result<T, RealError>;
+
+impl From<RealError> for drape_envs::EnvError {
+    fn from(e: RealError) -> Self {
+        drape_envs::EnvError::Backend(Box::new(e))
+    }
+}

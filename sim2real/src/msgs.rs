@@ -149,6 +149,50 @@ pub struct GripperCommand {
     pub max_effort: f64,
 }
 
+/// `drape_msgs/MotionEnd`: the agent's mark after the last target of a motion, so the robot
+/// knows how many targets the motion had.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MotionEnd {
+    /// Stamp (when the last target was published) and the robot base frame.
+    pub header: Header,
+    /// Motion number, from 1, counted over the agent's lifetime.
+    pub motion: u32,
+    /// Targets published for this motion on the target topic.
+    pub targets: u32,
+}
+
+/// `drape_msgs/RobotStatus`: what the robot reports, idle (a few times a second) and once when
+/// it has finished a motion.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RobotStatus {
+    /// Stamp: camera frames stamped at or after it show the scene after the motion.
+    pub header: Header,
+    /// The last motion finished (0 before the first).
+    pub motion: u32,
+    /// Targets of that motion the robot received and executed.
+    pub targets: u32,
+    /// Whether the robot is idle, the motion finished.
+    pub done: bool,
+    /// Whether the gripper closed on the object during that motion.
+    pub grasped: bool,
+    /// End-effector position (robot base frame, m).
+    pub position: Point,
+}
+
+/// `drape_msgs/EpisodeEvent`: written to the episode's bag only (never published), one per
+/// observation the env returned, so a replay can find the frames and actions.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EpisodeEvent {
+    /// Stamp of the colour and depth frames the observation was made from.
+    pub header: Header,
+    /// `reset` or `step`.
+    pub event: String,
+    /// Actions taken in the episode so far (0 at reset).
+    pub step: u32,
+    /// The action of this step (zeros at reset).
+    pub action: [f32; 6],
+}
+
 /// The ROS 2 type of each message: its name, for topics, and its `.msg` definition with those
 /// of the types it uses, for bag files (the `ros2msg` schema encoding).
 pub trait RosMessage: ros2_client::Message + std::fmt::Debug + 'static {
@@ -231,4 +275,25 @@ ros_message!(
     "GripperCommand",
     "float64 position\nfloat64 max_effort\n",
     []
+);
+ros_message!(
+    MotionEnd,
+    "drape_msgs",
+    "MotionEnd",
+    "std_msgs/Header header\nuint32 motion\nuint32 targets\n",
+    [HEADER, TIME]
+);
+ros_message!(
+    RobotStatus,
+    "drape_msgs",
+    "RobotStatus",
+    "std_msgs/Header header\nuint32 motion\nuint32 targets\nbool done\nbool grasped\ngeometry_msgs/Point position\n",
+    [HEADER, TIME, POINT]
+);
+ros_message!(
+    EpisodeEvent,
+    "drape_msgs",
+    "EpisodeEvent",
+    "std_msgs/Header header\nstring event\nuint32 step\nfloat32[6] action\n",
+    [HEADER, TIME]
 );

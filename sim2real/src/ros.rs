@@ -49,6 +49,12 @@ pub fn stream_qos(depth: usize) -> QosProfile {
     DEFAULT_PUBLISHER_QOS.history(ros2_client::qos::History::KeepLast { depth })
 }
 
+/// The QoS of the command topics (targets, gripper, motion ends): reliable, transient-local
+/// (a robot whose subscription matches late still gets what it missed), `depth` kept.
+pub fn command_qos(depth: usize) -> QosProfile {
+    stream_qos(depth).durability(ros2_client::qos::Durability::TransientLocal)
+}
+
 /// Splits `/a/b/c` into a ROS name (namespace `/a/b`, base `c`).
 fn topic_name(topic: &str) -> Result<Name> {
     let (ns, base) = match topic.rsplit_once('/') {
@@ -171,4 +177,32 @@ pub fn wait_latest<M: RosMessage>(
         newest = m;
     }
     Ok(newest)
+}
+
+/// Takes every message waiting on `sub` now, oldest first, without waiting.
+pub fn drain<M: RosMessage>(sub: &Subscription<M>, topic: &str) -> Result<Vec<M>> {
+    let mut out = Vec::new();
+    loop {
+        match sub.take() {
+            Ok(Some((m, _))) => out.push(m),
+            Ok(None) => return Ok(out),
+            Err(e) => return Err(RealError::Ros(format!("reading {topic}: {e:?}"))),
+        }
+    }
+}
+
+/// Wall-clock time since the Unix epoch, as message stamps carry it.
+pub fn now() -> crate::msgs::Time {
+    let d = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .unwrap_or_default();
+    crate::msgs::Time {
+        sec: d.as_secs() as i32,
+        nanosec: d.subsec_nanos(),
+    }
+}
+
+/// Nanoseconds of a stamp, as bags record log times.
+pub fn nanos(t: crate::msgs::Time) -> u64 {
+    t.sec.max(0) as u64 * 1_000_000_000 + u64::from(t.nanosec)
 }
