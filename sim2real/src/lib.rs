@@ -7,6 +7,11 @@
 //! [`motion`] (pick-and-place trajectories), [`safety`] (the envelope), [`msgs`] (ROS 2 message
 //! types), [`ros`] (the ROS 2 link over DDS, with bounded waits), [`bag`] (ROS 2 bags in MCAP).
 //!
+//! The cell behind drape's `Env` trait: [`real_env`] (`RealEnv`), with [`actions`] (a pick-pull
+//! on the real table), [`frames`] (camera frames from ROS 2) and [`recorder`] (each episode's
+//! bag), [`bag_replay`] (a recorded episode replayed offline); [`sim_robot`] (a simulated cell on the same topics, with [`sim_camera`]).
+//! The topic contract is in `docs/sim2real.md`.
+//!
 //! ```
 //! use drape_sim2real::config::RealConfig;
 //! let config = RealConfig::from_toml(include_str!("../config/example.toml"))?;
@@ -15,16 +20,23 @@
 //! ```
 #![deny(missing_docs)]
 
+pub mod actions;
 pub mod bag;
+pub mod bag_replay;
 pub mod calibration;
 pub mod camera_msgs;
 pub mod config;
 pub mod error;
+pub mod frames;
 pub mod geometry;
 pub mod motion;
 pub mod msgs;
 pub mod perception;
+pub mod real_env;
+pub mod recorder;
 pub mod ros;
 pub mod safety;
+pub mod sim_camera;
+pub mod sim_robot;
 
 pub use error::{RealError, Result};

@@ -1,0 +1,430 @@
+//! A simulated robot cell behind the real robot's ROS 2 topic contract (see
+//! `docs/sim2real.md`): a drape rope or cloth scene in MuJoCo, seen by a native-resolution
+//! RGB-D camera ([`sim_camera`](crate::sim_camera)) with an AprilTag on the table, driven by the
+//! `PoseStamped` target stream and gripper commands that [`RealEnv`](crate::real_env::RealEnv)
+//! sends to a real arm.
+//!
+//! Execution: the gripper point follows the received targets (robot base frame, mapped to the
+//! scene through the task frame of [`actions`](crate::actions)). A close command grasps the
+//! cloth or rope vertex nearest the gripper if it lies within the scene's grasp radius; while
+//! it holds, each target advances the physics by the targets' stamp difference. An open command
+//! releases. (Targets while nothing is held move the gripper without stepping the physics, as
+//! the simulator's own pick-and-pull does.) A gripper command applies after the targets received
+//! before it. On a motion's end mark, once all of its targets have run (or 2 s passed), the scene
+//! settles by the simulator's rule, a frame is published and then a done status stamped like it.
+//! While idle the node publishes a frame, the camera info and its status every
+//! [`SimRobotOptions::frame_period`].
+//!
+//! Everything is bounded: [`SimRobot::serve`] returns after [`SimRobotOptions::run_for`] or when
+//! its stop flag is set.
+
+use std::collections::VecDeque;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use drape_envs::physics::Physics;
+use drape_envs::render::{Geometry, OBJECT_ID, Renderer, Shape};
+use drape_envs::scenes::{OBSTACLE_COLOR, TABLE_HALF};
+use drape_envs::{Camera, Env, EnvConfig, EnvState, Observation, make, pickpull};
+
+use crate::actions::base_t_task;
+use crate::config::RealConfig;
+use crate::error::{RealError, Result};
+use crate::geometry::{Pose, Vec3};
+use crate::msgs::{
+    CameraInfo, GripperCommand, Header, Image, MotionEnd, Point, PoseStamped, RobotStatus, Time,
+};
+use crate::ros::{LinkOptions, RosLink, command_qos, drain, now, publish, stream_qos};
+use crate::sim_camera::{camera_info, color_image, depth_image, native_camera, tag_shapes};
+
+/// How the simulated cell runs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimRobotOptions {
+    /// The drape environment whose scene and start state are simulated
+    /// (`drape/SmoothCloth-v0`, `drape/FlattenRope-v0`, ...).
+    pub env_id: String,
+    /// Seed of the start state (as `Env::reset(Some(seed))` draws it).
+    pub seed: u64,
+    /// Randomise the domain (colours, lighting, physics) as the simulator does.
+    pub domain_randomization: bool,
+    /// Native image width (pixels).
+    pub width: u32,
+    /// Native image height (pixels).
+    pub height: u32,
+    /// How often an idle robot publishes a frame and its status.
+    pub frame_period: Duration,
+    /// Stop serving after this long.
+    pub run_for: Duration,
+    /// The ROS 2 link.
+    pub link: LinkOptions,
+}
+
+/// What a [`SimRobot::serve`] run did.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ServeReport {
+    /// Motions finished.
+    pub motions: u32,
+    /// Targets executed.
+    pub targets: u64,
+    /// Grasps that took hold of the object.
+    pub grasps: u32,
+    /// Frames published.
+    pub frames: u64,
+}
+
+/// A gripper command waiting for the targets received before it to run.
+#[derive(Debug, Clone, Copy)]
+struct PendingGripper {
+    after_targets: u64,
+    command: GripperCommand,
+}
+
+/// The simulated cell.
+pub struct SimRobot {
+    config: RealConfig,
+    options: SimRobotOptions,
+    physics: Physics,
+    state: EnvState,
+    camera: Camera,
+    renderer: Renderer,
+    tag: Vec<Shape>,
+    world_t_base: Pose,
+    gripper: Vec3,
+    held: Option<(usize, Vec3)>,
+}
+
+impl std::fmt::Debug for SimRobot {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SimRobot")
+            .field("options", &self.options)
+            .finish_non_exhaustive()
+    }
+}
+
+impl SimRobot {
+    /// Builds the cell: the scene of `options.env_id` reset with `options.seed`, the native
+    /// camera of `config`'s crop, the tag at `config.base_t_tag`.
+    pub fn new(config: &RealConfig, options: SimRobotOptions) -> Result<Self> {
+        let env_err = |e: drape_envs::EnvError| RealError::Config(format!("simulated scene: {e}"));
+        let env_config = EnvConfig {
+            domain_randomization: options.domain_randomization,
+            image_size: config.image_size as usize,
+            max_episode_steps: None,
+        };
+        let mut env = make(&options.env_id, &env_config).map_err(env_err)?;
+        env.reset(Some(options.seed), None).map_err(env_err)?;
+        let state = env.get_state().map_err(env_err)?;
+        let scene = env
+            .spec()
+            .ok_or_else(|| RealError::Config(format!("{} has no scene", options.env_id)))?
+            .task
+            .scene_spec();
+        let scene_camera = scene.camera(config.image_size as usize);
+        let mut physics = Physics::new(scene).map_err(env_err)?;
+        physics.set_state(&state.physics).map_err(env_err)?;
+        let camera = native_camera(config, &scene_camera, options.width, options.height)?;
+        if let crate::config::CameraInfoSource::Inline { intrinsics } = &config.camera {
+            let k = crate::geometry::Intrinsics::of_camera(&camera);
+            let off = (intrinsics.fx - k.fx)
+                .abs()
+                .max((intrinsics.cx - k.cx).abs())
+                .max((intrinsics.cy - k.cy).abs());
+            if off > 0.5 || (intrinsics.width, intrinsics.height) != (k.width, k.height) {
+                return Err(RealError::Config(format!(
+                    "camera.intrinsics {intrinsics:?} differ from the simulated camera's {k:?}; set camera.source = \"topic\" (the simulated robot publishes its CameraInfo) or give those intrinsics"
+                )));
+            }
+        }
+        let base_t_world = base_t_task(&config.workspace);
+        let world_t_base = base_t_world.inverse();
+        let world_t_tag = world_t_base.compose(&config.base_t_tag.pose()?);
+        let tag = tag_shapes(&config.tag, &world_t_tag, 0.0)?;
+        let home = [
+            0.5 * (config.workspace.min[0] + config.workspace.max[0]),
+            0.5 * (config.workspace.min[1] + config.workspace.max[1]),
+            (config.workspace.table_z + 0.25).min(config.workspace.max[2] - 0.01),
+        ];
+        let gripper = world_t_base.apply(home);
+        Ok(Self {
+            config: config.clone(),
+            options,
+            physics,
+            state,
+            camera,
+            renderer: Renderer::new(),
+            tag,
+            world_t_base,
+            gripper,
+            held: None,
+        })
+    }
+
+    /// The native camera (simulator world frame, drape's pixel convention).
+    pub fn camera(&self) -> &Camera {
+        &self.camera
+    }
+
+    /// The simulator state the cell started from (as the direct simulator's `get_state`).
+    pub fn start_state(&self) -> &EnvState {
+        &self.state
+    }
+
+    /// The scene now: cloth or rope, obstacle, table and tag; no walls.
+    fn shapes(&self) -> Vec<Shape> {
+        let spec = self.physics.spec();
+        let d = &self.state.domain;
+        let mut shapes = vec![Shape {
+            geometry: Geometry::Floor {
+                half: [TABLE_HALF, TABLE_HALF],
+                z: 0.0,
+            },
+            color: d.table_color,
+            object: 0,
+        }];
+        shapes.extend(self.tag.iter().cloned());
+        if let Some(o) = &spec.obstacle {
+            shapes.push(Shape {
+                geometry: Geometry::Cuboid {
+                    center: o.center,
+                    half: o.half,
+                },
+                color: OBSTACLE_COLOR,
+                object: 3,
+            });
+        }
+        let vertices = self.physics.vertices();
+        let geometry = if spec.dim == 1 {
+            Geometry::Tube {
+                points: vertices,
+                radius: spec.radius,
+            }
+        } else {
+            Geometry::Mesh {
+                vertices: vertices
+                    .iter()
+                    .map(|p| [p[0], p[1], p[2] + spec.radius])
+                    .collect(),
+                triangles: spec.elements.iter().map(|e| [e[0], e[1], e[2]]).collect(),
+            }
+        };
+        shapes.push(Shape {
+            geometry,
+            color: d.object_color,
+            object: OBJECT_ID,
+        });
+        shapes
+    }
+
+    /// Renders the native frame of the scene now.
+    pub fn frame(&mut self) -> Observation {
+        self.physics.sync();
+        let shapes = self.shapes();
+        self.renderer
+            .render(&self.camera, &shapes, &self.state.domain.lighting)
+    }
+
+    /// The gripper position in the base frame.
+    fn gripper_in_base(&self) -> Point {
+        let p = self.world_t_base.inverse().apply(self.gripper);
+        Point {
+            x: p[0],
+            y: p[1],
+            z: p[2],
+        }
+    }
+
+    /// Moves the gripper to a target (base frame), stepping the physics for `dt` seconds while
+    /// it holds the object.
+    fn execute_target(&mut self, target: &PoseStamped, dt: f64) {
+        let p = target.pose.position;
+        self.gripper = self.world_t_base.apply([p.x, p.y, p.z]);
+        if let Some((_, offset)) = self.held {
+            let g = self.gripper;
+            self.physics
+                .set_gripper([g[0] + offset[0], g[1] + offset[1], g[2] + offset[2]]);
+            let steps = (dt.clamp(0.0, 0.1) / self.physics.spec().timestep).round() as usize;
+            self.physics.step(steps);
+        }
+    }
+
+    /// Closes (grasps the nearest vertex within the grasp radius) or opens (releases and lets
+    /// the scene settle). Returns whether a grasp took hold.
+    fn execute_gripper(&mut self, command: &GripperCommand) -> bool {
+        let closing = command.position < 0.5 * self.config.gripper.open_width;
+        if closing && self.held.is_none() {
+            self.physics.sync();
+            let g = self.gripper;
+            let radius = self.physics.spec().pull.grasp_radius;
+            let nearest = self
+                .physics
+                .vertices()
+                .iter()
+                .enumerate()
+                .map(|(i, q)| {
+                    let d = ((q[0] - g[0]).powi(2) + (q[1] - g[1]).powi(2) + (q[2] - g[2]).powi(2))
+                        .sqrt();
+                    (i, d, *q)
+                })
+                .min_by(|a, b| a.1.total_cmp(&b.1));
+            if let Some((i, d, q)) = nearest.filter(|n| n.1 <= radius) {
+                let _ = d;
+                self.physics.grasp(i);
+                self.held = Some((i, [q[0] - g[0], q[1] - g[1], q[2] - g[2]]));
+                return true;
+            }
+        } else if !closing && self.held.is_some() {
+            self.physics.release();
+            self.held = None;
+            let pull = self.physics.spec().pull.clone();
+            pickpull::settle(&mut self.physics, &pull);
+        }
+        false
+    }
+
+    /// Serves the topic contract until `options.run_for` has passed or `stop` is set.
+    pub fn serve(mut self, stop: &AtomicBool) -> Result<ServeReport> {
+        let t = self.config.topics.clone();
+        let mut link = RosLink::new(&self.options.link)?;
+        let color_pub = link.publisher::<Image>(&t.color, stream_qos(2))?;
+        let depth_pub = link.publisher::<Image>(&t.depth, stream_qos(2))?;
+        let info_pub = link.publisher::<CameraInfo>(&t.camera_info, stream_qos(2))?;
+        let status_pub = link.publisher::<RobotStatus>(&t.status, stream_qos(10))?;
+        let target_sub = link.subscription::<PoseStamped>(&t.ee_target, command_qos(4096))?;
+        let gripper_sub = link.subscription::<GripperCommand>(&t.gripper, command_qos(64))?;
+        let motion_sub = link.subscription::<MotionEnd>(&t.motion, command_qos(64))?;
+        let start = Instant::now();
+        let mut report = ServeReport::default();
+        let mut targets: VecDeque<PoseStamped> = VecDeque::new();
+        let mut grippers: VecDeque<PendingGripper> = VecDeque::new();
+        let mut ends: VecDeque<MotionEnd> = VecDeque::new();
+        let (mut received, mut executed_motion, mut last_stamp) = (0u64, 0u32, None::<Time>);
+        let (mut last_motion, mut last_targets, mut grasped) = (0u32, 0u32, false);
+        let mut end_seen_at: Option<Instant> = None;
+        let mut next_frame = Instant::now();
+        let publish_frame = |robot: &mut Self, report: &mut ServeReport| -> Result<Time> {
+            let frame = robot.frame();
+            let stamp = now();
+            publish(
+                &info_pub,
+                &t.camera_info,
+                camera_info(&robot.camera, stamp, "camera_color_optical_frame"),
+            )?;
+            publish(
+                &color_pub,
+                &t.color,
+                color_image(&frame, stamp, "camera_color_optical_frame"),
+            )?;
+            publish(
+                &depth_pub,
+                &t.depth,
+                depth_image(
+                    &frame,
+                    robot.config.depth_scale,
+                    stamp,
+                    "camera_color_optical_frame",
+                ),
+            )?;
+            report.frames += 1;
+            Ok(stamp)
+        };
+        while start.elapsed() < self.options.run_for && !stop.load(Ordering::Relaxed) {
+            for m in drain(&target_sub, &t.ee_target)? {
+                received += 1;
+                targets.push_back(m);
+            }
+            for command in drain(&gripper_sub, &t.gripper)? {
+                grippers.push_back(PendingGripper {
+                    after_targets: received,
+                    command,
+                });
+            }
+            ends.extend(drain(&motion_sub, &t.motion)?);
+            let executed_total = report.targets;
+            let busy = !targets.is_empty() || !grippers.is_empty() || !ends.is_empty();
+            if let Some(g) = grippers
+                .front()
+                .copied()
+                .filter(|g| g.after_targets <= executed_total)
+            {
+                grippers.pop_front();
+                if self.execute_gripper(&g.command) {
+                    grasped = true;
+                    report.grasps += 1;
+                }
+                continue;
+            }
+            if let Some(target) = targets.pop_front() {
+                let dt = last_stamp.map_or(0.0, |s: Time| {
+                    target.header.stamp.as_secs_f64() - s.as_secs_f64()
+                });
+                last_stamp = Some(target.header.stamp);
+                self.execute_target(&target, dt);
+                report.targets += 1;
+                executed_motion += 1;
+                continue;
+            }
+            if let Some(end) = ends.front().cloned() {
+                // every target of the motion has run, or its stragglers are given up after 2 s
+                let since = *end_seen_at.get_or_insert_with(Instant::now);
+                let complete = executed_motion >= end.targets && grippers.is_empty();
+                if complete || since.elapsed() > Duration::from_secs(2) {
+                    ends.pop_front();
+                    end_seen_at = None;
+                    if self.held.is_some() {
+                        // a motion that ends holding lets go, so the scene can settle
+                        self.execute_gripper(&GripperCommand {
+                            position: self.config.gripper.open_width,
+                            max_effort: 0.0,
+                        });
+                    }
+                    grippers.clear();
+                    let stamp = publish_frame(&mut self, &mut report)?;
+                    last_motion = end.motion;
+                    last_targets = executed_motion;
+                    report.motions += 1;
+                    publish(
+                        &status_pub,
+                        &t.status,
+                        RobotStatus {
+                            header: Header {
+                                stamp,
+                                frame_id: "base".into(),
+                            },
+                            motion: end.motion,
+                            targets: executed_motion,
+                            done: true,
+                            grasped,
+                            position: self.gripper_in_base(),
+                        },
+                    )?;
+                    executed_motion = 0;
+                    grasped = false;
+                    last_stamp = None;
+                    next_frame = Instant::now() + self.options.frame_period;
+                    continue;
+                }
+            }
+            if !busy && Instant::now() >= next_frame {
+                let stamp = publish_frame(&mut self, &mut report)?;
+                publish(
+                    &status_pub,
+                    &t.status,
+                    RobotStatus {
+                        header: Header {
+                            stamp,
+                            frame_id: "base".into(),
+                        },
+                        motion: last_motion,
+                        targets: last_targets,
+                        done: true,
+                        grasped: false,
+                        position: self.gripper_in_base(),
+                    },
+                )?;
+                next_frame = Instant::now() + self.options.frame_period;
+            }
+            std::thread::sleep(Duration::from_millis(1));
+        }
+        Ok(report)
+    }
+}
