@@ -15,6 +15,7 @@ use clap::{Parser, Subcommand};
 ///   drape rollout --env drape/SmoothCloth-v0 --agent random --seed 0 --out out/cloth
 ///   drape oracle generate --task ClothUnfoldII --n 20 --seed 0 --out out/demos
 ///   drape perf env --actions 100
+///   drape sim-robot --scene cloth --config cell.toml --seconds 60
 #[derive(Debug, Parser)]
 #[command(name = "drape", version, verbatim_doc_comment)]
 struct Cli {
@@ -41,6 +42,9 @@ enum Command {
     Train(commands::train::TrainArgs),
     /// Print a trained model's held-out metrics on a dataset.
     EvalModel(commands::eval_model::EvalModelArgs),
+    /// A simulated robot cell (cloth or rope, RGB-D camera with an AprilTag, pick-and-place
+    /// arm) on the real robot's ROS 2 topics over 127.0.0.1, for RealEnv without hardware.
+    SimRobot(commands::sim_robot::SimRobotArgs),
 }
 
 #[derive(Debug, Subcommand)]
@@ -64,6 +68,7 @@ fn main() -> Result<()> {
         Command::Collect(a) => commands::collect::run(&a)?,
         Command::Train(a) => commands::train::run(&a)?,
         Command::EvalModel(a) => commands::eval_model::run(&a)?,
+        Command::SimRobot(a) => commands::sim_robot::run(&a)?,
     }
     Ok(())
 }

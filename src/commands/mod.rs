@@ -8,4 +8,5 @@ pub mod perf;
 pub mod perf_model;
 pub mod progress_bar;
 pub mod rollout;
+pub mod sim_robot;
 pub mod train;
