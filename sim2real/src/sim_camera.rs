@@ -25,7 +25,7 @@ pub fn native_camera(
     let c = &config.crop;
     if c.x + c.size > width || c.y + c.size > height {
         return Err(RealError::Config(format!(
-            "crop ({}, {}) size {} does not fit the simulated {width}×{height} camera; choose a crop inside it",
+            "crop ({}, {}) size {} does not fit the simulated {width}×{height} camera; choose a crop inside it or a larger simulated image",
             c.x, c.y, c.size
         )));
     }

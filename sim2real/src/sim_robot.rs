@@ -12,8 +12,9 @@
 //! the simulator's own pick-and-pull does.) A gripper command applies after the targets received
 //! before it. On a motion's end mark, once all of its targets have run (or 2 s passed), the scene
 //! settles by the simulator's rule, a frame is published and then a done status stamped like it.
-//! While idle the node publishes a frame, the camera info and its status every
-//! [`SimRobotOptions::frame_period`].
+//! Whenever it has nothing to execute the node publishes a frame, the camera info and its status
+//! every [`SimRobotOptions::frame_period`] (`done` is false while a motion's targets are still
+//! arriving).
 //!
 //! Everything is bounded: [`SimRobot::serve`] returns after [`SimRobotOptions::run_for`] or when
 //! its stop flag is set.
@@ -416,7 +417,8 @@ impl SimRobot {
                         },
                         motion: last_motion,
                         targets: last_targets,
-                        done: true,
+                        // between the targets of a motion still arriving the robot is not idle
+                        done: executed_motion == 0,
                         grasped: false,
                         position: self.gripper_in_base(),
                     },

@@ -26,9 +26,10 @@ use drape_sim2real::perception::Segmentation;
 use drape_sim2real::real_env::{RealEnv, RealEnvOptions};
 use drape_sim2real::recorder::EPISODE_TOPIC;
 use drape_sim2real::ros::{LinkOptions, RosLink, command_qos, drain};
-use drape_sim2real::sim_robot::{SimRobot, SimRobotOptions};
+use drape_sim2real::sim_robot::{ServeReport, SimRobot, SimRobotOptions};
 
 const CONFIG: &str = include_str!("../config/sim.toml");
+const ROPE_CONFIG: &str = include_str!("../config/sim_rope.toml");
 const ENV_ID: &str = "drape/SmoothCloth-v0";
 const SEED: u64 = 3;
 
@@ -38,6 +39,10 @@ const SEED: u64 = 3;
 /// (approach, lift, carry at height, descend) differing from the simulator's (lift, diagonal
 /// descent), and from perception (IoU ≥ 0.9 on still frames, tests/perception.rs).
 const MASK_IOU_TOLERANCE: f64 = 0.75;
+
+/// The same for the rope, at reset and after one pull (a thin mask: a shift of a pixel costs
+/// much more IoU than on the cloth).
+const ROPE_MASK_IOU_TOLERANCE: f64 = 0.5;
 
 /// A domain per test process (DDS domains go up to 232 with the default ports).
 fn domain() -> u16 {
@@ -52,13 +57,14 @@ fn link(name: &str) -> LinkOptions {
     }
 }
 
-/// A pick on a mask pixel whose 3×3 neighbourhood is object in both masks, the one farthest from
-/// the mask's centre (a corner or an edge of the cloth), pulled `scale` outward from the centre.
-fn scripted_action(a: &Observation, b: &Observation, scale: f32) -> PickPull {
+/// A pick on a mask pixel whose `(2 reach + 1)²` neighbourhood is object in both masks, the one
+/// farthest from the mask's centre (a corner or an edge of the cloth, an end of the rope), pulled
+/// `scale` outward from the centre.
+fn scripted_action(a: &Observation, b: &Observation, reach: usize, scale: f32) -> PickPull {
     let n = a.mask.nrows();
     let inside = |r: usize, c: usize| {
-        (r.saturating_sub(1)..=(r + 1).min(n - 1)).all(|rr| {
-            (c.saturating_sub(1)..=(c + 1).min(n - 1))
+        (r.saturating_sub(reach)..=(r + reach).min(n - 1)).all(|rr| {
+            (c.saturating_sub(reach)..=(c + reach).min(n - 1))
                 .all(|cc| a.mask[[rr, cc]] != 0 && b.mask[[rr, cc]] != 0)
         })
     };
@@ -125,29 +131,37 @@ print(json.dumps(out))
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
+/// The simulated cell of `env_id` serving in a thread until `stop` (at most 300 s).
+fn spawn_robot(
+    config: &RealConfig,
+    env_id: &str,
+    link: LinkOptions,
+    stop: &Arc<AtomicBool>,
+) -> std::thread::JoinHandle<drape_sim2real::Result<ServeReport>> {
+    let (config, stop, env_id) = (config.clone(), stop.clone(), env_id.to_string());
+    std::thread::spawn(move || {
+        let robot = SimRobot::new(
+            &config,
+            SimRobotOptions {
+                env_id,
+                seed: SEED,
+                domain_randomization: false,
+                width: 640,
+                height: 480,
+                frame_period: Duration::from_millis(500),
+                run_for: Duration::from_secs(300),
+                link,
+            },
+        )?;
+        robot.serve(&stop)
+    })
+}
+
 #[test]
 fn a_real_env_episode_on_the_simulated_cell_matches_the_simulator() {
     let config = RealConfig::from_toml(CONFIG).unwrap();
     let stop = Arc::new(AtomicBool::new(false));
-    let robot = {
-        let (config, stop) = (config.clone(), stop.clone());
-        std::thread::spawn(move || {
-            let robot = SimRobot::new(
-                &config,
-                SimRobotOptions {
-                    env_id: ENV_ID.into(),
-                    seed: SEED,
-                    domain_randomization: false,
-                    width: 640,
-                    height: 480,
-                    frame_period: Duration::from_millis(500),
-                    run_for: Duration::from_secs(300),
-                    link: link("e2e_sim_robot"),
-                },
-            )?;
-            robot.serve(&stop)
-        })
-    };
+    let robot = spawn_robot(&config, ENV_ID, link("e2e_sim_robot"), &stop);
     let bag_dir = std::env::temp_dir().join(format!("drape-e2e-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&bag_dir);
     let mut direct = make(ENV_ID, &EnvConfig::default()).unwrap();
@@ -182,7 +196,7 @@ fn a_real_env_episode_on_the_simulated_cell_matches_the_simulator() {
     let mut actions = Vec::new();
     let mut step_s = Vec::new();
     for k in 0..2 {
-        let action = scripted_action(&sim_obs, &real_obs, 0.5);
+        let action = scripted_action(&sim_obs, &real_obs, 1, 0.5);
         let t0 = Instant::now();
         let real = env.step(&action).unwrap();
         step_s.push(t0.elapsed().as_secs_f64());
@@ -342,4 +356,57 @@ fn a_missing_robot_is_a_timeout_naming_the_topic() {
     assert!(e.to_string().contains("reset"), "{e}");
     drop(env);
     let _ = std::fs::remove_dir_all(&bag_dir);
+}
+
+#[test]
+fn the_rope_cell_observes_and_pulls_like_the_simulator() {
+    let config = RealConfig::from_toml(ROPE_CONFIG).unwrap();
+    let stop = Arc::new(AtomicBool::new(false));
+    let rope_link = |name: &str| LinkOptions {
+        domain_id: domain() + 2,
+        ..link(name)
+    };
+    let robot = spawn_robot(
+        &config,
+        "drape/FlattenRope-v0",
+        rope_link("e2e_rope_robot"),
+        &stop,
+    );
+    let bag_dir = std::env::temp_dir().join(format!("drape-e2e-rope-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&bag_dir);
+    let mut direct = make("drape/FlattenRope-v0", &EnvConfig::default()).unwrap();
+    let (sim_obs, _) = direct.reset(Some(SEED), None).unwrap();
+    let mut env = RealEnv::new(
+        config,
+        RealEnvOptions {
+            link: rope_link("e2e_rope_agent"),
+            scene: SceneKind::Rope,
+            bag_dir: bag_dir.clone(),
+            goal: direct.goal().cloned(),
+            segmentation: Segmentation::default(),
+        },
+    )
+    .unwrap();
+    let (real_obs, info) = env.reset(None, None).unwrap();
+    eprintln!("e2e rope: camera_t_tag {}", info["camera_t_tag"]);
+    let mut ious = vec![iou(&real_obs.mask, &sim_obs.mask)];
+    let action = scripted_action(&sim_obs, &real_obs, 0, 1.0);
+    let real = env.step(&action).unwrap();
+    let sim = direct.step(&action).unwrap();
+    assert_eq!(real.info["grasped"], true, "{:?}", real.info);
+    assert_eq!(sim.info["grasped"], true);
+    ious.push(iou(&real.obs.mask, &sim.obs.mask));
+    eprintln!(
+        "e2e rope: mask IoU RealEnv vs simulator {ious:.3?} (tolerance {ROPE_MASK_IOU_TOLERANCE})"
+    );
+    for (k, s) in ious.iter().enumerate() {
+        assert!(
+            *s >= ROPE_MASK_IOU_TOLERANCE,
+            "observation {k}: mask IoU {s:.3}"
+        );
+    }
+    env.finish_episode().unwrap();
+    stop.store(true, Ordering::Relaxed);
+    assert_eq!(robot.join().unwrap().unwrap().motions, 1);
+    std::fs::remove_dir_all(&bag_dir).unwrap();
 }
