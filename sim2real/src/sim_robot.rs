@@ -267,8 +267,7 @@ impl SimRobot {
                     (i, d, *q)
                 })
                 .min_by(|a, b| a.1.total_cmp(&b.1));
-            if let Some((i, d, q)) = nearest.filter(|n| n.1 <= radius) {
-                let _ = d;
+            if let Some((i, _, q)) = nearest.filter(|n| n.1 <= radius) {
                 self.physics.grasp(i);
                 self.held = Some((i, [q[0] - g[0], q[1] - g[1], q[2] - g[2]]));
                 return true;
