@@ -16,7 +16,7 @@
 //! Every wait is bounded by the configured timeouts. Each episode is recorded to a ROS 2 bag
 //! (every message received or published, and the `/drape/episode` events) under
 //! [`RealEnvOptions::bag_dir`]. Errors reach `Env` callers as
-//! [`EnvError::Backend`](drape_envs::EnvError::Backend) holding the [`RealError`].
+//! [`EnvError::Backend`] holding the [`RealError`].
 
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
