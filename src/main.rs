@@ -16,6 +16,7 @@ use clap::{Parser, Subcommand};
 ///   drape oracle generate --task ClothUnfoldII --n 20 --seed 0 --out out/demos
 ///   drape bench --suite quick --trials 3 --out out/bench
 ///   drape perf env --actions 100
+///   drape sim-robot --scene cloth --config cell.toml --seconds 60
 #[derive(Debug, Parser)]
 #[command(name = "drape", version, verbatim_doc_comment)]
 struct Cli {
@@ -48,6 +49,9 @@ enum Command {
     /// Merge `drape bench` results (runs and shards), rank the agents per task and write
     /// Markdown, CSV and an HTML page with plots and rollout GIFs.
     Leaderboard(commands::leaderboard::LeaderboardArgs),
+    /// A simulated robot cell (cloth or rope, RGB-D camera with an AprilTag, pick-and-place
+    /// arm) on the real robot's ROS 2 topics over 127.0.0.1, for RealEnv without hardware.
+    SimRobot(commands::sim_robot::SimRobotArgs),
 }
 
 #[derive(Debug, Subcommand)]
@@ -80,6 +84,7 @@ fn main() -> Result<()> {
         Command::EvalModel(a) => commands::eval_model::run(&a)?,
         Command::Bench(a) => commands::bench::run(&a)?,
         Command::Leaderboard(a) => commands::leaderboard::run(&a)?,
+        Command::SimRobot(a) => commands::sim_robot::run(&a)?,
     }
     Ok(())
 }

@@ -12,4 +12,5 @@ pub mod perf_planner;
 pub mod perf_vector;
 pub mod progress_bar;
 pub mod rollout;
+pub mod sim_robot;
 pub mod train;
