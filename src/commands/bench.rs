@@ -33,6 +33,9 @@ pub struct BenchArgs {
     /// inside a hybrid's latent sizes is part of that spec: hybrid-prox:8,32.
     #[arg(long)]
     pub agents: Option<String>,
+    /// Only these tasks of the suite (comma-separated short names, e.g. FlattenRope,SmoothCloth).
+    #[arg(long, value_delimiter = ',')]
+    pub tasks: Option<Vec<String>>,
     /// Trials per task and agent; trial t starts from env seed SEED + t for every agent.
     #[arg(long, default_value_t = 3)]
     pub trials: usize,
@@ -82,7 +85,15 @@ pub fn parse_agents(text: &str) -> Result<Vec<AgentSpec>> {
 /// Runs the benchmark.
 pub fn run(args: &BenchArgs) -> Result<()> {
     let agents = args.agents.as_deref().map(parse_agents).transpose()?;
-    let suite = Suite::named(&args.suite, agents.as_deref())?;
+    let mut suite = Suite::named(&args.suite, agents.as_deref())?;
+    if let Some(tasks) = &args.tasks {
+        let ids: Vec<String> = tasks.iter().map(|t| format!("drape/{}-v0", t.trim())).collect();
+        let known: Vec<&str> = suite.entries.iter().map(|(t, _)| t.as_str()).collect();
+        if let Some(bad) = ids.iter().find(|id| !known.contains(&id.as_str())) {
+            anyhow::bail!("{bad} is not a task of the {} suite ({})", suite.name, known.join(", "));
+        }
+        suite.entries.retain(|(t, _)| ids.contains(t));
+    }
     let options = RunOptions {
         suite,
         trials: args.trials,
