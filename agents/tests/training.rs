@@ -157,4 +157,18 @@ fn train_writes_a_checkpoint_that_evaluates_and_resumes() {
     let err = train(data.path(), out.path(), other, DeviceKind::Cpu, &NoProgress).unwrap_err();
     assert!(matches!(err, TrainError::ConfigMismatch { .. }), "{err}");
     assert!(err.to_string().contains("model.k"), "{err}");
+
+    // A folder without `decoder.bpk` (as some shipped models are) still loads and evaluates,
+    // with the same retrieval numbers and no decoder metrics.
+    assert!(model.decoder.is_some() && model.trained_decoder().is_some());
+    std::fs::remove_file(out.path().join(files::DECODER)).unwrap();
+    let model = TrainedModel::load(out.path(), &Device::flex()).unwrap();
+    assert!(model.decoder.is_none() && model.trained_decoder().is_none());
+    let no_dec = eval_model(out.path(), data.path(), 8, 2, DeviceKind::Cpu).unwrap();
+    assert_eq!(no_dec.metrics.top1, eval.metrics.top1);
+    assert_eq!(
+        no_dec.metrics.contrastive_loss,
+        eval.metrics.contrastive_loss
+    );
+    assert!(no_dec.metrics.recon_mse.is_none() && no_dec.metrics.pred_mse.is_none());
 }

@@ -31,7 +31,11 @@ pub struct EvalModelArgs {
 
 /// Prints metrics as aligned lines.
 pub fn print_metrics(m: &Metrics, batch: usize) {
-    let opt = |v: Option<f64>| v.map_or("n/a (decoder not trained)".into(), |v| format!("{v:.5}"));
+    let opt = |v: Option<f64>| {
+        v.map_or("n/a (no trained decoder in the folder)".into(), |v| {
+            format!("{v:.5}")
+        })
+    };
     println!("held-out contrastive loss   {:.4}", m.contrastive_loss);
     println!(
         "held-out top-1 retrieval    {:.3} (chance {:.3}, batch {batch})",

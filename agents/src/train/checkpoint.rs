@@ -5,7 +5,7 @@
 //! DIR/dataset.json       the collection settings of the training data (resume check)
 //! DIR/state.json         steps done
 //! DIR/cfm.bpk            encoder + forward model weights (burnpack)
-//! DIR/decoder.bpk        decoder weights
+//! DIR/decoder.bpk        decoder weights (optional for loading: shipped models may omit it)
 //! DIR/optim-cfm.bpk      Adam state of the contrastive phase
 //! DIR/optim-decoder.bpk  Adam state of the decoder phase
 //! DIR/metrics.csv        curves (train and test rows)
@@ -134,8 +134,9 @@ pub struct TrainedModel {
     pub dataset: CollectConfig,
     /// Encoder and forward model.
     pub cfm: Cfm,
-    /// Decoder (untrained if the run stopped before its decoder phase).
-    pub decoder: Decoder,
+    /// Decoder: `None` where the folder has no `decoder.bpk` (shipped models may leave it
+    /// out to save space); untrained if the run stopped before its decoder phase.
+    pub decoder: Option<Decoder>,
     /// Steps done.
     pub step: usize,
 }
@@ -148,10 +149,15 @@ impl TrainedModel {
         let state: RunState = read_json(&dir.join(files::STATE))?;
         config.validate()?;
         let cfm = load_module(Cfm::new(&config.model, device), &dir.join(files::CFM))?;
-        let decoder = load_module(
-            Decoder::new(&config.model, device),
-            &dir.join(files::DECODER),
-        )?;
+        let decoder_path = dir.join(files::DECODER);
+        let decoder = if decoder_path.exists() {
+            Some(load_module(
+                Decoder::new(&config.model, device),
+                &decoder_path,
+            )?)
+        } else {
+            None
+        };
         Ok(Self {
             config,
             dataset,
@@ -169,5 +175,11 @@ impl TrainedModel {
     /// Whether the decoder phase has started (so the decoder metrics mean something).
     pub fn decoder_trained(&self) -> bool {
         self.step > self.config.steps
+    }
+
+    /// The decoder if the folder has one and its phase has started, else `None` (pass this to
+    /// [`evaluate`](super::metrics::evaluate), which then skips the decoder metrics).
+    pub fn trained_decoder(&self) -> Option<&Decoder> {
+        self.decoder.as_ref().filter(|_| self.decoder_trained())
     }
 }

@@ -50,8 +50,7 @@ pub fn eval_model(
         batches.max(1),
         model.config.seed ^ 0xE7A1,
     );
-    let dec = model.decoder_trained().then_some(&model.decoder);
-    let metrics = evaluate(&model.cfm, dec, &ds, &picks, c, &device);
+    let metrics = evaluate(&model.cfm, model.trained_decoder(), &ds, &picks, c, &device);
     Ok(EvalReport {
         transitions: picks.iter().map(Vec::len).sum(),
         batch_size: picks.first().map_or(0, Vec::len),
