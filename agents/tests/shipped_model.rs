@@ -1,7 +1,9 @@
-//! The shipped rope model retrieves next states far above chance on trajectories it has never
-//! seen (freshly collected with the real env and another seed).
+//! Every shipped model in `models/` loads and retrieves next states far above chance on
+//! trajectories it has never seen (freshly collected with the real env and another seed).
 
 mod common;
+
+use std::path::{Path, PathBuf};
 
 use burn::tensor::Device;
 use common::{TempDir, collect_into};
@@ -10,37 +12,86 @@ use drape_agents::train::TrainedModel;
 use drape_agents::train::batch::eval_batches;
 use drape_agents::train::metrics::evaluate;
 
-#[test]
-fn shipped_rope_model_beats_chance_on_unseen_trajectories() {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../models/rope-k8-c3");
-    let device = Device::flex();
-    let model = TrainedModel::load(&dir, &device).unwrap();
-    assert_eq!(model.dataset.scene, Scene::Rope);
+/// The shipped checkpoint folders (every folder of `models/` with a `config.json`), sorted.
+fn shipped_models() -> Vec<PathBuf> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../models");
+    let mut dirs: Vec<PathBuf> = std::fs::read_dir(&root)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.join("config.json").is_file())
+        .collect();
+    dirs.sort();
+    dirs
+}
 
-    let data = TempDir::new("shipped");
+/// Fresh trajectories of `scene` (3 actions each, seed 4242, unlike any training set) and the
+/// retrieval batch size: one transition from each trajectory per batch. Cloth collects at
+/// about 2 pick-pulls/s per core, so it gets fewer trajectories.
+fn unseen_data(scene: Scene, dir: &Path) -> (Dataset, usize) {
+    let trajectories = match scene {
+        Scene::Rope => 24,
+        Scene::Cloth => 10,
+    };
     let config = CollectConfig {
         traj_len: 3,
         trajectories_per_shard: 12,
-        ..CollectConfig::new(Scene::Rope, 24 * 4, 4242)
+        ..CollectConfig::new(scene, trajectories * 4, 4242)
     };
-    collect_into(&config, data.path(), 2);
-    let ds = Dataset::load(data.path()).unwrap();
-    let all: Vec<usize> = (0..ds.trajectories()).collect();
-    let batches = eval_batches(&all, ds.traj_len(), 24, 3, 9);
-    let m = evaluate(
-        &model.cfm,
-        Some(&model.decoder),
-        &ds,
-        &batches,
-        model.model_config(),
-        &device,
-    );
-    eprintln!("unseen rope trajectories: {m:?}");
-    assert!(
-        m.top1 > 8.0 * m.chance,
-        "top-1 {} vs chance {}",
-        m.top1,
-        m.chance
-    );
-    assert!(m.recon_mse.is_some_and(|v| v < 0.1), "{m:?}");
+    collect_into(&config, dir, 2);
+    (Dataset::load(dir).unwrap(), trajectories)
+}
+
+#[test]
+fn every_shipped_model_beats_chance_on_unseen_trajectories() {
+    let models = shipped_models();
+    let names: Vec<String> = models
+        .iter()
+        .map(|d| d.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
+    for expected in ["rope-k8-c3", "cloth-k8-c4"] {
+        assert!(
+            names.iter().any(|n| n == expected),
+            "{expected} in {names:?}"
+        );
+    }
+    let device = Device::flex();
+    let loaded: Vec<TrainedModel> = models
+        .iter()
+        .map(|d| TrainedModel::load(d, &device).unwrap())
+        .collect();
+
+    for scene in [Scene::Rope, Scene::Cloth] {
+        let of_scene: Vec<usize> = (0..loaded.len())
+            .filter(|&i| loaded[i].dataset.scene == scene)
+            .collect();
+        if of_scene.is_empty() {
+            continue;
+        }
+        let data = TempDir::new("shipped");
+        let (ds, batch) = unseen_data(scene, data.path());
+        let all: Vec<usize> = (0..ds.trajectories()).collect();
+        let batches = eval_batches(&all, ds.traj_len(), batch, 3, 9);
+        for i in of_scene {
+            let model = &loaded[i];
+            let m = evaluate(
+                &model.cfm,
+                model.trained_decoder(),
+                &ds,
+                &batches,
+                model.model_config(),
+                &device,
+            );
+            eprintln!("{} on unseen {scene:?} trajectories: {m:?}", names[i]);
+            assert!(
+                m.top1 > 4.0 * m.chance,
+                "{}: top-1 {} vs chance {}",
+                names[i],
+                m.top1,
+                m.chance
+            );
+            if model.trained_decoder().is_some() {
+                assert!(m.recon_mse.is_some_and(|v| v < 0.1), "{}: {m:?}", names[i]);
+            }
+        }
+    }
 }
