@@ -14,7 +14,7 @@ cargo test --workspace --doc
 # reach; it also makes mujoco-rs's build script skip its link setup, so the check gets its own
 # target folder (sharing one would rerun that build script and rebuild every crate above it on
 # each switch between this line and the plain builds).
-DOCS_RS=1 CARGO_TARGET_DIR=target/check-cuda cargo check -p drape-agents --features cuda
+DOCS_RS=1 CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-target}/check-cuda" cargo check -p drape-agents --features cuda
 DRAPE_ROPE_ACTIONS="${DRAPE_ROPE_ACTIONS:-10000}" DRAPE_CLOTH_ACTIONS="${DRAPE_CLOTH_ACTIONS:-300}" \
   cargo test -p drape-envs --test stability -- --ignored
 cargo test -p drape-envs --features python --test python_adapter

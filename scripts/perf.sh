@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# The performance suite in one run, every comparison measured side by side on this machine:
+#   env throughput vs raw MuJoCo stepping   (drape perf env)
+#   vector-env scaling, 1 → N threads       (drape perf vector)
+#   latent-MPC planning latency, k = 8…64   (drape perf planner)
+#   training throughput vs PyTorch          (drape perf model + benchmarks/cfm_pytorch.py; only
+#                                            with --with-torch, which installs torch into .venv)
+#   Python binding overhead                 (python/benchmarks/step_loop.py)
+# JSON of each part and a Markdown summary land in out/perf/ (summary.md); copy the summary
+# into docs/PERFORMANCE.md with the machine it came from.
+#
+#   bash scripts/perf.sh [--with-torch]
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+bash scripts/setup.sh >/dev/null
+OUT=out/perf
+mkdir -p "$OUT"
+cargo build --release --quiet --bin drape
+BIN="${CARGO_TARGET_DIR:-target}/release/drape"
+"$BIN" perf env --actions 40 --json "$OUT/env.json"
+"$BIN" perf vector --json "$OUT/vector.json"
+"$BIN" perf planner --json "$OUT/planner.json"
+.venv/bin/python python/benchmarks/step_loop.py --json "$OUT/python.json"
+if [ "${1:-}" = "--with-torch" ]; then
+  if ! .venv/bin/python -c "import torch" 2>/dev/null; then .venv/bin/pip install --quiet torch; fi
+  "$BIN" perf model --channels 3 --batch 32 --width 0.5 --json "$OUT/burn.json"
+  .venv/bin/python benchmarks/cfm_pytorch.py --channels 3 --batch 32 --width 0.5 --threads "$(nproc)" > "$OUT/pytorch.json"
+fi
+.venv/bin/python - "$OUT" <<'PY'
+import json, os, platform, sys
+out = sys.argv[1]
+load = lambda n: json.load(open(os.path.join(out, n))) if os.path.exists(os.path.join(out, n)) else None
+cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), platform.machine())
+lines = [f"Machine: {cpu}, {os.cpu_count()} cores; load average at the end {os.getloadavg()[0]:.1f}.", "",
+         "| comparison | measured | ratio |", "|---|---|---|"]
+for r in load("env.json") or []:
+    lines.append(f"| {r['scene']}: env pick-pull loop vs raw `mj_step` of the same steps | {r['pulls_per_s']:.1f} pulls/s, {r['env_physics_steps_per_s']:.0f} vs {r['mj_step_per_s_same_steps']:.0f} steps/s | overhead {r['env_overhead']:.3f}× |")
+v = load("vector.json")
+if v:
+    lines.append(f"| vector env, {v['env']}: 1 vs {v['threads']} threads | {v['one_per_s']:.1f} vs {v['many_per_s']:.1f} pulls/s | scaling {v['scaling']:.2f}× |")
+p = load("planner.json")
+if p:
+    cells = ", ".join(f"k={r['k']}: {r['plan_ms']:.2f} ms" for r in p["rows"])
+    lines.append(f"| latent MPC step, {p['candidates']} candidates (target ≤ 5 ms) | {cells} | encode {p['rows'][0]['encode_ms']:.1f} ms |")
+for r in load("python.json") or []:
+    lines.append(f"| Python vs Rust step loop, {r['env']} ({r['actions']}) | {r['python_cpu_ms_per_step']:.3f} vs {r['rust_cpu_ms_per_step']:.3f} ms/step CPU | {r['cpu_ratio']:.3f} |")
+b, t = load("burn.json"), load("pytorch.json")
+if b and t:
+    lines.append(f"| training, burn-flex vs PyTorch (batch {b['batch']}, width {b['width']}) | {b['samples_per_s']:.1f} vs {t['samples_per_s']:.1f} samples/s | {b['samples_per_s']/t['samples_per_s']:.2f} |")
+open(os.path.join(out, "summary.md"), "w").write("\n".join(lines) + "\n")
+print("\n".join(lines))
+PY
