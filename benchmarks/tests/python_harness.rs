@@ -12,7 +12,11 @@ use drape_envs::EnvConfig;
 
 fn python() -> PathBuf {
     let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../.venv/bin/python");
-    assert!(p.exists(), "no project venv at {}: run `bash scripts/setup.sh`", p.display());
+    assert!(
+        p.exists(),
+        "no project venv at {}: run `bash scripts/setup.sh`",
+        p.display()
+    );
     p
 }
 
@@ -23,14 +27,31 @@ fn python_records_rank_next_to_rust_records() {
     let example = Path::new(env!("CARGO_MANIFEST_DIR")).join("../python/examples/greedy_agent.py");
     let out = Command::new(python())
         .arg(&example)
-        .args(["--suite", "short", "--tasks", "FlattenRope", "--trials", "2", "--max-actions", "2", "--out"])
+        .args([
+            "--suite",
+            "short",
+            "--tasks",
+            "FlattenRope",
+            "--trials",
+            "2",
+            "--max-actions",
+            "2",
+            "--out",
+        ])
         .arg(&dir)
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let py = read_records(&dir.join("results-python.jsonl")).unwrap();
     assert_eq!(py.len(), 2);
-    assert!(py.iter().all(|r| r.provenance.runner == "python" && r.steps.len() == 2));
+    assert!(
+        py.iter()
+            .all(|r| r.provenance.runner == "python" && r.steps.len() == 2)
+    );
 
     let mut suite = Suite::named("short", Some(&["random".parse::<AgentSpec>().unwrap()])).unwrap();
     suite.entries.retain(|(t, _)| t == "drape/FlattenRope-v0");
@@ -41,7 +62,10 @@ fn python_records_rank_next_to_rust_records() {
         workers: 1,
         shard: Shard::default(),
         out: dir.clone(),
-        agents: AgentContext { models: PathBuf::from("models"), env_config: EnvConfig::default() },
+        agents: AgentContext {
+            models: PathBuf::from("models"),
+            env_config: EnvConfig::default(),
+        },
         max_actions: Some(2),
         frames_for_trials: 0,
     };
@@ -49,28 +73,49 @@ fn python_records_rank_next_to_rust_records() {
     let rust = read_records(&dir.join("results.jsonl")).unwrap();
     // the same seeds give the same starts in both runners
     for (p, r) in py.iter().zip(&rust) {
-        assert_eq!((p.trial, p.env_seed, p.agent_seed), (r.trial, r.env_seed, r.agent_seed));
+        assert_eq!(
+            (p.trial, p.env_seed, p.agent_seed),
+            (r.trial, r.env_seed, r.agent_seed)
+        );
         assert_eq!(p.start_iou, r.start_iou);
     }
     let (records, _) = leaderboard::load(std::slice::from_ref(&dir)).unwrap();
     let board = leaderboard::rank(&records, 0);
-    let agents: Vec<&str> = board.tasks[0].entries.iter().map(|e| e.agent.as_str()).collect();
-    assert!(agents.contains(&"py:greedy-mask") && agents.contains(&"random"), "{agents:?}");
+    let agents: Vec<&str> = board.tasks[0]
+        .entries
+        .iter()
+        .map(|e| e.agent.as_str())
+        .collect();
+    assert!(
+        agents.contains(&"py:greedy-mask") && agents.contains(&"random"),
+        "{agents:?}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn the_python_suites_name_the_rust_suites_tasks() {
     let out = Command::new(python())
-        .args(["-c", "import json, drape.bench; print(json.dumps(drape.bench.SUITES))"])
+        .args([
+            "-c",
+            "import json, drape.bench; print(json.dumps(drape.bench.SUITES))",
+        ])
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let py: std::collections::BTreeMap<String, Vec<String>> = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let py: std::collections::BTreeMap<String, Vec<String>> =
+        serde_json::from_slice(&out.stdout).unwrap();
     for name in Suite::NAMES {
         let mut tasks: Vec<String> = Vec::new();
         for (t, _) in Suite::named(name, None).unwrap().entries {
-            let short = t.trim_start_matches("drape/").trim_end_matches("-v0").to_string();
+            let short = t
+                .trim_start_matches("drape/")
+                .trim_end_matches("-v0")
+                .to_string();
             if !tasks.contains(&short) {
                 tasks.push(short);
             }

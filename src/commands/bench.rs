@@ -87,10 +87,17 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     let agents = args.agents.as_deref().map(parse_agents).transpose()?;
     let mut suite = Suite::named(&args.suite, agents.as_deref())?;
     if let Some(tasks) = &args.tasks {
-        let ids: Vec<String> = tasks.iter().map(|t| format!("drape/{}-v0", t.trim())).collect();
+        let ids: Vec<String> = tasks
+            .iter()
+            .map(|t| format!("drape/{}-v0", t.trim()))
+            .collect();
         let known: Vec<&str> = suite.entries.iter().map(|(t, _)| t.as_str()).collect();
         if let Some(bad) = ids.iter().find(|id| !known.contains(&id.as_str())) {
-            anyhow::bail!("{bad} is not a task of the {} suite ({})", suite.name, known.join(", "));
+            anyhow::bail!(
+                "{bad} is not a task of the {} suite ({})",
+                suite.name,
+                known.join(", ")
+            );
         }
         suite.entries.retain(|(t, _)| ids.contains(t));
     }

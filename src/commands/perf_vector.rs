@@ -33,7 +33,10 @@ fn pulls_per_s(id: &str, n: usize, steps: usize) -> Result<f64> {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
     let started = Instant::now();
     for _ in 0..steps {
-        let actions: Vec<_> = obs.iter().map(|o| PickPullSpace.sample_on_mask(o, &mut rng)).collect();
+        let actions: Vec<_> = obs
+            .iter()
+            .map(|o| PickPullSpace.sample_on_mask(o, &mut rng))
+            .collect();
         obs = venv.step(&actions)?.obs;
     }
     Ok((steps * n) as f64 / started.elapsed().as_secs_f64())

@@ -12,9 +12,13 @@ impl Bar {
         Self(ProgressBar::new(0))
     }
 
-    /// Prints a line above the bar.
+    /// Prints a line above the bar (plainly when the output is not a terminal).
     pub fn println(&self, line: String) {
-        self.0.println(line);
+        if self.0.is_hidden() {
+            println!("{line}");
+        } else {
+            self.0.println(line);
+        }
     }
 }
 
