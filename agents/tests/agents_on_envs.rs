@@ -100,4 +100,11 @@ fn the_oracle_agent_tracks_the_sub_goals_of_cloth_fold() {
     assert!(out.final_iou > 0.8, "final IoU {}", out.final_iou);
     let short = make("drape/SmoothCloth-v0", &EnvConfig::default()).unwrap();
     assert!(OracleAgent::for_env(short.spec().unwrap()).is_err());
+    // the unfolding tasks are made by folding the target: the oracle cannot play them
+    let spec = drape_envs::registry::spec("drape/ClothUnfoldII-v0").unwrap();
+    let err = OracleAgent::for_env(&spec).unwrap_err().to_string();
+    assert!(
+        err.contains("reverse") && err.contains("ClothFold"),
+        "{err}"
+    );
 }

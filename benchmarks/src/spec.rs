@@ -8,7 +8,7 @@
 //! | `hybrid-prox:8,32` | [`HybridAgent`], G-prox with the thesis's ε = 8, models k = 8 → 32 |
 //! | `hybrid-conv=0.5:8,64` | [`HybridAgent`], G-conv with ε = 0.5 |
 //! | `true-cem` | [`TrueDynamicsCem`] (privileged: simulates the true state) |
-//! | `oracle` | [`OracleAgent`] (tracking tasks) |
+//! | `oracle` | [`OracleAgent`] (the forward tracking task ClothFold) |
 //!
 //! Models are found in the models folder as `<scene>-k<k>-c<channels>` (RGB-D preferred, then
 //! RGB, then depth).
@@ -160,9 +160,14 @@ pub struct AgentContext {
 }
 
 impl AgentSpec {
-    /// Whether the agent can run on `task` (the oracle only plans tracking tasks).
+    /// Whether the agent can run on `task` (the oracle plays only the tracking tasks it makes
+    /// forwards: ClothFold).
     pub fn applies_to(&self, task: &EnvSpec) -> bool {
-        !matches!(self, Self::Oracle) || task.task.tracking.is_some()
+        !matches!(self, Self::Oracle)
+            || task
+                .task
+                .tracking
+                .is_some_and(|t| t.direction() == drape_envs::tasks::Direction::Forward)
     }
 
     /// Latent sizes of the models the agent needs.

@@ -23,7 +23,7 @@ use crate::pictures;
   drape bench --suite tracking --trials 50 --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT --out shared/tracking
 
 Agents: random, mpc:K, cem:K, hybrid-prox:K1,K2, hybrid-conv:K1,K2 (hybrid-prox=EPS:... sets ε),
-true-cem (privileged upper bound), oracle (tracking tasks). K picks models/<scene>-k<K>-c*.
+true-cem (privileged upper bound), oracle (ClothFold, the forward tracking task). K picks models/<scene>-k<K>-c*.
 An interrupted run continues where it stopped when started again with the same --out.")]
 pub struct BenchArgs {
     /// Suite: quick, short, tracking or thesis.

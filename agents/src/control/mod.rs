@@ -6,7 +6,8 @@
 //! - [`HybridAgent`] — Algorithm 1: coarse-to-fine switching between latent sizes
 //!   ([`ModeSelector`] with G-prox or G-conv).
 //! - [`TrueDynamicsCem`] — privileged: CEM through simulated copies of the true state.
-//! - [`OracleAgent`] — the scripted keypoint oracle on the tracking tasks.
+//! - [`OracleAgent`] — the scripted keypoint oracle on the tracking task it plays forwards
+//!   (ClothFold).
 //!
 //! Planning is batched: a step's candidates go through the forward model as one batch
 //! ([`LatentModel::predict`]). [`run_episode`] runs an agent on any manipulation env and

@@ -1,7 +1,9 @@
 //! [`OracleAgent`]: the scripted keypoint oracle of `drape-oracle` as an agent, for the
-//! tracking tasks it has a plan for.
+//! tracking tasks whose sub-goals it makes by doing the task forwards (ClothFold). The other
+//! tracking tasks are made in reverse (the oracle undoes the target, Algorithm 3), so its plan
+//! is the opposite of what the episode asks and it does not apply to them.
 
-use drape_envs::tasks::TrackingTask;
+use drape_envs::tasks::{Direction, TrackingTask};
 use drape_envs::{EnvSpec, Observation, PickPull};
 use drape_oracle::machine::{Decision as OracleDecision, StateMachine};
 use serde_json::{Value, json};
@@ -31,6 +33,13 @@ impl OracleAgent {
                 spec.id
             ))
         })?;
+        if task.direction() != Direction::Forward {
+            return Err(AgentError::Config(format!(
+                "the oracle does {} in reverse to make its sub-goals (it folds the target), so it cannot play it forwards; it plays the forward tasks: {}",
+                task.name(),
+                forward_tasks().join(", ")
+            )));
+        }
         Ok(Self {
             task,
             scene: spec.task.scene_spec(),
@@ -92,4 +101,13 @@ impl Agent for OracleAgent {
         self.step += 1;
         Ok(decision)
     }
+}
+
+/// The tracking tasks the oracle plays forwards.
+pub fn forward_tasks() -> Vec<&'static str> {
+    TrackingTask::ALL
+        .iter()
+        .filter(|t| t.direction() == Direction::Forward)
+        .map(|t| t.name())
+        .collect()
 }
