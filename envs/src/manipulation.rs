@@ -19,8 +19,8 @@ use crate::obs::Observation;
 use crate::physics::{Physics, PhysicsState};
 use crate::pickpull::{self, PickPull};
 use crate::registry::EnvSpec;
-use crate::render::{Geometry, OBJECT_ID, Renderer, Shape};
-use crate::scenes::{OBSTACLE_COLOR, SceneSpec, TABLE_HALF};
+use crate::render::{Geometry, Renderer, Shape, object_shapes, table_shape};
+use crate::scenes::{SceneSpec, TABLE_HALF};
 use crate::space::{ObservationSpace, PickPullSpace};
 use crate::tasks::{Goal, Start, TaskSpec, Tracking, initial};
 
@@ -203,14 +203,7 @@ impl ManipulationEnv {
     fn shapes(&self) -> Vec<Shape> {
         let spec = self.physics.spec();
         let d = &self.domain;
-        let mut shapes = vec![Shape {
-            geometry: Geometry::Floor {
-                half: [TABLE_HALF, TABLE_HALF],
-                z: 0.0,
-            },
-            color: d.table_color,
-            object: 0,
-        }];
+        let mut shapes = vec![table_shape(TABLE_HALF, d.table_color)];
         for wall in spec.walls() {
             shapes.push(Shape {
                 geometry: Geometry::Cuboid {
@@ -221,39 +214,7 @@ impl ManipulationEnv {
                 object: 2,
             });
         }
-        if let Some(o) = &spec.obstacle {
-            shapes.push(Shape {
-                geometry: Geometry::Cuboid {
-                    center: o.center,
-                    half: o.half,
-                },
-                color: OBSTACLE_COLOR,
-                object: 3,
-            });
-        }
-        let vertices = self.physics.vertices();
-        let geometry = if spec.dim == 1 {
-            Geometry::Tube {
-                points: vertices,
-                radius: spec.radius,
-            }
-        } else {
-            // the visible surface is the top of the cloth's collision thickness
-            let lifted = vertices
-                .iter()
-                .map(|p| [p[0], p[1], p[2] + spec.radius])
-                .collect();
-            let triangles = spec.elements.iter().map(|e| [e[0], e[1], e[2]]).collect();
-            Geometry::Mesh {
-                vertices: lifted,
-                triangles,
-            }
-        };
-        shapes.push(Shape {
-            geometry,
-            color: d.object_color,
-            object: OBJECT_ID,
-        });
+        shapes.extend(object_shapes(spec, self.physics.vertices(), d.object_color));
         shapes
     }
 

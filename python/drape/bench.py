@@ -53,6 +53,16 @@ def _agent_seed(seed: int, trial: int) -> int:
     return ((x << 17) | (x >> 47)) & mask
 
 
+def _version() -> str:
+    """The installed drape package's version."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("drape")
+    except PackageNotFoundError:
+        return "unknown"
+
+
 def _commit() -> str:
     if "DRAPE_COMMIT" in os.environ:
         return os.environ["DRAPE_COMMIT"]
@@ -140,7 +150,7 @@ def run(
     done = _done_keys(path)
     config = agent.config() if hasattr(agent, "config") else {}
     provenance = {
-        "drape_version": "0.1.0",
+        "drape_version": _version(),
         "commit": _commit(),
         "machine": _machine(),
         "runner": "python",

@@ -24,8 +24,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use drape_envs::physics::Physics;
-use drape_envs::render::{Geometry, OBJECT_ID, Renderer, Shape};
-use drape_envs::scenes::{OBSTACLE_COLOR, TABLE_HALF};
+use drape_envs::render::{Renderer, Shape, object_shapes, table_shape};
+use drape_envs::scenes::TABLE_HALF;
 use drape_envs::{Camera, Env, EnvConfig, EnvState, Observation, make, pickpull};
 
 use crate::actions::base_t_task;
@@ -174,45 +174,9 @@ impl SimRobot {
     fn shapes(&self) -> Vec<Shape> {
         let spec = self.physics.spec();
         let d = &self.state.domain;
-        let mut shapes = vec![Shape {
-            geometry: Geometry::Floor {
-                half: [TABLE_HALF, TABLE_HALF],
-                z: 0.0,
-            },
-            color: d.table_color,
-            object: 0,
-        }];
+        let mut shapes = vec![table_shape(TABLE_HALF, d.table_color)];
         shapes.extend(self.tag.iter().cloned());
-        if let Some(o) = &spec.obstacle {
-            shapes.push(Shape {
-                geometry: Geometry::Cuboid {
-                    center: o.center,
-                    half: o.half,
-                },
-                color: OBSTACLE_COLOR,
-                object: 3,
-            });
-        }
-        let vertices = self.physics.vertices();
-        let geometry = if spec.dim == 1 {
-            Geometry::Tube {
-                points: vertices,
-                radius: spec.radius,
-            }
-        } else {
-            Geometry::Mesh {
-                vertices: vertices
-                    .iter()
-                    .map(|p| [p[0], p[1], p[2] + spec.radius])
-                    .collect(),
-                triangles: spec.elements.iter().map(|e| [e[0], e[1], e[2]]).collect(),
-            }
-        };
-        shapes.push(Shape {
-            geometry,
-            color: d.object_color,
-            object: OBJECT_ID,
-        });
+        shapes.extend(object_shapes(spec, self.physics.vertices(), d.object_color));
         shapes
     }
 

@@ -44,7 +44,8 @@ fn pulls_per_s(id: &str, n: usize, steps: usize) -> Result<f64> {
 
 /// Runs both measurements and prints the ratio.
 pub fn run(args: &PerfVectorArgs) -> Result<()> {
-    let _ = make(&args.env, &EnvConfig::default())?.spec();
+    // an unknown id fails here, with the list of ids, before any thread starts
+    make(&args.env, &EnvConfig::default())?;
     let one = pulls_per_s(&args.env, 1, args.steps)?;
     let many = pulls_per_s(&args.env, args.threads, args.steps)?;
     println!(

@@ -7,7 +7,7 @@
 pub mod raster;
 pub mod shapes;
 
-pub use shapes::{Geometry, Lighting, Shape};
+pub use shapes::{Geometry, Lighting, Shape, object_shapes, table_shape};
 
 use crate::camera::Camera;
 use crate::obs::Observation;

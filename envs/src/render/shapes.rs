@@ -218,3 +218,58 @@ fn unit(a: Vec3) -> Vec3 {
 fn normal(t: [Vec3; 3]) -> Vec3 {
     unit(cross(sub(t[1], t[0]), sub(t[2], t[0])))
 }
+
+/// The table of a scene: a floor of half side `half` at height 0.
+pub fn table_shape(half: f64, color: [f32; 3]) -> Shape {
+    Shape {
+        geometry: Geometry::Floor {
+            half: [half, half],
+            z: 0.0,
+        },
+        color,
+        object: 0,
+    }
+}
+
+/// The scene's obstacle (if any) and its object with its vertices at `vertices`: the rope as
+/// a tube, the cloth as the top surface of its collision thickness. The object carries
+/// [`OBJECT_ID`](super::OBJECT_ID), so it is what the mask shows.
+pub fn object_shapes(
+    spec: &crate::scenes::SceneSpec,
+    vertices: Vec<crate::camera::Vec3>,
+    color: [f32; 3],
+) -> Vec<Shape> {
+    let mut shapes = Vec::with_capacity(2);
+    if let Some(o) = &spec.obstacle {
+        shapes.push(Shape {
+            geometry: Geometry::Cuboid {
+                center: o.center,
+                half: o.half,
+            },
+            color: crate::scenes::OBSTACLE_COLOR,
+            object: 3,
+        });
+    }
+    let geometry = if spec.dim == 1 {
+        Geometry::Tube {
+            points: vertices,
+            radius: spec.radius,
+        }
+    } else {
+        let lifted = vertices
+            .iter()
+            .map(|p| [p[0], p[1], p[2] + spec.radius])
+            .collect();
+        let triangles = spec.elements.iter().map(|e| [e[0], e[1], e[2]]).collect();
+        Geometry::Mesh {
+            vertices: lifted,
+            triangles,
+        }
+    };
+    shapes.push(Shape {
+        geometry,
+        color,
+        object: super::OBJECT_ID,
+    });
+    shapes
+}
