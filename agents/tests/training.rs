@@ -13,7 +13,7 @@ use drape_agents::train::batch::{Pick, draw, stream_rng};
 use drape_agents::train::checkpoint::{files, load_module, save_module};
 use drape_agents::train::trainer::{contrastive_step, fit_to_data};
 use drape_agents::train::{
-    DeviceKind, Preset, TrainConfig, TrainError, TrainedModel, eval_model, train,
+    DeviceKind, LatentScale, Preset, TrainConfig, TrainError, TrainedModel, eval_model, train,
 };
 
 fn tiny_train_config(channels: Channels, steps: usize) -> TrainConfig {
@@ -132,6 +132,17 @@ fn train_writes_a_checkpoint_that_evaluates_and_resumes() {
     ] {
         assert!(out.path().join(f).exists(), "{f} written");
     }
+    let scale = LatentScale::load(out.path())
+        .unwrap()
+        .expect("latent_scale.json written at the end of the run");
+    assert!(scale.transitions > 0, "{scale:?}");
+    assert!(
+        0.0 < scale.step_sq_p10
+            && scale.step_sq_p10 <= scale.step_sq_p50
+            && scale.step_sq_p50 <= scale.step_sq_p90
+            && scale.step_sq_p90.is_finite(),
+        "one action moves the latent: {scale:?}"
+    );
     let csv = std::fs::read_to_string(out.path().join(files::METRICS)).unwrap();
     assert!(csv.lines().count() >= 5, "{csv}");
     let png = image::open(out.path().join(files::PLOT)).unwrap();

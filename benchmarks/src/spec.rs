@@ -5,8 +5,8 @@
 //! | `random` | [`RandomAgent`] |
 //! | `mpc:8` | [`MpcAgent`] with the shipped model of latent size 8 for the task's scene |
 //! | `cem:8` | [`CemAgent`] with that model |
-//! | `hybrid-prox:8,32` | [`HybridAgent`], G-prox with the thesis's ε = 8, models k = 8 → 32 |
-//! | `hybrid-conv=0.5:8,64` | [`HybridAgent`], G-conv with ε = 0.5 |
+//! | `hybrid-prox:8,32` | [`HybridAgent`], G-prox, models k = 8 → 32, ε calibrated from the k = 8 model's `latent_scale.json` ([`HybridConfig::calibrated`]) |
+//! | `hybrid-conv=1:8,64` | [`HybridAgent`], G-conv with ε = 1 given (the thesis's value) |
 //! | `true-cem` | [`TrueDynamicsCem`] (privileged: simulates the true state) |
 //! | `oracle` | [`OracleAgent`] (the forward tracking task ClothFold) |
 //!
@@ -20,6 +20,7 @@ use drape_agents::control::{
     Agent, CemAgent, CemConfig, CfmLatent, Criterion, HybridAgent, HybridConfig, LatentModel,
     MpcAgent, MpcConfig, OracleAgent, RandomAgent, TrueDynamicsCem,
 };
+use drape_agents::train::{LatentScale, SCALE_FILE};
 use drape_envs::scenes::SceneKind;
 use drape_envs::{EnvConfig, EnvSpec};
 
@@ -198,10 +199,16 @@ impl AgentSpec {
                 epsilon,
                 ks,
             } => {
-                let mut config = HybridConfig::thesis(*criterion);
-                if let Some(e) = epsilon {
-                    config.epsilon = *e;
-                }
+                let config = match epsilon {
+                    Some(e) => HybridConfig {
+                        epsilon: *e,
+                        ..HybridConfig::thesis(*criterion)
+                    },
+                    None => HybridConfig::calibrated(
+                        *criterion,
+                        &latent_scale(&find_model(&context.models, scene, ks[0])?, self)?,
+                    ),
+                };
                 let models = ks.iter().map(|&k| model(k)).collect::<Result<Vec<_>>>()?;
                 Box::new(HybridAgent::new(models, config)?)
             }
@@ -212,6 +219,20 @@ impl AgentSpec {
             Self::Oracle => Box::new(OracleAgent::for_env(task)?),
         })
     }
+}
+
+/// The measured latent scale of the checkpoint in `dir`, which `spec` (a hybrid without an
+/// explicit ε) takes its threshold from.
+fn latent_scale(dir: &Path, spec: &AgentSpec) -> Result<LatentScale> {
+    let scale = LatentScale::load(dir).map_err(|e| BenchError::Usage(e.to_string()))?;
+    scale.ok_or_else(|| {
+        BenchError::Usage(format!(
+            "{spec} sets its ε from the coarse model's measured latent scale, and {} has no {SCALE_FILE}: write it with `drape eval-model --model {} --data DATA --calibrate` (DATA: the model's dataset), or give ε explicitly, e.g. {}",
+            dir.display(),
+            dir.display(),
+            spec.to_string().replacen(':', "=8:", 1)
+        ))
+    })
 }
 
 /// The checkpoint folder for `scene` at latent size `k` in `dir`: `<scene>-k<k>-c4`, else
@@ -305,5 +326,54 @@ mod tests {
             "{err}"
         );
         assert!(find_model(&dir, SceneKind::Rope, 8).is_ok());
+    }
+
+    #[test]
+    fn a_hybrid_without_epsilon_takes_it_from_the_coarse_models_latent_scale() {
+        let shipped = Path::new(env!("CARGO_MANIFEST_DIR")).join("../models");
+        let task = drape_envs::registry()
+            .into_iter()
+            .find(|s| s.id == "drape/SmoothCloth-v0")
+            .unwrap();
+        let context = |models: &Path| AgentContext {
+            models: models.to_path_buf(),
+            env_config: EnvConfig::default(),
+        };
+        let epsilon = |spec: &str, models: &Path| -> Result<f64> {
+            let agent = spec.parse::<AgentSpec>()?.build(&task, &context(models))?;
+            Ok(agent.config()["selector"]["epsilon"]
+                .as_f64()
+                .expect("ε in the config"))
+        };
+        let scale = LatentScale::load(&shipped.join("cloth-k8-c4"))
+            .unwrap()
+            .unwrap();
+        let close = |a: f64, b: f64| (a - b).abs() < 1e-6 * b.max(1.0);
+        assert!(close(
+            epsilon("hybrid-prox:8,32", &shipped).unwrap(),
+            scale.step_sq_p50
+        ));
+        assert!(close(
+            epsilon("hybrid-conv:8,32", &shipped).unwrap(),
+            scale.step_sq_p10
+        ));
+        assert!(close(epsilon("hybrid-prox=8:8,32", &shipped).unwrap(), 8.0));
+
+        // A checkpoint without the file: the error names the folder and both fixes.
+        let dir = std::env::temp_dir().join(format!("drape-spec-scale-{}", std::process::id()));
+        for m in ["cloth-k8-c4", "cloth-k32-c4"] {
+            std::fs::create_dir_all(dir.join(m)).unwrap();
+            for f in ["cfm.bpk", "config.json", "dataset.json", "state.json"] {
+                std::fs::copy(shipped.join(m).join(f), dir.join(m).join(f)).unwrap();
+            }
+        }
+        let err = epsilon("hybrid-prox:8,32", &dir).unwrap_err().to_string();
+        assert!(
+            err.contains("cloth-k8-c4")
+                && err.contains("--calibrate")
+                && err.contains("hybrid-prox=8:8,32"),
+            "{err}"
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -65,8 +65,8 @@ impl Suite {
                         "random",
                         "mpc:8",
                         "cem:8",
-                        "hybrid-prox:8,32",
-                        "hybrid-conv:8,32",
+                        "hybrid-prox=8:8,32",
+                        "hybrid-conv=1:8,32",
                     ]),
                 ),
             ),
@@ -74,11 +74,11 @@ impl Suite {
                 "the multi-stage tracking tasks along the oracle's sub-goals",
                 cross(
                     &TRACKING,
-                    &pick(&["random", "mpc:8", "mpc:32", "hybrid-prox=4:8,32", "oracle"]),
+                    &pick(&["random", "mpc:8", "mpc:32", "hybrid-prox:8,32", "oracle"]),
                 ),
             ),
             "thesis" => (
-                "the controller/model configurations of the thesis's Tables 4.1, 4.3 and 4.4",
+                "the controller/model configurations of the thesis's Tables 4.1, 4.3 and 4.4, with its thresholds ε",
                 match agents {
                     Some(a) => cross(
                         &[
@@ -98,12 +98,12 @@ impl Suite {
                                 "mpc:16",
                                 "mpc:32",
                                 "mpc:64",
-                                "hybrid-prox:8,16",
-                                "hybrid-prox:8,32",
-                                "hybrid-prox:8,64",
-                                "hybrid-conv:8,16",
-                                "hybrid-conv:8,32",
-                                "hybrid-conv:8,64",
+                                "hybrid-prox=8:8,16",
+                                "hybrid-prox=8:8,32",
+                                "hybrid-prox=8:8,64",
+                                "hybrid-conv=1:8,16",
+                                "hybrid-conv=1:8,32",
+                                "hybrid-conv=1:8,64",
                             ]),
                         );
                         e.extend(cross(

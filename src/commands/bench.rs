@@ -22,7 +22,8 @@ use crate::pictures;
   drape bench --suite short --agents random,mpc:8,hybrid-prox:8,32 --trials 20 --workers 2 --out out/short
   drape bench --suite tracking --trials 50 --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT --out shared/tracking
 
-Agents: random, mpc:K, cem:K, hybrid-prox:K1,K2, hybrid-conv:K1,K2 (hybrid-prox=EPS:... sets ε),
+Agents: random, mpc:K, cem:K, hybrid-prox:K1,K2, hybrid-conv:K1,K2 (ε from the coarse model's latent_scale.json;
+hybrid-prox=EPS:... sets it),
 true-cem (privileged upper bound), oracle (ClothFold, the forward tracking task). K picks models/<scene>-k<K>-c*.
 An interrupted run continues where it stopped when started again with the same --out.")]
 pub struct BenchArgs {

@@ -27,6 +27,11 @@ pub struct EvalModelArgs {
     /// Also write the report as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,
+    /// Also write the measured latent scale to MODEL/latent_scale.json, where the hybrid
+    /// controller reads its default thresholds ε (`drape train` writes it at the end of a
+    /// run; use this for checkpoints made before that, or to re-measure on other data).
+    #[arg(long)]
+    pub calibrate: bool,
 }
 
 /// Prints metrics as aligned lines.
@@ -56,6 +61,18 @@ pub fn run(args: &EvalModelArgs) -> Result<()> {
     )?;
     println!("{} held-out transitions", report.transitions);
     print_metrics(&report.metrics, report.batch_size);
+    let scale = &report.latent_scale;
+    println!(
+        "one action moves the latent ‖Δz‖² p10 {:.4}, median {:.4}, p90 {:.4}",
+        scale.step_sq_p10, scale.step_sq_p50, scale.step_sq_p90
+    );
+    if args.calibrate {
+        scale.save(&args.model)?;
+        println!(
+            "wrote {}",
+            args.model.join(drape_agents::train::SCALE_FILE).display()
+        );
+    }
     if let Some(p) = &args.json {
         std::fs::write(p, serde_json::to_string_pretty(&report)?)?;
     }

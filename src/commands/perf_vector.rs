@@ -6,7 +6,7 @@ use std::time::Instant;
 
 use anyhow::Result;
 use clap::Args;
-use drape_envs::{AutoReset, Env, EnvConfig, PickPullSpace, VectorEnv, make};
+use drape_envs::{AutoReset, EnvConfig, PickPullSpace, VectorEnv, make};
 use rand::SeedableRng;
 use serde_json::json;
 

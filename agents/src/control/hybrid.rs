@@ -8,6 +8,7 @@ use super::latent::LatentModel;
 use super::latent_agent::{LatentAgent, delegate_latent_agent};
 use super::search::SearchConfig;
 use super::selector::{Criterion, ModeSelector};
+use crate::train::LatentScale;
 
 /// Settings of [`HybridAgent`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -35,6 +36,21 @@ impl HybridConfig {
             },
             candidates: 1000,
             horizon: 1,
+        }
+    }
+
+    /// The thesis's settings with ε set from the coarsest model's measured latent scale
+    /// ([`LatentScale`]), so the thresholds mean the same for any trained model: G-prox
+    /// goes finer once the sub-goal is within a typical action (the median squared latent
+    /// step of one action), G-conv once the latent moves less than a small action (the 10th
+    /// percentile).
+    pub fn calibrated(criterion: Criterion, scale: &LatentScale) -> Self {
+        Self {
+            epsilon: match criterion {
+                Criterion::Prox => scale.step_sq_p50,
+                Criterion::Conv => scale.step_sq_p10,
+            } as f32,
+            ..Self::thesis(criterion)
         }
     }
 }

@@ -10,6 +10,7 @@
 //! DIR/optim-decoder.bpk  Adam state of the decoder phase
 //! DIR/metrics.csv        curves (train and test rows)
 //! DIR/curves.png         the same, plotted
+//! DIR/latent_scale.json  how far one action moves the latent (the hybrid controller's default ε)
 //! ```
 //! Files are written under temporary names and renamed, `state.json` last, so an interrupted
 //! save leaves the previous checkpoint intact.

@@ -9,6 +9,7 @@ use super::checkpoint::TrainedModel;
 use super::device::DeviceKind;
 use super::error::TrainError;
 use super::metrics::{Metrics, evaluate};
+use super::scale::LatentScale;
 use crate::dataset::Dataset;
 
 /// The result of [`eval_model`].
@@ -20,6 +21,8 @@ pub struct EvalReport {
     pub batch_size: usize,
     /// The metrics.
     pub metrics: Metrics,
+    /// How far one action moves the latent on the same transitions.
+    pub latent_scale: LatentScale,
 }
 
 /// Evaluates the model in `model_dir` on the test split of the dataset in `data`, over
@@ -51,9 +54,11 @@ pub fn eval_model(
         model.config.seed ^ 0xE7A1,
     );
     let metrics = evaluate(&model.cfm, model.trained_decoder(), &ds, &picks, c, &device);
+    let latent_scale = LatentScale::measure(&model.cfm, &ds, &picks, c, &device)?;
     Ok(EvalReport {
         transitions: picks.iter().map(Vec::len).sum(),
         batch_size: picks.first().map_or(0, Vec::len),
         metrics,
+        latent_scale,
     })
 }

@@ -11,6 +11,7 @@ pub mod eval;
 pub mod glyphs;
 pub mod metrics;
 pub mod plot;
+pub mod scale;
 pub mod trainer;
 
 pub use checkpoint::TrainedModel;
@@ -19,4 +20,5 @@ pub use device::DeviceKind;
 pub use error::TrainError;
 pub use eval::{EvalReport, eval_model};
 pub use metrics::Metrics;
+pub use scale::{LatentScale, SCALE_FILE};
 pub use trainer::{TrainReport, train};

@@ -19,6 +19,7 @@ use super::device::DeviceKind;
 use super::error::TrainError;
 use super::metrics::{CSV_HEADER, Metrics, MetricsRow, evaluate};
 use super::plot::plot_curves;
+use super::scale::LatentScale;
 use crate::dataset::{CollectConfig, Dataset};
 use crate::model::loss::info_nce;
 use crate::model::{Cfm, Decoder};
@@ -186,6 +187,7 @@ pub fn train(
     progress.finish();
     let dec = (step > config.steps).then_some(&decoder);
     let test = evaluate(&cfm, dec, &ds, &test_batches, &config.model, &device);
+    LatentScale::measure(&cfm, &ds, &test_batches, &config.model, &device)?.save(out)?;
     Ok(TrainReport {
         config,
         started_at,
