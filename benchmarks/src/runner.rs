@@ -209,6 +209,9 @@ fn plan(options: &RunOptions) -> Result<Vec<Unit>> {
             });
         }
     }
+    // Round by round (trial 0 of every task and agent first; stable within a round), so a run
+    // stopped early leaves every row of the leaderboard with about the same number of trials.
+    units.sort_by_key(|u| u.trial);
     Ok(units
         .into_iter()
         .enumerate()

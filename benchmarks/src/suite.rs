@@ -65,8 +65,8 @@ impl Suite {
                         "random",
                         "mpc:8",
                         "cem:8",
-                        "hybrid-prox=8:8,32",
-                        "hybrid-conv=1:8,32",
+                        "hybrid-prox:8,32",
+                        "hybrid-conv:8,32",
                     ]),
                 ),
             ),
@@ -152,6 +152,18 @@ mod tests {
             Suite::named("thesis", None).unwrap().entries.len(),
             2 * 10 + 3 * 4
         );
+        // The drape suites calibrate the hybrids' ε per model; the thesis suite keeps its ε.
+        let has = |suite: &str, agent: &str| {
+            Suite::named(suite, None)
+                .unwrap()
+                .entries
+                .iter()
+                .any(|(_, a)| a.to_string() == agent)
+        };
+        assert!(has("short", "hybrid-prox:8,32") && has("short", "hybrid-conv:8,32"));
+        assert!(has("tracking", "hybrid-prox:8,32"));
+        assert!(has("thesis", "hybrid-prox=8:8,32") && has("thesis", "hybrid-conv=1:8,64"));
+        assert!(has("thesis", "hybrid-prox=4:32,64") && !has("thesis", "hybrid-prox:8,32"));
         let custom = Suite::named("short", Some(&specs(&["random"]))).unwrap();
         assert_eq!(custom.entries.len(), 4);
         assert!(
