@@ -142,6 +142,29 @@ fn a_tiny_run_resumes_replays_and_shards_to_the_same_leaderboard() {
     let b = leaderboard::rank(&whole, 0);
     assert_eq!(a.tasks, b.tasks);
 
+    // every agent of a task saw the same starts; the table says how often each left the
+    // object alone (random never does: it always picks on the mask)
+    for t in &b.tasks {
+        let starts: Vec<f64> = whole
+            .iter()
+            .filter(|r| r.task == t.task)
+            .map(|r| r.start_iou)
+            .collect();
+        let mean = starts.iter().sum::<f64>() / starts.len() as f64;
+        for e in &t.entries {
+            assert!(
+                (e.start_iou - mean).abs() < 1e-12,
+                "{}: {}",
+                t.task,
+                e.agent
+            );
+            assert!((0.0..=1.0).contains(&e.stay_fraction));
+            if e.agent == "random" {
+                assert_eq!(e.stay_fraction, 0.0);
+            }
+        }
+    }
+
     let board_dir = full.0.join("board");
     let md = leaderboard::write(&b, std::slice::from_ref(&full.0), &board_dir).unwrap();
     assert!(

@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 
 use super::Leaderboard;
 use super::plots::{Plot, short};
+use super::tables::{COLUMNS, cells};
 use crate::error::{BenchError, Result};
 
 /// A rollout GIF copied next to the page: (task short name, file relative to the page, label).
@@ -67,34 +68,25 @@ pub fn page(board: &Leaderboard, plots: &[Plot], gifs: &[Gif]) -> String {
          td:nth-child(2),th:nth-child(2){{text-align:left}}figure{{display:inline-block;margin:0.5em}}\
          .sw{{display:inline-block;width:14px;height:10px;margin:0 4px 0 12px}}img.gif{{image-rendering:pixelated;width:384px}}\
          </style></head><body>\n<h1>drape leaderboard</h1>\n<p>{} trials. Score: IoU of the final object mask with the task's goal. \
-         CI: half-width of the 95&nbsp;% confidence interval of the mean. † = privileged (sees the simulator state).</p>\n",
+         CI: half-width of the 95&nbsp;% confidence interval of the mean. start IoU: the mean IoU of the same starts before any action. \
+         left alone: share of the actions in which the agent chose not to touch the object. † = privileged (sees the simulator state).</p>\n",
         board.trials
     );
     for t in &board.tasks {
+        let head: String = COLUMNS.iter().map(|c| format!("<th>{c}</th>")).collect();
         let _ = write!(
             h,
-            "<h2>{}</h2>\n<table><tr><th>rank</th><th>agent</th><th>final IoU</th><th>std</th><th>95 % CI</th><th>shape (cm)</th><th>trials</th></tr>\n",
+            "<h2>{}</h2>\n<table><tr><th>rank</th><th>agent</th>{head}</tr>\n",
             esc(&t.task)
         );
         for (i, e) in t.entries.iter().enumerate() {
-            let s = &e.final_iou;
-            let ci = if s.ci95.is_finite() {
-                format!("± {:.3}", s.ci95)
-            } else {
-                "–".into()
-            };
-            let shape = e
-                .final_shape_distance
-                .map_or("–".into(), |d| format!("{:.2}", d.mean * 100.0));
+            let row: String = cells(e).iter().map(|c| format!("<td>{c}</td>")).collect();
             let _ = writeln!(
                 h,
-                "<tr><td>{}</td><td>{}{}</td><td>{:.3}</td><td>{:.3}</td><td>{ci}</td><td>{shape}</td><td>{}</td></tr>",
+                "<tr><td>{}</td><td>{}{}</td>{row}</tr>",
                 i + 1,
                 esc(&e.agent),
                 if e.privileged { " †" } else { "" },
-                s.mean,
-                s.std,
-                s.n
             );
         }
         h.push_str("</table>\n");

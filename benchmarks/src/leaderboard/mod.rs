@@ -29,6 +29,11 @@ pub struct Entry {
     pub final_iou: Summary,
     /// Final shape distance statistics (simulator only).
     pub final_shape_distance: Option<Summary>,
+    /// Mean IoU with the final goal at the start (the same starts for every agent of a task
+    /// with the same trials): what the final IoU has to beat to count as progress.
+    pub start_iou: f64,
+    /// Share of the actions in which the agent left the object alone (the zero action).
+    pub stay_fraction: f64,
     /// Mean IoU with the final goal after each step (step 0 = start).
     pub iou_curve: Vec<f64>,
     /// Per model index: how many steps were planned with it, by tenth of the episode.
@@ -181,11 +186,15 @@ fn entry(agent: &str, rs: &[&TrialRecord]) -> Entry {
             }
         }
     }
+    let actions: usize = rs.iter().map(|r| r.steps.len()).sum();
+    let stays = rs.iter().flat_map(|r| &r.steps).filter(|s| s.stay).count();
     Entry {
         agent: agent.to_string(),
         privileged: rs.iter().any(|r| r.privileged),
         final_iou: summarise(&finals),
         final_shape_distance: shapes.map(|s| summarise(&s)),
+        start_iou: rs.iter().map(|r| r.start_iou).sum::<f64>() / rs.len().max(1) as f64,
+        stay_fraction: stays as f64 / actions.max(1) as f64,
         iou_curve,
         switching,
         latent_sizes,

@@ -2,19 +2,43 @@
 
 use std::fmt::Write as _;
 
-use super::{Leaderboard, Summary};
+use super::{Entry, Leaderboard};
 
-fn cell(s: &Summary) -> String {
+/// Column names of a task's table (after rank and agent).
+pub(super) const COLUMNS: [&str; 7] = [
+    "final IoU",
+    "std",
+    "95 % CI",
+    "start IoU",
+    "left alone",
+    "shape (cm)",
+    "trials",
+];
+
+/// The cells of `e` under [`COLUMNS`].
+pub(super) fn cells(e: &Entry) -> [String; 7] {
+    let s = &e.final_iou;
     let ci = if s.ci95.is_finite() {
         format!("± {:.3}", s.ci95)
     } else {
         "–".into()
     };
-    format!("{:.3} | {:.3} | {ci}", s.mean, s.std)
+    let shape = e
+        .final_shape_distance
+        .map_or("–".into(), |d| format!("{:.2}", d.mean * 100.0));
+    [
+        format!("{:.3}", s.mean),
+        format!("{:.3}", s.std),
+        ci,
+        format!("{:.3}", e.start_iou),
+        format!("{:.0} %", e.stay_fraction * 100.0),
+        shape,
+        s.n.to_string(),
+    ]
 }
 
-/// One table per task: rank, agent, mean, std and 95 % CI of the final IoU, shape distance,
-/// trials.
+/// One table per task: rank, agent, mean, std and 95 % CI of the final IoU, mean start IoU,
+/// share of actions that left the object alone, shape distance, trials.
 pub fn to_markdown(board: &Leaderboard) -> String {
     let mut md = String::new();
     let _ = writeln!(md, "# drape leaderboard\n");
@@ -22,7 +46,9 @@ pub fn to_markdown(board: &Leaderboard) -> String {
         md,
         "{} trials{}. Score: IoU of the final object mask with the task's goal (higher is better); \
          shape: mean distance of the object's vertices to the goal's, allowing its symmetries (cm, lower is better). \
-         CI: half-width of the 95 % confidence interval of the mean. Agents marked † see the simulator's state.\n",
+         CI: half-width of the 95 % confidence interval of the mean. start IoU: the mean IoU of the same starts before any action \
+         (a final IoU below it means the agent made things worse). left alone: share of the actions in which the agent chose not to touch the object. \
+         Agents marked † see the simulator's state.\n",
         board.trials,
         if board.duplicates > 0 {
             format!(" ({} duplicate records ignored)", board.duplicates)
@@ -32,23 +58,16 @@ pub fn to_markdown(board: &Leaderboard) -> String {
     );
     for t in &board.tasks {
         let _ = writeln!(md, "## {}\n", t.task);
-        let _ = writeln!(
-            md,
-            "| rank | agent | final IoU | std | 95 % CI | shape (cm) | trials |"
-        );
-        let _ = writeln!(md, "|---:|---|---:|---:|---:|---:|---:|");
+        let _ = writeln!(md, "| rank | agent | {} |", COLUMNS.join(" | "));
+        let _ = writeln!(md, "|---:|---|{}", "---:|".repeat(COLUMNS.len()));
         for (i, e) in t.entries.iter().enumerate() {
-            let shape = e
-                .final_shape_distance
-                .map_or("–".into(), |s| format!("{:.2}", s.mean * 100.0));
             let mark = if e.privileged { " †" } else { "" };
             let _ = writeln!(
                 md,
-                "| {} | {}{mark} | {} | {shape} | {} |",
+                "| {} | {}{mark} | {} |",
                 i + 1,
                 e.agent,
-                cell(&e.final_iou),
-                e.final_iou.n
+                cells(e).join(" | ")
             );
         }
         let _ = writeln!(md);
@@ -62,7 +81,7 @@ pub fn to_markdown(board: &Leaderboard) -> String {
 /// One row per (task, agent).
 pub fn to_csv(board: &Leaderboard) -> String {
     let mut csv = String::from(
-        "task,rank,agent,privileged,trials,final_iou_mean,final_iou_std,final_iou_ci95,shape_distance_mean\n",
+        "task,rank,agent,privileged,trials,final_iou_mean,final_iou_std,final_iou_ci95,shape_distance_mean,start_iou_mean,stay_fraction\n",
     );
     for t in &board.tasks {
         for (i, e) in t.entries.iter().enumerate() {
@@ -77,14 +96,16 @@ pub fn to_csv(board: &Leaderboard) -> String {
             };
             let _ = writeln!(
                 csv,
-                "{},{},\"{}\",{},{},{:.6},{:.6},{ci},{shape}",
+                "{},{},\"{}\",{},{},{:.6},{:.6},{ci},{shape},{:.6},{:.6}",
                 t.task,
                 i + 1,
                 e.agent,
                 e.privileged,
                 s.n,
                 s.mean,
-                s.std
+                s.std,
+                e.start_iou,
+                e.stay_fraction
             );
         }
     }
