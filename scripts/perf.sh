@@ -37,7 +37,7 @@ for r in load("env.json") or []:
     lines.append(f"| {r['scene']}: env pick-pull loop vs raw `mj_step` of the same steps | {r['pulls_per_s']:.1f} pulls/s, {r['env_physics_steps_per_s']:.0f} vs {r['mj_step_per_s_same_steps']:.0f} steps/s | overhead {r['env_overhead']:.3f}× |")
 v = load("vector.json")
 if v:
-    lines.append(f"| vector env, {v['env']}: 1 vs {v['threads']} threads | {v['one_per_s']:.1f} vs {v['many_per_s']:.1f} pulls/s | scaling {v['scaling']:.2f}× |")
+    lines.append(f"| vector env, {v['env']}: the same {v['threads']} trajectories one after another vs on {v['threads']} threads | {v['one_per_s']:.1f} vs {v['many_per_s']:.1f} pulls/s | scaling {v['scaling']:.2f}× (synchronous-step bound {v['sync_bound']:.2f}×) |")
 p = load("planner.json")
 if p:
     cells = ", ".join(f"k={r['k']}: {r['plan_ms']:.2f} ms" for r in p["rows"])
