@@ -10,14 +10,25 @@ use drape_bench::spec::AgentContext;
 use drape_bench::{AgentSpec, RunOptions, Shard, Suite, leaderboard};
 use drape_envs::EnvConfig;
 
-fn python() -> PathBuf {
+/// Runs the project venv's Python with `args`; returns its stdout, failing with its stderr.
+fn python_ok<I, S>(args: I) -> Vec<u8>
+where
+    I: IntoIterator<Item = S>,
+    S: AsRef<std::ffi::OsStr>,
+{
     let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../.venv/bin/python");
     assert!(
         p.exists(),
         "no project venv at {}: run `bash scripts/setup.sh`",
         p.display()
     );
-    p
+    let out = Command::new(p).args(args).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out.stdout
 }
 
 #[test]
@@ -25,27 +36,19 @@ fn python_records_rank_next_to_rust_records() {
     let dir = std::env::temp_dir().join(format!("drape-py-harness-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let example = Path::new(env!("CARGO_MANIFEST_DIR")).join("../python/examples/greedy_agent.py");
-    let out = Command::new(python())
-        .arg(&example)
-        .args([
-            "--suite",
-            "short",
-            "--tasks",
-            "FlattenRope",
-            "--trials",
-            "2",
-            "--max-actions",
-            "2",
-            "--out",
-        ])
-        .arg(&dir)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    python_ok([
+        example.as_os_str(),
+        "--suite".as_ref(),
+        "short".as_ref(),
+        "--tasks".as_ref(),
+        "FlattenRope".as_ref(),
+        "--trials".as_ref(),
+        "2".as_ref(),
+        "--max-actions".as_ref(),
+        "2".as_ref(),
+        "--out".as_ref(),
+        dir.as_os_str(),
+    ]);
     let py = read_records(&dir.join("results-python.jsonl")).unwrap();
     assert_eq!(py.len(), 2);
     assert!(
@@ -95,20 +98,12 @@ fn python_records_rank_next_to_rust_records() {
 
 #[test]
 fn the_python_suites_name_the_rust_suites_tasks() {
-    let out = Command::new(python())
-        .args([
-            "-c",
-            "import json, drape.bench; print(json.dumps(drape.bench.SUITES))",
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let stdout = python_ok([
+        "-c",
+        "import json, drape.bench; print(json.dumps(drape.bench.SUITES))",
+    ]);
     let py: std::collections::BTreeMap<String, Vec<String>> =
-        serde_json::from_slice(&out.stdout).unwrap();
+        serde_json::from_slice(&stdout).unwrap();
     for name in Suite::NAMES {
         let mut tasks: Vec<String> = Vec::new();
         for (t, _) in Suite::named(name, None).unwrap().entries {

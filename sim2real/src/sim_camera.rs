@@ -119,25 +119,38 @@ pub fn tag_shapes(tag: &Tag, world_t_tag: &Pose, table_z: f64) -> Result<Vec<Sha
 
 /// The colour image (`rgb8`) of a rendered frame.
 pub fn color_image(frame: &Observation, stamp: Time, frame_id: &str) -> Image {
-    let (h, w) = (frame.height() as u32, frame.width() as u32);
+    let w = frame.width() as u32;
+    let data = frame.rgb.iter().copied().collect();
+    image(frame, stamp, frame_id, "rgb8", 3 * w, data)
+}
+
+/// An `Image` of `frame`'s size with the given pixel layout.
+fn image(
+    frame: &Observation,
+    stamp: Time,
+    frame_id: &str,
+    encoding: &str,
+    step: u32,
+    data: Vec<u8>,
+) -> Image {
     Image {
         header: Header {
             stamp,
             frame_id: frame_id.into(),
         },
-        height: h,
-        width: w,
-        encoding: "rgb8".into(),
+        height: frame.height() as u32,
+        width: frame.width() as u32,
+        encoding: encoding.into(),
         is_bigendian: 0,
-        step: 3 * w,
-        data: frame.rgb.iter().copied().collect(),
+        step,
+        data,
     }
 }
 
 /// The depth image of a rendered frame: `32FC1` metres when `depth_scale` is 1, else `16UC1`
 /// in units of `depth_scale` metres (as a RealSense publishes millimetres).
 pub fn depth_image(frame: &Observation, depth_scale: f64, stamp: Time, frame_id: &str) -> Image {
-    let (h, w) = (frame.height() as u32, frame.width() as u32);
+    let w = frame.width() as u32;
     let (encoding, step, data) = if depth_scale == 1.0 {
         (
             "32FC1",
@@ -158,16 +171,5 @@ pub fn depth_image(frame: &Observation, depth_scale: f64, stamp: Time, frame_id:
                 .collect(),
         )
     };
-    Image {
-        header: Header {
-            stamp,
-            frame_id: frame_id.into(),
-        },
-        height: h,
-        width: w,
-        encoding: encoding.into(),
-        is_bigendian: 0,
-        step,
-        data,
-    }
+    image(frame, stamp, frame_id, encoding, step, data)
 }

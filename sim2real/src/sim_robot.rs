@@ -189,6 +189,28 @@ impl SimRobot {
     }
 
     /// The gripper position in the base frame.
+    /// The robot's status message at `stamp` (base frame, the gripper's current position).
+    fn status(
+        &self,
+        stamp: Time,
+        motion: u32,
+        targets: u32,
+        done: bool,
+        grasped: bool,
+    ) -> RobotStatus {
+        RobotStatus {
+            header: Header {
+                stamp,
+                frame_id: "base".into(),
+            },
+            motion,
+            targets,
+            done,
+            grasped,
+            position: self.gripper_in_base(),
+        }
+    }
+
     fn gripper_in_base(&self) -> Point {
         let p = self.world_t_base.inverse().apply(self.gripper);
         Point {
@@ -349,17 +371,7 @@ impl SimRobot {
                     publish(
                         &status_pub,
                         &t.status,
-                        RobotStatus {
-                            header: Header {
-                                stamp,
-                                frame_id: "base".into(),
-                            },
-                            motion: end.motion,
-                            targets: executed_motion,
-                            done: true,
-                            grasped,
-                            position: self.gripper_in_base(),
-                        },
+                        self.status(stamp, end.motion, executed_motion, true, grasped),
                     )?;
                     executed_motion = 0;
                     grasped = false;
@@ -370,21 +382,12 @@ impl SimRobot {
             }
             if !busy && Instant::now() >= next_frame {
                 let stamp = publish_frame(&mut self, &mut report)?;
+                // between the targets of a motion still arriving the robot is not idle
+                let idle = executed_motion == 0;
                 publish(
                     &status_pub,
                     &t.status,
-                    RobotStatus {
-                        header: Header {
-                            stamp,
-                            frame_id: "base".into(),
-                        },
-                        motion: last_motion,
-                        targets: last_targets,
-                        // between the targets of a motion still arriving the robot is not idle
-                        done: executed_motion == 0,
-                        grasped: false,
-                        position: self.gripper_in_base(),
-                    },
+                    self.status(stamp, last_motion, last_targets, idle, false),
                 )?;
                 next_frame = Instant::now() + self.options.frame_period;
             }

@@ -8,7 +8,7 @@ use super::batch::eval_batches;
 use super::checkpoint::TrainedModel;
 use super::device::DeviceKind;
 use super::error::TrainError;
-use super::metrics::{Metrics, evaluate};
+use super::metrics::{Metrics, evaluate_with_steps};
 use super::scale::LatentScale;
 use crate::dataset::Dataset;
 
@@ -53,8 +53,9 @@ pub fn eval_model(
         batches.max(1),
         model.config.seed ^ 0xE7A1,
     );
-    let metrics = evaluate(&model.cfm, model.trained_decoder(), &ds, &picks, c, &device);
-    let latent_scale = LatentScale::measure(&model.cfm, &ds, &picks, c, &device)?;
+    let (metrics, steps) =
+        evaluate_with_steps(&model.cfm, model.trained_decoder(), &ds, &picks, c, &device);
+    let latent_scale = LatentScale::from_distances(steps)?;
     Ok(EvalReport {
         transitions: picks.iter().map(Vec::len).sum(),
         batch_size: picks.first().map_or(0, Vec::len),

@@ -38,13 +38,36 @@ pub fn evaluate(
     config: &ModelConfig,
     device: &Device,
 ) -> Metrics {
+    evaluate_with_steps(cfm, decoder, ds, batches, config, device).0
+}
+
+/// [`evaluate`], also returning the squared latent step ‖g(o_t) − g(o_{t+1})‖² of every
+/// transition (what [`LatentScale`](super::scale::LatentScale) is made of), from the same
+/// encodings.
+pub fn evaluate_with_steps(
+    cfm: &Cfm,
+    decoder: Option<&Decoder>,
+    ds: &Dataset,
+    batches: &[Vec<Pick>],
+    config: &ModelConfig,
+    device: &Device,
+) -> (Metrics, Vec<f64>) {
     let cfm = cfm.valid();
+    let mut steps = Vec::new();
     let decoder = decoder.map(|d| d.valid());
     let (mut loss, mut top1, mut chance, mut recon, mut pred) = (0.0, 0.0, 0.0, 0.0, 0.0);
     for picks in batches {
         let b = Batch::new(ds, picks, config, device);
         let z = cfm.encoder.forward(b.obs.clone());
         let z_next = cfm.encoder.forward(b.next.clone());
+        let step = (z.clone() - z_next.clone()).powi_scalar(2).sum_dim(1);
+        steps.extend(
+            step.into_data()
+                .try_to_vec::<f32>()
+                .expect("the models compute in f32")
+                .into_iter()
+                .map(f64::from),
+        );
         let p = cfm.transition.forward(z.clone(), b.actions);
         loss += info_nce(
             p.clone(),
@@ -62,13 +85,14 @@ pub fn evaluate(
         }
     }
     let n = batches.len().max(1) as f64;
-    Metrics {
+    let metrics = Metrics {
         contrastive_loss: loss / n,
         top1: top1 / n,
         chance: chance / n,
         recon_mse: decoder.is_some().then_some(recon / n),
         pred_mse: decoder.is_some().then_some(pred / n),
-    }
+    };
+    (metrics, steps)
 }
 
 /// One row of `metrics.csv`.

@@ -9,15 +9,10 @@
 
 use std::path::Path;
 
-use burn::module::Module;
-use burn::tensor::Device;
 use serde::{Deserialize, Serialize};
 
-use super::batch::{Batch, Pick};
 use super::checkpoint::{read_json, write_json};
 use super::error::TrainError;
-use crate::dataset::Dataset;
-use crate::model::{Cfm, ModelConfig};
 
 /// Name of the file in a checkpoint folder.
 pub const SCALE_FILE: &str = "latent_scale.json";
@@ -37,7 +32,8 @@ pub struct LatentScale {
 }
 
 impl LatentScale {
-    /// The quantiles of `distances` (squared distances of single actions).
+    /// The quantiles of `distances` (squared distances of single actions, e.g. the steps
+    /// [`evaluate_with_steps`](super::metrics::evaluate_with_steps) returns).
     ///
     /// # Errors
     /// [`TrainError::Config`] when `distances` is empty or holds a non-finite value.
@@ -61,30 +57,6 @@ impl LatentScale {
             step_sq_p50: q(0.5),
             step_sq_p90: q(0.9),
         })
-    }
-
-    /// Measures the scale of `cfm`'s encoder on the transitions `batches` of `ds`.
-    pub fn measure(
-        cfm: &Cfm,
-        ds: &Dataset,
-        batches: &[Vec<Pick>],
-        config: &ModelConfig,
-        device: &Device,
-    ) -> Result<Self, TrainError> {
-        let cfm = cfm.valid();
-        let mut distances = Vec::new();
-        for picks in batches {
-            let b = Batch::new(ds, picks, config, device);
-            let z = cfm.encoder.forward(b.obs);
-            let z_next = cfm.encoder.forward(b.next);
-            let d = (z - z_next).powi_scalar(2).sum_dim(1);
-            let values = d
-                .into_data()
-                .try_to_vec::<f32>()
-                .expect("the models compute in f32");
-            distances.extend(values.into_iter().map(f64::from));
-        }
-        Self::from_distances(distances)
     }
 
     /// Writes `DIR/latent_scale.json`.

@@ -17,7 +17,7 @@ use super::checkpoint::{
 use super::config::TrainConfig;
 use super::device::DeviceKind;
 use super::error::TrainError;
-use super::metrics::{CSV_HEADER, Metrics, MetricsRow, evaluate};
+use super::metrics::{CSV_HEADER, Metrics, MetricsRow, evaluate, evaluate_with_steps};
 use super::plot::plot_curves;
 use super::scale::LatentScale;
 use crate::dataset::{CollectConfig, Dataset};
@@ -186,8 +186,8 @@ pub fn train(
     }
     progress.finish();
     let dec = (step > config.steps).then_some(&decoder);
-    let test = evaluate(&cfm, dec, &ds, &test_batches, &config.model, &device);
-    LatentScale::measure(&cfm, &ds, &test_batches, &config.model, &device)?.save(out)?;
+    let (test, steps) = evaluate_with_steps(&cfm, dec, &ds, &test_batches, &config.model, &device);
+    LatentScale::from_distances(steps)?.save(out)?;
     Ok(TrainReport {
         config,
         started_at,
