@@ -12,7 +12,7 @@
 //!
 //! Layout (one concept per module): [`env`] (the trait), [`space`], [`registry`] (`make`),
 //! [`wrappers`], [`vector`], [`checker`]; the simulation: [`scenes`], [`physics`],
-//! [`pickpull`], [`domain`], [`tasks`], [`manipulation`] (the environment itself); the camera
+//! [`pickpull`], [`mujoco_log`], [`domain`], [`tasks`], [`manipulation`] (the environment itself); the camera
 //! and pictures: [`camera`], [`render`], [`obs`]; scores: [`metrics`].
 #![deny(missing_docs)]
 
@@ -23,6 +23,7 @@ pub mod env;
 pub mod error;
 pub mod manipulation;
 pub mod metrics;
+pub mod mujoco_log;
 pub mod obs;
 pub mod physics;
 pub mod pickpull;

@@ -189,6 +189,13 @@ impl ManipulationEnv {
         &self.physics
     }
 
+    /// The simulator, to change (fault injection, diagnostics). Whatever is changed here
+    /// outside [`Env::step`] is not part of the env's seeded dynamics: episodes that use it are
+    /// not reproducible from their seed.
+    pub fn physics_mut(&mut self) -> &mut Physics {
+        &mut self.physics
+    }
+
     /// Current vertex positions (ground truth).
     pub fn vertices(&self) -> Vec<Vec3> {
         self.physics.vertices()
@@ -415,7 +422,8 @@ impl Env for ManipulationEnv {
         let outcome = pickpull::execute(&mut self.physics, &self.camera, before, action);
         self.elapsed += 1;
         let mut info = Info::new();
-        let diverged = self.physics.diverged();
+        let divergence = self.physics.divergence();
+        let diverged = divergence.is_some();
         if diverged {
             // keep the episode's goal but bring the simulator back to a valid state
             self.physics.reset_flat();
@@ -431,6 +439,9 @@ impl Env for ManipulationEnv {
         info.insert("place".into(), json!(outcome.place));
         info.insert("physics_steps".into(), json!(outcome.physics_steps));
         info.insert("diverged".into(), json!(diverged));
+        if let Some(what) = divergence {
+            info.insert("divergence".into(), json!(what));
+        }
         let out_of_view = obs.mask_area() == 0;
         let terminated = diverged || out_of_view;
         self.needs_reset = terminated;

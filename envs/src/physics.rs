@@ -4,7 +4,7 @@
 //! This is the Physics layer of the Physics / Task / Environment split: it knows bodies,
 //! vertices and constraints, nothing about goals or rewards.
 
-use mujoco_rs::mujoco_c::mjtState;
+use mujoco_rs::mujoco_c::{mjtState, mjtWarning};
 use mujoco_rs::prelude::{MjData, MjModel, MjtObjBase};
 use serde::{Deserialize, Serialize};
 
@@ -16,6 +16,15 @@ use crate::scenes::SceneSpec;
 /// (time, positions, velocities, warm-start accelerations, applied forces, mocap poses and the
 /// active flags of the grasp constraints), so a restored simulation continues bit for bit.
 const STATE_SPEC: u32 = mjtState::mjSTATE_INTEGRATION as u32;
+
+/// MuJoCo's warnings that mean the simulation blew up. On each of them MuJoCo resets the data
+/// to the model's initial state by itself (its auto-reset) and keeps going, so the only trace
+/// is the warning counter: [`Physics::step`] reads the counters after every `mj_step`.
+const BLOW_UP_WARNINGS: [(mjtWarning, &str); 3] = [
+    (mjtWarning::mjWARN_BADQPOS, "Nan, Inf or huge value in QPOS"),
+    (mjtWarning::mjWARN_BADQVEL, "Nan, Inf or huge value in QVEL"),
+    (mjtWarning::mjWARN_BADQACC, "Nan, Inf or huge value in QACC"),
+];
 
 /// Physical parameters that domain randomisation scales, at their nominal values.
 #[derive(Debug, Clone)]
@@ -67,6 +76,10 @@ pub struct Physics {
     scales: PhysicsScales,
     steps: u64,
     step_time: std::time::Duration,
+    /// Blow-up warning counts when the current simulation started (reset or restore).
+    warning_base: [i32; 3],
+    /// What blew up since the last reset or restore, if anything.
+    divergence: Option<String>,
 }
 
 /// The MuJoCo version the simulator links (the `mujoco-rs` build pins it).
@@ -82,6 +95,7 @@ impl Physics {
             scene: spec.kind.name().into(),
             message,
         };
+        crate::mujoco_log::install();
         let model =
             MjModel::from_xml_string(&spec.to_mjcf()).map_err(|e| model_err(e.to_string()))?;
         let name = spec.kind.name();
@@ -117,6 +131,8 @@ impl Physics {
             scales: PhysicsScales::default(),
             steps: 0,
             step_time: std::time::Duration::ZERO,
+            warning_base: [0; 3],
+            divergence: None,
         })
     }
 
@@ -130,6 +146,7 @@ impl Physics {
     /// ([`DROP_STEPS`] physics steps).
     pub fn reset_flat(&mut self) {
         self.data.reset();
+        self.restart_divergence_watch();
         self.data.forward();
         if self.spec.obstacle.is_some() {
             self.step(DROP_STEPS);
@@ -141,6 +158,7 @@ impl Physics {
     /// about the vertical axis through the scene centre, at rest.
     pub fn reset_flat_moved(&mut self, shift: [f64; 2], angle: f64) {
         self.data.reset();
+        self.restart_divergence_watch();
         let (s, c) = angle.sin_cos();
         let qpos = self.data.qpos_mut();
         for (p, &adr) in self.spec.points.iter().zip(&self.vertex_qpos) {
@@ -158,13 +176,52 @@ impl Physics {
 
     /// Advances the simulation by `n` physics steps. Positions read afterwards (vertices,
     /// pictures) need a [`Physics::sync`] first; velocities do not.
+    ///
+    /// After every `mj_step` the blow-up warning counters are read; once the simulation has
+    /// blown up ([`Physics::divergence`]) no further step is taken until the next reset or
+    /// restore, since MuJoCo has already thrown the state away.
     pub fn step(&mut self, n: usize) {
         let t = std::time::Instant::now();
         for _ in 0..n {
+            if self.divergence.is_some() {
+                break;
+            }
             self.data.step();
+            self.steps += 1;
+            self.watch_divergence();
         }
         self.step_time += t.elapsed();
-        self.steps += n as u64;
+    }
+
+    /// The current blow-up warning counts.
+    fn blow_up_counts(&self) -> [i32; 3] {
+        let warning = self.data.warning();
+        BLOW_UP_WARNINGS.map(|(w, _)| warning[w as usize].number)
+    }
+
+    /// Starts watching for blow-ups from the current state (after a reset or restore).
+    fn restart_divergence_watch(&mut self) {
+        self.warning_base = self.blow_up_counts();
+        self.divergence = None;
+    }
+
+    /// Records a blow-up if a warning counter rose since the watch started.
+    fn watch_divergence(&mut self) {
+        let counts = self.blow_up_counts();
+        if counts == self.warning_base {
+            return;
+        }
+        let warning = self.data.warning();
+        for (((w, text), now), base) in BLOW_UP_WARNINGS.iter().zip(counts).zip(self.warning_base) {
+            if now > base {
+                let dof = warning[*w as usize].lastinfo;
+                self.divergence = Some(format!(
+                    "{text} at DOF {dof} after {:.4} s: MuJoCo reset the simulation (the step is not physics)",
+                    self.data.time()
+                ));
+                return;
+            }
+        }
     }
 
     /// Recomputes positions and other derived quantities for the current state (`mj_forward`);
@@ -199,13 +256,25 @@ impl Physics {
             .fold(0.0, f64::max)
     }
 
-    /// Whether the simulation has diverged (non-finite or runaway positions or velocities).
+    /// Whether the simulation has diverged since the last reset or restore: MuJoCo flagged a
+    /// bad position, velocity or acceleration (and reset itself), or positions or velocities
+    /// are non-finite or runaway.
     pub fn diverged(&self) -> bool {
-        self.data
+        self.divergence().is_some()
+    }
+
+    /// What diverged since the last reset or restore, in words, or `None` if nothing did.
+    pub fn divergence(&self) -> Option<String> {
+        if let Some(d) = &self.divergence {
+            return Some(d.clone());
+        }
+        let runaway = self
+            .data
             .qpos()
             .iter()
             .chain(self.data.qvel())
-            .any(|x| !x.is_finite() || x.abs() > 1e3)
+            .any(|x| !x.is_finite() || x.abs() > 1e3);
+        runaway.then(|| "non-finite or runaway (> 1e3) position or velocity".to_string())
     }
 
     /// Sets an external force (N, world frame) on vertex `i`; zero to clear.
@@ -301,6 +370,7 @@ impl Physics {
         self.data
             .set_state(&state.values, STATE_SPEC)
             .map_err(|e| EnvError::StateMismatch(e.to_string()))?;
+        self.restart_divergence_watch();
         self.data.forward();
         Ok(())
     }

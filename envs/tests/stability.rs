@@ -1,5 +1,7 @@
-//! Long random runs stay finite (slow: ignored by default, run by CI with `--ignored`).
+//! Long random runs never diverge (slow: ignored by default, run by CI with `--ignored`).
 //! `DRAPE_ROPE_ACTIONS` and `DRAPE_CLOTH_ACTIONS` set the number of actions (default 10,000).
+//! Divergence is what the env reports (`info["diverged"]`), which includes MuJoCo's own
+//! blow-up warnings; every run prints how many it saw before it asserts there were none.
 
 use drape_envs::{Env, EnvConfig, Space, make};
 use rand::{Rng, SeedableRng};
@@ -19,6 +21,7 @@ fn long_run(id: &str, var: &str) {
     .unwrap();
     let (mut obs, _) = env.reset(Some(0), None).unwrap();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
+    let mut divergences = Vec::new();
     for t in 0..n {
         // mostly picks on the object, sometimes anywhere
         let a = if rng.random_bool(0.9) {
@@ -27,16 +30,20 @@ fn long_run(id: &str, var: &str) {
             drape_envs::PickPullSpace.sample(&mut rng)
         };
         let step = env.step(&a).unwrap();
-        assert_eq!(step.info["diverged"], false, "{id}: diverged at action {t}");
+        if step.info["diverged"] == true {
+            divergences.push(format!("action {t}: {}", step.info["divergence"]));
+        }
         assert!(step.obs.depth.iter().all(|d| d.is_finite()));
         obs = step.obs;
         if t % 1000 == 999 {
-            eprintln!("{id}: {} actions, no divergence", t + 1);
+            eprintln!("{id}: {} actions, {} divergences", t + 1, divergences.len());
         }
         if step.terminated {
             obs = env.reset(None, None).unwrap().0;
         }
     }
+    eprintln!("{id}: {n} random actions, {} divergences", divergences.len());
+    assert!(divergences.is_empty(), "{id}: {divergences:#?}");
 }
 
 #[test]
