@@ -7,6 +7,8 @@
 //!   the InfoNCE loss.
 //! - [`control`]: agents — random, latent MPC and CEM, the coarse-to-fine hybrid controller,
 //!   a privileged true-dynamics CEM and the oracle — and the episode loop.
+//! - [`diagnostics`]: can a model plan? Its ranking of simulated candidate pulls against the
+//!   simulator's (`drape eval-model --plan-states`).
 //! - [`train`]: `drape train` / `drape eval-model` — checkpointed, resumable training with
 //!   CSV and PNG curves.
 //!
@@ -18,6 +20,7 @@
 
 pub mod control;
 pub mod dataset;
+pub mod diagnostics;
 pub mod model;
 pub mod progress;
 pub mod train;

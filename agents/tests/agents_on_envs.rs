@@ -108,3 +108,41 @@ fn the_oracle_agent_tracks_the_sub_goals_of_cloth_fold() {
         "{err}"
     );
 }
+
+#[test]
+fn the_latent_oracle_never_moves_away_from_the_goal_in_its_latent() {
+    // It simulates its candidates from the exact state in a copy of the env, and the env is
+    // deterministic: the outcome it chose is the outcome it gets, so its latent distance to
+    // the goal (each step's hold cost) can only fall or stay.
+    let task = "drape/FlattenRope-v0";
+    let model = CfmLatent::load(&model_dir("rope-k8-c3")).unwrap();
+    let sim = make(task, &EnvConfig::default()).unwrap();
+    let mut agent = TrueDynamicsCem::latent(
+        sim,
+        CemConfig {
+            population: 8,
+            elites: 2,
+            iterations: 2,
+            horizon: 1,
+        },
+        Box::new(model),
+    )
+    .unwrap();
+    assert_eq!(agent.name(), "latent-cem-k8");
+    assert_eq!(agent.config()["score"], "latent");
+    assert!(agent.privileged());
+    let mut env = make(task, &EnvConfig::default()).unwrap();
+    let out = run_episode(&mut env, &mut agent, EpisodeSeeds { env: 5, agent: 5 }, Some(5)).unwrap();
+    let traces: Vec<_> = out.steps.iter().map(|s| &s.trace).collect();
+    for (t, pair) in traces.windows(2).enumerate() {
+        let (now, next) = (pair[0], pair[1]);
+        let chosen = now.cost.unwrap();
+        let reached = next.hold_cost.unwrap();
+        assert!(
+            (chosen - reached).abs() <= 1e-3 * chosen.abs().max(1e-3),
+            "step {t}: planned latent cost {chosen} but reached {reached}"
+        );
+        assert!(reached <= now.hold_cost.unwrap() * (1.0 + 1e-4) + 1e-6);
+    }
+    assert!(traces.iter().any(|t| !t.stay), "it never acted: {traces:?}");
+}

@@ -4,7 +4,7 @@
 
 use drape_agents::control::{
     Agent, CemAgent, CemConfig, Criterion, EpisodeContext, HybridAgent, HybridConfig, LatentModel,
-    MpcAgent, MpcConfig, Result, squared_distance,
+    MpcAgent, MpcConfig, Result, ZeroAction, squared_distance,
 };
 use drape_envs::Observation;
 
@@ -260,4 +260,92 @@ fn act_before_reset_is_an_error_that_says_what_to_call() {
     .unwrap()
     .to_string();
     assert!(err.contains("candidates"), "{err}");
+}
+
+/// The centroid dynamics with a constant, action-independent error `bias` in every prediction:
+/// what an absolute forward model's systematic error looks like to the planner.
+struct BiasedCentroid {
+    bias: [f32; 2],
+}
+
+impl LatentModel for BiasedCentroid {
+    fn latent_size(&self) -> usize {
+        2
+    }
+    fn label(&self) -> String {
+        "biased-centroid".into()
+    }
+    fn encode(&self, obs: &[&Observation]) -> Result<Vec<f32>> {
+        Centroid { scale: 1.0 }.encode(obs)
+    }
+    fn predict(&self, z: &[f32], actions: &[[f32; 6]]) -> Vec<f32> {
+        let exact = Centroid { scale: 1.0 }.predict(z, actions);
+        exact
+            .chunks(2)
+            .flat_map(|p| [p[0] + self.bias[0], p[1] + self.bias[1]])
+            .collect()
+    }
+}
+
+/// Larger than one pull can move the latent (0.5 per axis).
+const BIAS: [f32; 2] = [0.6, -0.6];
+
+fn biased_mpc(zero: ZeroAction) -> MpcAgent {
+    MpcAgent::new(
+        Box::new(BiasedCentroid { bias: BIAS }),
+        MpcConfig::default(),
+    )
+    .unwrap()
+    .with_zero(zero)
+}
+
+#[test]
+fn under_fair_scoring_a_biased_model_still_moves_toward_the_goal() {
+    // the goal is 0.16 / 0.19 away in the latent: well inside one pull, but the bias is larger
+    let (obs, goal) = (blob(30, 30), blob(35, 36));
+    let [dv, du] = optimal(&obs, &goal);
+    let start = squared_distance(&centroid(&obs), &centroid(&goal));
+
+    // the exact hold wins against every biased candidate: the agent does nothing
+    let mut exact = biased_mpc(ZeroAction::Exact);
+    exact.reset(&context(goal.clone())).unwrap();
+    let d = exact.act(&obs).unwrap();
+    assert!(d.trace.stay, "exact scoring should hold here: {:?}", d.trace);
+    assert!(d.trace.hold_cost.unwrap() <= d.trace.best_cost.unwrap());
+
+    // relative scoring cancels the bias: the known optimal pull
+    let mut relative = biased_mpc(ZeroAction::Relative);
+    relative.reset(&context(goal.clone())).unwrap();
+    let d = relative.act(&obs).unwrap();
+    assert!(!d.trace.stay, "{:?}", d.trace);
+    let a = d.action.0;
+    assert!(
+        (a[3] - dv).abs() < 0.1 && (a[4] - du).abs() < 0.1,
+        "{a:?} vs optimum ({dv}, {du})"
+    );
+    assert!(d.trace.best_cost.unwrap() < 0.05 * start);
+    assert_eq!(d.trace.hold_cost, Some(start), "the relative hold is exactly z");
+
+    // the thesis's form: the hold goes through the model too, so it pays the bias as well and
+    // a pull wins (whose direction the bias still skews: only the relative form removes it)
+    let mut model = biased_mpc(ZeroAction::Model);
+    model.reset(&context(goal.clone())).unwrap();
+    let d = model.act(&obs).unwrap();
+    assert!(!d.trace.stay, "{:?}", d.trace);
+    let held = [centroid(&obs)[0] + BIAS[0], centroid(&obs)[1] + BIAS[1]];
+    let hold = d.trace.hold_cost.unwrap();
+    assert!((hold - squared_distance(&held, &centroid(&goal))).abs() < 1e-5);
+
+    // at the goal, relative scoring holds
+    let mut relative = biased_mpc(ZeroAction::Relative);
+    relative.reset(&context(goal.clone())).unwrap();
+    assert!(relative.act(&goal).unwrap().trace.stay);
+}
+
+#[test]
+fn the_zero_action_scoring_is_in_the_config() {
+    let agent = biased_mpc(ZeroAction::Model);
+    assert_eq!(agent.config()["zero"], "model");
+    let agent = MpcAgent::new(Box::new(Centroid { scale: 1.0 }), MpcConfig::default()).unwrap();
+    assert_eq!(agent.config()["zero"], "exact");
 }

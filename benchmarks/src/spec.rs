@@ -7,8 +7,13 @@
 //! | `cem:8` | [`CemAgent`] with that model |
 //! | `hybrid-prox:8,32` | [`HybridAgent`], G-prox, models k = 8 → 32, ε calibrated from the k = 8 model's `latent_scale.json` ([`HybridConfig::calibrated`]) |
 //! | `hybrid-conv=1:8,64` | [`HybridAgent`], G-conv with ε = 1 given (the thesis's value) |
-//! | `true-cem` | [`TrueDynamicsCem`] (privileged: simulates the true state) |
+//! | `true-cem` | [`TrueDynamicsCem`] (privileged: simulates the true state, scores by IoU) |
+//! | `latent-cem:8` | [`TrueDynamicsCem::latent`] (privileged: simulates the true state, scores in model 8's latent) |
 //! | `oracle` | [`OracleAgent`] (the forward tracking task ClothFold) |
+//!
+//! The latent planners (`mpc`, `cem`, `hybrid-…`) take a suffix `/zero=MODE` that says how the
+//! zero action is scored ([`ZeroAction`]): `exact` (the default, written without the suffix),
+//! `model` (the thesis's Algorithm 2) or `relative`, e.g. `mpc:8/zero=model`.
 //!
 //! Models are found in the models folder as `<scene>-k<k>-c<channels>` (RGB-D preferred, then
 //! RGB, then depth).
@@ -18,7 +23,7 @@ use std::path::{Path, PathBuf};
 
 use drape_agents::control::{
     Agent, CemAgent, CemConfig, CfmLatent, Criterion, HybridAgent, HybridConfig, LatentModel,
-    MpcAgent, MpcConfig, OracleAgent, RandomAgent, TrueDynamicsCem,
+    MpcAgent, MpcConfig, OracleAgent, RandomAgent, TrueDynamicsCem, ZeroAction,
 };
 use drape_agents::train::{LatentScale, SCALE_FILE};
 use drape_envs::scenes::SceneKind;
@@ -35,11 +40,15 @@ pub enum AgentSpec {
     Mpc {
         /// Latent size.
         k: usize,
+        /// How the zero action is scored.
+        zero: ZeroAction,
     },
     /// CEM in one model's latent space.
     Cem {
         /// Latent size.
         k: usize,
+        /// How the zero action is scored.
+        zero: ZeroAction,
     },
     /// The coarse-to-fine hybrid controller.
     Hybrid {
@@ -49,9 +58,18 @@ pub enum AgentSpec {
         epsilon: Option<f32>,
         /// Latent sizes, coarse → fine.
         ks: Vec<usize>,
+        /// How the zero action is scored.
+        zero: ZeroAction,
     },
-    /// Privileged CEM through the true simulator.
+    /// Privileged CEM through the true simulator, scored by IoU to the goal.
     TrueCem,
+    /// Privileged CEM through the true simulator, scored by the squared latent distance of
+    /// the simulated outcome to the goal in one model's latent space: what a perfect forward
+    /// model would give with that encoder.
+    LatentCem {
+        /// Latent size.
+        k: usize,
+    },
     /// The scripted oracle (tracking tasks).
     Oracle,
 }
@@ -62,10 +80,17 @@ impl std::str::FromStr for AgentSpec {
     fn from_str(text: &str) -> Result<Self> {
         let bad = |why: &str| {
             BenchError::Usage(format!(
-                "agent '{text}': {why}; use random, mpc:K, cem:K, hybrid-prox:K1,K2, hybrid-conv=EPS:K1,K2, true-cem or oracle"
+                "agent '{text}': {why}; use {AGENT_SPELLINGS}"
             ))
         };
-        let (head, ks) = match text.split_once(':') {
+        let (text_without_zero, zero) = match text.split_once("/zero=") {
+            Some((spec, mode)) => (
+                spec,
+                Some(mode.parse::<ZeroAction>().map_err(|e| bad(&e.to_string()))?),
+            ),
+            None => (text, None),
+        };
+        let (head, ks) = match text_without_zero.split_once(':') {
             Some((h, ks)) => (h, Some(ks)),
             None => (text, None),
         };
@@ -91,14 +116,22 @@ impl std::str::FromStr for AgentSpec {
             Some([k]) => Ok(*k),
             _ => Err(bad("give exactly one latent size, e.g. mpc:8")),
         };
+        let latent_planner = matches!(kind, "mpc" | "cem" | "hybrid-prox" | "hybrid-conv");
+        if zero.is_some() && !latent_planner {
+            return Err(bad(
+                "only the latent planners (mpc, cem, hybrid-…) take /zero=MODE",
+            ));
+        }
+        let zero = zero.unwrap_or_default();
         let spec = match kind {
             "random" | "true-cem" | "oracle" if ks.is_none() && epsilon.is_none() => match kind {
                 "random" => Self::Random,
                 "true-cem" => Self::TrueCem,
                 _ => Self::Oracle,
             },
-            "mpc" if epsilon.is_none() => Self::Mpc { k: one(ks)? },
-            "cem" if epsilon.is_none() => Self::Cem { k: one(ks)? },
+            "mpc" if epsilon.is_none() => Self::Mpc { k: one(ks)?, zero },
+            "cem" if epsilon.is_none() => Self::Cem { k: one(ks)?, zero },
+            "latent-cem" if epsilon.is_none() => Self::LatentCem { k: one(ks)? },
             "hybrid-prox" | "hybrid-conv" => {
                 let ks = ks
                     .filter(|k| k.len() >= 2)
@@ -115,6 +148,7 @@ impl std::str::FromStr for AgentSpec {
                     criterion,
                     epsilon,
                     ks,
+                    zero,
                 }
             }
             _ => return Err(bad("unknown agent")),
@@ -128,12 +162,13 @@ impl fmt::Display for AgentSpec {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::Random => write!(f, "random"),
-            Self::Mpc { k } => write!(f, "mpc:{k}"),
-            Self::Cem { k } => write!(f, "cem:{k}"),
+            Self::Mpc { k, .. } => write!(f, "mpc:{k}"),
+            Self::Cem { k, .. } => write!(f, "cem:{k}"),
             Self::Hybrid {
                 criterion,
                 epsilon,
                 ks,
+                ..
             } => {
                 let c = match criterion {
                     Criterion::Prox => "prox",
@@ -146,10 +181,18 @@ impl fmt::Display for AgentSpec {
                 }
             }
             Self::TrueCem => write!(f, "true-cem"),
+            Self::LatentCem { k } => write!(f, "latent-cem:{k}"),
             Self::Oracle => write!(f, "oracle"),
+        }?;
+        match self.zero() {
+            Some(z) if z != ZeroAction::Exact => write!(f, "/zero={z}"),
+            _ => Ok(()),
         }
     }
 }
+
+/// Every agent spelling, for messages and `--help`.
+pub const AGENT_SPELLINGS: &str = "random, mpc:K, cem:K, hybrid-prox:K1,K2, hybrid-conv=EPS:K1,K2 (latent planners take /zero=exact|model|relative), true-cem, latent-cem:K or oracle";
 
 /// Where agents find their models, and the settings of the environments they plan in.
 #[derive(Debug, Clone)]
@@ -171,10 +214,20 @@ impl AgentSpec {
                 .is_some_and(|t| t.direction() == drape_envs::tasks::Direction::Forward)
     }
 
+    /// How a latent planner scores the zero action (`None` for the other agents).
+    pub fn zero(&self) -> Option<ZeroAction> {
+        match self {
+            Self::Mpc { zero, .. } | Self::Cem { zero, .. } | Self::Hybrid { zero, .. } => {
+                Some(*zero)
+            }
+            _ => None,
+        }
+    }
+
     /// Latent sizes of the models the agent needs.
     pub fn latent_sizes(&self) -> Vec<usize> {
         match self {
-            Self::Mpc { k } | Self::Cem { k } => vec![*k],
+            Self::Mpc { k, .. } | Self::Cem { k, .. } | Self::LatentCem { k } => vec![*k],
             Self::Hybrid { ks, .. } => ks.clone(),
             _ => Vec::new(),
         }
@@ -192,12 +245,17 @@ impl AgentSpec {
         };
         Ok(match self {
             Self::Random => Box::new(RandomAgent::new()),
-            Self::Mpc { k } => Box::new(MpcAgent::new(model(*k)?, MpcConfig::default())?),
-            Self::Cem { k } => Box::new(CemAgent::new(model(*k)?, CemConfig::default())?),
+            Self::Mpc { k, zero } => {
+                Box::new(MpcAgent::new(model(*k)?, MpcConfig::default())?.with_zero(*zero))
+            }
+            Self::Cem { k, zero } => {
+                Box::new(CemAgent::new(model(*k)?, CemConfig::default())?.with_zero(*zero))
+            }
             Self::Hybrid {
                 criterion,
                 epsilon,
                 ks,
+                zero,
             } => {
                 let config = match epsilon {
                     Some(e) => HybridConfig {
@@ -210,11 +268,19 @@ impl AgentSpec {
                     ),
                 };
                 let models = ks.iter().map(|&k| model(k)).collect::<Result<Vec<_>>>()?;
-                Box::new(HybridAgent::new(models, config)?)
+                Box::new(HybridAgent::new(models, config)?.with_zero(*zero))
             }
             Self::TrueCem => {
                 let sim = drape_oracle::make(&task.id, &context.env_config)?;
                 Box::new(TrueDynamicsCem::new(sim, TrueDynamicsCem::small())?)
+            }
+            Self::LatentCem { k } => {
+                let sim = drape_oracle::make(&task.id, &context.env_config)?;
+                Box::new(TrueDynamicsCem::latent(
+                    sim,
+                    TrueDynamicsCem::small(),
+                    model(*k)?,
+                )?)
             }
             Self::Oracle => Box::new(OracleAgent::for_env(task)?),
         })
@@ -281,17 +347,33 @@ mod tests {
             "hybrid-prox:8,32",
             "hybrid-conv=0.5:8,64",
             "true-cem",
+            "latent-cem:8",
             "oracle",
+            "mpc:8/zero=model",
+            "cem:16/zero=relative",
+            "hybrid-prox:8,32/zero=model",
         ] {
             let spec: AgentSpec = text.parse().unwrap();
             assert_eq!(spec.to_string(), text);
         }
+        // the default scoring is written without the suffix, so old records keep their names
+        let exact: AgentSpec = "mpc:8/zero=exact".parse().unwrap();
+        assert_eq!(exact, "mpc:8".parse().unwrap());
+        assert_eq!(exact.to_string(), "mpc:8");
+        assert_eq!(
+            "mpc:8/zero=relative".parse::<AgentSpec>().unwrap(),
+            AgentSpec::Mpc {
+                k: 8,
+                zero: ZeroAction::Relative
+            }
+        );
         assert_eq!(
             "hybrid-prox=4:8,32".parse::<AgentSpec>().unwrap(),
             AgentSpec::Hybrid {
                 criterion: Criterion::Prox,
                 epsilon: Some(4.0),
-                ks: vec![8, 32]
+                ks: vec![8, 32],
+                zero: ZeroAction::Exact,
             }
         );
     }
@@ -306,6 +388,9 @@ mod tests {
             "greedy",
             "random:8",
             "hybrid-prox=x:8,16",
+            "mpc:8/zero=thesis",
+            "random/zero=model",
+            "latent-cem",
         ] {
             let err = text.parse::<AgentSpec>().unwrap_err().to_string();
             assert!(

@@ -24,7 +24,12 @@ use crate::pictures;
 
 Agents: random, mpc:K, cem:K, hybrid-prox:K1,K2, hybrid-conv:K1,K2 (ε from the coarse model's latent_scale.json;
 hybrid-prox=EPS:... sets it),
-true-cem (privileged upper bound), oracle (ClothFold, the forward tracking task). K picks models/<scene>-k<K>-c*.
+true-cem (privileged upper bound, scores simulated outcomes by IoU), latent-cem:K (privileged latent oracle: scores
+simulated outcomes in model K's latent, what a perfect forward model would give), oracle (ClothFold, the forward
+tracking task). K picks models/<scene>-k<K>-c*.
+The latent planners take /zero=MODE, how the zero action (leave the object alone) is scored: exact (default: the
+hold with the exact latent), model (the thesis: {0}^6 through the forward model), relative (every prediction as
+z + f(z,u) - f(z,0)), e.g. mpc:8/zero=model.
 An interrupted run continues where it stopped when started again with the same --out.")]
 pub struct BenchArgs {
     /// Suite: quick, short, tracking or thesis.
@@ -63,14 +68,14 @@ pub struct BenchArgs {
     pub out: PathBuf,
 }
 
-/// Splits `random,mpc:8,hybrid-prox:8,32` into specs (numbers after a comma continue a
-/// hybrid's list).
+/// Splits `random,mpc:8,hybrid-prox:8,32/zero=model` into specs (a piece that starts with a
+/// digit continues a hybrid's list).
 pub fn parse_agents(text: &str) -> Result<Vec<AgentSpec>> {
     let mut parts: Vec<String> = Vec::new();
     for piece in text.split(',') {
         let piece = piece.trim();
         match parts.last_mut() {
-            Some(last) if piece.chars().all(|c| c.is_ascii_digit()) && !piece.is_empty() => {
+            Some(last) if piece.starts_with(|c: char| c.is_ascii_digit()) => {
                 last.push(',');
                 last.push_str(piece);
             }

@@ -18,6 +18,7 @@ use super::picks::MaskPicks;
 use super::search::{SearchConfig, search};
 use super::selector::ModeSelector;
 use super::trace::{PlanTiming, StepTrace, squared_distance};
+use super::zero::{ZERO_ACTION, ZeroAction};
 
 /// A planner over one or more latent models (coarse → fine).
 pub struct LatentAgent {
@@ -25,6 +26,7 @@ pub struct LatentAgent {
     models: Vec<Box<dyn LatentModel>>,
     selector: Option<ModeSelector>,
     search: SearchConfig,
+    zero: ZeroAction,
     episode: Option<Episode>,
 }
 
@@ -65,8 +67,20 @@ impl LatentAgent {
             models,
             selector,
             search,
+            zero: ZeroAction::default(),
             episode: None,
         })
+    }
+
+    /// The same agent scoring the zero action as `zero` says (default: [`ZeroAction::Exact`]).
+    pub fn with_zero(mut self, zero: ZeroAction) -> Self {
+        self.zero = zero;
+        self
+    }
+
+    /// How the agent scores the zero action.
+    pub fn zero(&self) -> ZeroAction {
+        self.zero
     }
 
     /// The agent's name.
@@ -85,6 +99,7 @@ impl LatentAgent {
             "models": self.models.iter().map(|m| json!({"label": m.label(), "k": m.latent_size()})).collect::<Vec<_>>(),
             "search": self.search,
             "selector": self.selector.as_ref().map(|s| json!({"criterion": s.criterion(), "epsilon": s.epsilon()})),
+            "zero": self.zero,
         })
     }
 
@@ -141,24 +156,30 @@ impl LatentAgent {
         let picks = MaskPicks::new(obs);
         let k = model.latent_size();
         let h = self.search.horizon;
+        let zero = self.zero;
         let best = search(&self.search, &picks, &mut ep.rng, |actions| {
             let n = actions.len() / h;
             let mut zs: Vec<f32> = z.iter().copied().cycle().take(n * k).collect();
             for d in 0..h {
                 let step: Vec<[f32; 6]> = (0..n).map(|i| actions[i * h + d]).collect();
-                zs = model.predict(&zs, &step);
+                zs = predict(model.as_ref(), zero, &zs, &step);
             }
             Ok(zs.chunks(k).map(|zn| squared_distance(zn, goal)).collect())
         })?;
+        let hold_prediction = match zero {
+            ZeroAction::Exact | ZeroAction::Relative => z.clone(),
+            ZeroAction::Model => model.predict(&z, &[ZERO_ACTION]),
+        };
         let stay_cost = squared_distance(&z, goal);
-        let no_op = picks.no_op().filter(|_| stay_cost <= best.cost);
+        let hold_cost = squared_distance(&hold_prediction, goal);
+        let no_op = picks.no_op().filter(|_| hold_cost <= best.cost);
         let (action, predicted, cost) = match no_op {
-            Some(a) => (a, z.clone(), stay_cost),
+            Some(a) => (a, hold_prediction, hold_cost),
             None => {
                 let first = best.sequence[0];
                 (
                     drape_envs::PickPull(first),
-                    model.predict(&z, &[first]),
+                    predict(model.as_ref(), zero, &z, &[first]),
                     best.cost,
                 )
             }
@@ -173,6 +194,8 @@ impl LatentAgent {
             action: action.0,
             stay: no_op.is_some(),
             cost: Some(cost),
+            hold_cost: picks.no_op().map(|_| hold_cost),
+            best_cost: Some(best.cost),
             predicted: Some(predicted),
             actual: None,
         };
@@ -206,6 +229,27 @@ impl LatentAgent {
     }
 }
 
+/// One predicted step for a batch of latents `z` (`B × k`) and `B` actions, under the
+/// zero-action scoring `zero`: f(z, u), or z + f(z, u) − f(z, 0) for [`ZeroAction::Relative`].
+fn predict(model: &dyn LatentModel, zero: ZeroAction, z: &[f32], actions: &[[f32; 6]]) -> Vec<f32> {
+    let next = model.predict(z, actions);
+    if zero != ZeroAction::Relative {
+        return next;
+    }
+    let k = model.latent_size();
+    // at the first planning step every row is the same latent: predict its hold once
+    let held = if z.chunks(k).all(|row| row == &z[..k]) {
+        model.predict(&z[..k], &[ZERO_ACTION]).repeat(actions.len())
+    } else {
+        model.predict(z, &vec![ZERO_ACTION; actions.len()])
+    };
+    next.iter()
+        .zip(&held)
+        .zip(z)
+        .map(|((n, h), z)| z + n - h)
+        .collect()
+}
+
 /// Model `m`'s latent of `obs`, computed once per observation.
 fn latent_of(
     models: &[Box<dyn LatentModel>],
@@ -228,6 +272,14 @@ fn ms(since: Instant) -> f64 {
 /// Implements [`Agent`](super::Agent) for a newtype over [`LatentAgent`].
 macro_rules! delegate_latent_agent {
     ($t:ty) => {
+        impl $t {
+            /// The same agent scoring the zero action as `zero` says (default:
+            /// [`ZeroAction::Exact`](crate::control::ZeroAction::Exact)).
+            pub fn with_zero(self, zero: $crate::control::ZeroAction) -> Self {
+                Self(self.0.with_zero(zero))
+            }
+        }
+
         impl $crate::control::Agent for $t {
             fn name(&self) -> String {
                 self.0.name()

@@ -38,6 +38,7 @@ pub mod search;
 mod selector;
 mod trace;
 mod true_dynamics;
+mod zero;
 
 pub use agent::{Agent, Decision, EpisodeContext};
 pub use cem::{CemAgent, CemConfig};
@@ -57,3 +58,4 @@ pub use search::SearchConfig;
 pub use selector::{Criterion, ModeSelector};
 pub use trace::{PlanTiming, StepTrace, squared_distance};
 pub use true_dynamics::TrueDynamicsCem;
+pub use zero::{ZERO_ACTION, ZeroAction};

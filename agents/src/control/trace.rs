@@ -26,6 +26,13 @@ pub struct StepTrace {
     /// Planning cost of the chosen candidate (predicted ‖ẑ' − z_g‖², or −reward for
     /// privileged planners).
     pub cost: Option<f32>,
+    /// Planning cost of leaving the object alone, as the agent's zero-action scoring makes it
+    /// (`None` where no hold was possible or the agent does not plan).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hold_cost: Option<f32>,
+    /// Planning cost of the best candidate pull (whether or not it was chosen).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub best_cost: Option<f32>,
     /// Predicted next latent ẑ' = f(z, u) of the active model.
     pub predicted: Option<Vec<f32>>,
     /// The next observation's latent in the same model, filled in once it is seen.

@@ -2,6 +2,11 @@
 //! candidates by simulating them from the true simulator state (the strongest baseline of
 //! SoftGym's benchmark). It gives an upper bound for learned models, and cannot run on a real
 //! robot.
+//!
+//! Two scores: −IoU of the outcome's mask to the sub-goal's (`true-cem`), or the outcome's
+//! squared distance to the sub-goal in a model's latent space, ‖g(o′) − z_g‖² (`latent-cem:K`,
+//! the *latent oracle*): the planner a perfect forward model would make with that encoder, so
+//! the gap between it and `mpc:K` is what the forward model loses.
 
 use drape_envs::metrics::iou;
 use drape_envs::{EnvState, ManipEnv, Observation, PickPull};
@@ -13,14 +18,29 @@ use super::agent::{Agent, Decision, EpisodeContext};
 use super::cem::CemConfig;
 use super::error::{AgentError, Result};
 use super::picks::MaskPicks;
+use super::latent::LatentModel;
 use super::search::search;
-use super::trace::{PlanTiming, StepTrace};
+use super::trace::{PlanTiming, StepTrace, squared_distance};
 
-/// CEM over action sequences whose cost is −IoU to the active sub-goal after simulating the
-/// sequence in a private copy of the environment, restored to the true state first.
+/// What the simulated outcome of a candidate is scored by.
+enum Score {
+    /// −IoU of the outcome's mask to the sub-goal's.
+    Iou,
+    /// ‖g(o′) − z_g‖² in `model`'s latent space.
+    Latent {
+        model: Box<dyn LatentModel>,
+        /// The episode's sub-goals in the model's latent space.
+        goals: Vec<Vec<f32>>,
+    },
+}
+
+/// CEM over action sequences whose cost is −IoU to the active sub-goal (or the latent
+/// distance, see [`TrueDynamicsCem::latent`]) after simulating the sequence in a private copy
+/// of the environment, restored to the true state first.
 pub struct TrueDynamicsCem {
     sim: ManipEnv,
     config: CemConfig,
+    score: Score,
     state: Option<EnvState>,
     context: Option<EpisodeContext>,
     rng: ChaCha8Rng,
@@ -35,11 +55,23 @@ impl TrueDynamicsCem {
         Ok(Self {
             sim,
             config,
+            score: Score::Iou,
             state: None,
             context: None,
             rng: ChaCha8Rng::seed_from_u64(0),
             step: 0,
         })
+    }
+
+    /// The latent oracle: the same search, scoring each simulated outcome o′ by
+    /// ‖g(o′) − z_g‖² in `model`'s latent space (g: the model's encoder).
+    pub fn latent(sim: ManipEnv, config: CemConfig, model: Box<dyn LatentModel>) -> Result<Self> {
+        let mut agent = Self::new(sim, config)?;
+        agent.score = Score::Latent {
+            model,
+            goals: Vec::new(),
+        };
+        Ok(agent)
     }
 
     /// Settings used for small budgets: 16 candidates × 2 rounds, 4 elites, one action.
@@ -55,11 +87,22 @@ impl TrueDynamicsCem {
 
 impl Agent for TrueDynamicsCem {
     fn name(&self) -> String {
-        "true-dynamics-cem".into()
+        match &self.score {
+            Score::Iou => "true-dynamics-cem".into(),
+            Score::Latent { model, .. } => format!("latent-cem-k{}", model.latent_size()),
+        }
     }
 
     fn config(&self) -> Value {
-        json!({"cem": self.config, "privileged": true})
+        match &self.score {
+            Score::Iou => json!({"cem": self.config, "privileged": true}),
+            Score::Latent { model, .. } => json!({
+                "cem": self.config,
+                "privileged": true,
+                "score": "latent",
+                "model": {"label": model.label(), "k": model.latent_size()},
+            }),
+        }
     }
 
     fn privileged(&self) -> bool {
@@ -72,6 +115,14 @@ impl Agent for TrueDynamicsCem {
     }
 
     fn reset(&mut self, episode: &EpisodeContext) -> Result<()> {
+        if let Score::Latent { model, goals } = &mut self.score {
+            let refs: Vec<&Observation> = episode.subgoals.iter().collect();
+            let flat = model.encode(&refs)?;
+            *goals = flat
+                .chunks(model.latent_size())
+                .map(<[f32]>::to_vec)
+                .collect();
+        }
         self.context = Some(episode.clone());
         self.rng = ChaCha8Rng::seed_from_u64(episode.seed);
         self.state = None;
@@ -96,23 +147,34 @@ impl Agent for TrueDynamicsCem {
         let h = search_config.horizon;
         let picks = MaskPicks::new(obs);
         let sim = &mut self.sim;
+        let score = &self.score;
         let best = search(&search_config, &picks, &mut self.rng, |actions| {
             let mut costs = Vec::with_capacity(actions.len() / h);
+            let mut outcomes = Vec::new();
             for seq in actions.chunks(h) {
                 sim.set_state(state)?;
-                let mut reward = 0.0;
+                let mut last = None;
                 for a in seq {
                     let step = sim.step(&PickPull(*a))?;
-                    reward = step.reward;
-                    if step.done() {
+                    let done = step.done();
+                    last = Some(step);
+                    if done {
                         break;
                     }
                 }
-                costs.push(-reward as f32);
+                let last = last.expect("a sequence has at least one action");
+                costs.push(-last.reward as f32);
+                outcomes.push(last.obs);
             }
-            Ok(costs)
+            match score {
+                Score::Iou => Ok(costs),
+                Score::Latent { model, goals } => latent_costs(model.as_ref(), &outcomes, &goals[stage]),
+            }
         })?;
-        let stay_cost = -iou(&obs.mask, &goal.mask) as f32;
+        let stay_cost = match &self.score {
+            Score::Iou => -iou(&obs.mask, &goal.mask) as f32,
+            Score::Latent { model, goals } => latent_costs(model.as_ref(), std::slice::from_ref(obs), &goals[stage])?[0],
+        };
         let no_op = picks.no_op().filter(|_| stay_cost <= best.cost);
         let action = no_op.unwrap_or(PickPull(best.sequence[0]));
         let trace = StepTrace {
@@ -125,6 +187,8 @@ impl Agent for TrueDynamicsCem {
             } else {
                 best.cost
             }),
+            hold_cost: picks.no_op().map(|_| stay_cost),
+            best_cost: Some(best.cost),
             ..Default::default()
         };
         let timing = PlanTiming {
@@ -139,4 +203,13 @@ impl Agent for TrueDynamicsCem {
             timing,
         })
     }
+}
+
+/// ‖g(o) − z_g‖² of each observation in `model`'s latent space, encoded as one batch.
+fn latent_costs(model: &dyn LatentModel, outcomes: &[Observation], goal: &[f32]) -> Result<Vec<f32>> {
+    let refs: Vec<&Observation> = outcomes.iter().collect();
+    let z = model.encode(&refs)?;
+    Ok(z.chunks(model.latent_size())
+        .map(|z| squared_distance(z, goal))
+        .collect())
 }
