@@ -348,7 +348,10 @@ fn eval_model_reports_planning_diagnostics_without_a_dataset() {
         String::from_utf8_lossy(&out.stderr)
     );
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.contains("planning rank") && text.contains("top 10 %"), "{text}");
+    assert!(
+        text.contains("planning rank") && text.contains("top 10 %"),
+        "{text}"
+    );
     let report: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     let reports = report.as_array().expect("two models: an array");
@@ -357,10 +360,18 @@ fn eval_model_reports_planning_diagnostics_without_a_dataset() {
         assert_eq!(r["planning"]["k"], k);
         let task = &r["planning"]["tasks"][0];
         assert_eq!(task["task"], "drape/FlattenRope-v0");
-        assert_eq!((task["states"].as_u64(), task["candidates"].as_u64()), (Some(3), Some(6)));
+        assert_eq!(
+            (task["states"].as_u64(), task["candidates"].as_u64()),
+            (Some(3), Some(6))
+        );
         let rho = task["rank_iou"]["mean"].as_f64().unwrap();
         assert!((-1.0..=1.0).contains(&rho), "{rho}");
-        for share in ["top10_iou", "top10_latent", "beats_no_change", "shuffled_top1"] {
+        for share in [
+            "top10_iou",
+            "top10_latent",
+            "beats_no_change",
+            "shuffled_top1",
+        ] {
             let v = task[share].as_f64().unwrap();
             assert!((0.0..=1.0).contains(&v), "{share} = {v}");
         }
@@ -370,7 +381,10 @@ fn eval_model_reports_planning_diagnostics_without_a_dataset() {
         assert!(best >= task["random_iou"].as_f64().unwrap());
     }
     // both models were scored on the same simulated set
-    let starts: Vec<_> = reports.iter().map(|r| &r["planning"]["tasks"][0]["start_iou"]).collect();
+    let starts: Vec<_> = reports
+        .iter()
+        .map(|r| &r["planning"]["tasks"][0]["start_iou"])
+        .collect();
     assert_eq!(starts[0], starts[1]);
 
     // nothing to do, and a tracking task, are refused with the fix
@@ -382,7 +396,12 @@ fn eval_model_reports_planning_diagnostics_without_a_dataset() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("--data DATASET"));
     let out = drape()
-        .args(["eval-model", "--plan-tasks", "drape/RopeUnloop-v0", "--model"])
+        .args([
+            "eval-model",
+            "--plan-tasks",
+            "drape/RopeUnloop-v0",
+            "--model",
+        ])
         .arg(models.join("rope-k8-c3"))
         .output()
         .unwrap();

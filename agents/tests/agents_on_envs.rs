@@ -132,7 +132,13 @@ fn the_latent_oracle_never_moves_away_from_the_goal_in_its_latent() {
     assert_eq!(agent.config()["score"], "latent");
     assert!(agent.privileged());
     let mut env = make(task, &EnvConfig::default()).unwrap();
-    let out = run_episode(&mut env, &mut agent, EpisodeSeeds { env: 5, agent: 5 }, Some(5)).unwrap();
+    let out = run_episode(
+        &mut env,
+        &mut agent,
+        EpisodeSeeds { env: 5, agent: 5 },
+        Some(5),
+    )
+    .unwrap();
     let traces: Vec<_> = out.steps.iter().map(|s| &s.trace).collect();
     for (t, pair) in traces.windows(2).enumerate() {
         let (now, next) = (pair[0], pair[1]);

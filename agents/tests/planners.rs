@@ -310,7 +310,11 @@ fn under_fair_scoring_a_biased_model_still_moves_toward_the_goal() {
     let mut exact = biased_mpc(ZeroAction::Exact);
     exact.reset(&context(goal.clone())).unwrap();
     let d = exact.act(&obs).unwrap();
-    assert!(d.trace.stay, "exact scoring should hold here: {:?}", d.trace);
+    assert!(
+        d.trace.stay,
+        "exact scoring should hold here: {:?}",
+        d.trace
+    );
     assert!(d.trace.hold_cost.unwrap() <= d.trace.best_cost.unwrap());
 
     // relative scoring cancels the bias: the known optimal pull
@@ -324,7 +328,11 @@ fn under_fair_scoring_a_biased_model_still_moves_toward_the_goal() {
         "{a:?} vs optimum ({dv}, {du})"
     );
     assert!(d.trace.best_cost.unwrap() < 0.05 * start);
-    assert_eq!(d.trace.hold_cost, Some(start), "the relative hold is exactly z");
+    assert_eq!(
+        d.trace.hold_cost,
+        Some(start),
+        "the relative hold is exactly z"
+    );
 
     // the thesis's form: the hold goes through the model too, so it pays the bias as well and
     // a pull wins (whose direction the bias still skews: only the relative form removes it)

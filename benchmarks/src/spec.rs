@@ -78,15 +78,15 @@ impl std::str::FromStr for AgentSpec {
     type Err = BenchError;
 
     fn from_str(text: &str) -> Result<Self> {
-        let bad = |why: &str| {
-            BenchError::Usage(format!(
-                "agent '{text}': {why}; use {AGENT_SPELLINGS}"
-            ))
-        };
+        let bad =
+            |why: &str| BenchError::Usage(format!("agent '{text}': {why}; use {AGENT_SPELLINGS}"));
         let (text_without_zero, zero) = match text.split_once("/zero=") {
             Some((spec, mode)) => (
                 spec,
-                Some(mode.parse::<ZeroAction>().map_err(|e| bad(&e.to_string()))?),
+                Some(
+                    mode.parse::<ZeroAction>()
+                        .map_err(|e| bad(&e.to_string()))?,
+                ),
             ),
             None => (text, None),
         };

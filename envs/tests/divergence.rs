@@ -22,10 +22,16 @@ fn every_forced_blow_up_is_reported() {
         let mut physics = Physics::new(kind.spec()).unwrap();
         let n = kind.spec().n_vertices();
         let mut attempts = 0;
-        for (k, newtons) in [1e12, 1e15, 1e20, 1e30, f64::INFINITY].into_iter().enumerate() {
+        for (k, newtons) in [1e12, 1e15, 1e20, 1e30, f64::INFINITY]
+            .into_iter()
+            .enumerate()
+        {
             for i in [0, n / 2, n - 1] {
                 physics.reset_flat();
-                assert!(!physics.diverged(), "{kind:?}: diverged right after a reset");
+                assert!(
+                    !physics.diverged(),
+                    "{kind:?}: diverged right after a reset"
+                );
                 let before = physics.total_steps();
                 blow_up(&mut physics, i, newtons);
                 attempts += 1;
@@ -36,7 +42,11 @@ fn every_forced_blow_up_is_reported() {
                 // MuJoCo reset the state itself: by positions alone this looks like physics
                 physics.sync();
                 assert!(
-                    physics.vertices().iter().flatten().all(|x| x.is_finite() && x.abs() < 1e3),
+                    physics
+                        .vertices()
+                        .iter()
+                        .flatten()
+                        .all(|x| x.is_finite() && x.abs() < 1e3),
                     "{kind:?}: MuJoCo's auto-reset should leave finite positions"
                 );
                 // no step is taken once the state is gone
@@ -65,7 +75,9 @@ fn a_normal_pull_and_a_restore_are_not_divergence() {
 
 #[test]
 fn the_env_terminates_a_diverged_step_and_says_why() {
-    let task = drape_envs::registry::spec("drape/SmoothCloth-v0").unwrap().task;
+    let task = drape_envs::registry::spec("drape/SmoothCloth-v0")
+        .unwrap()
+        .task;
     let mut env = ManipulationEnv::new(task, EnvConfig::default()).unwrap();
     let (obs, _) = env.reset(Some(3), None).unwrap();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
@@ -75,12 +87,17 @@ fn the_env_terminates_a_diverged_step_and_says_why() {
     assert_eq!(step.info["diverged"], true, "{:?}", step.info);
     assert!(step.terminated);
     let why = step.info["divergence"].as_str().unwrap();
-    assert!(why.contains("QACC") || why.contains("QVEL") || why.contains("QPOS"), "{why}");
+    assert!(
+        why.contains("QACC") || why.contains("QVEL") || why.contains("QPOS"),
+        "{why}"
+    );
     assert!(matches!(env.step(&action), Err(EnvError::NeedsReset(_))));
     // a fresh episode is physics again
     env.physics_mut().clear_forces();
     let (obs, _) = env.reset(Some(3), None).unwrap();
-    let step = env.step(&PickPullSpace.sample_on_mask(&obs, &mut rng)).unwrap();
+    let step = env
+        .step(&PickPullSpace.sample_on_mask(&obs, &mut rng))
+        .unwrap();
     assert_eq!(step.info["diverged"], false);
     assert!(step.info.get("divergence").is_none());
 }

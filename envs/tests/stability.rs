@@ -42,7 +42,10 @@ fn long_run(id: &str, var: &str) {
             obs = env.reset(None, None).unwrap().0;
         }
     }
-    eprintln!("{id}: {n} random actions, {} divergences", divergences.len());
+    eprintln!(
+        "{id}: {n} random actions, {} divergences",
+        divergences.len()
+    );
     assert!(divergences.is_empty(), "{id}: {divergences:#?}");
 }
 

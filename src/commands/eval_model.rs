@@ -104,8 +104,8 @@ fn scene_of(model: &Path) -> Result<String> {
             model.display()
         )
     })?;
-    let json: serde_json::Value = serde_json::from_str(&text)
-        .with_context(|| format!("{} is not JSON", path.display()))?;
+    let json: serde_json::Value =
+        serde_json::from_str(&text).with_context(|| format!("{} is not JSON", path.display()))?;
     json["scene"]
         .as_str()
         .map(str::to_string)
@@ -164,10 +164,14 @@ fn print_task(r: &TaskReport) {
 /// Evaluates and prints.
 pub fn run(args: &EvalModelArgs) -> Result<()> {
     if args.data.is_none() && args.plan_states == 0 {
-        bail!("nothing to evaluate: give --data DATASET for the held-out metrics, or --plan-states N (N ≥ 1) for the planning diagnostics");
+        bail!(
+            "nothing to evaluate: give --data DATASET for the held-out metrics, or --plan-states N (N ≥ 1) for the planning diagnostics"
+        );
     }
     if args.calibrate && args.data.is_none() {
-        bail!("--calibrate measures the latent scale on a dataset's test split: give --data DATASET");
+        bail!(
+            "--calibrate measures the latent scale on a dataset's test split: give --data DATASET"
+        );
     }
     // plan tasks of every model, each simulated once
     let mut tasks_of = Vec::new();

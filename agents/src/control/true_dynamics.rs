@@ -17,8 +17,8 @@ use serde_json::{Value, json};
 use super::agent::{Agent, Decision, EpisodeContext};
 use super::cem::CemConfig;
 use super::error::{AgentError, Result};
-use super::picks::MaskPicks;
 use super::latent::LatentModel;
+use super::picks::MaskPicks;
 use super::search::search;
 use super::trace::{PlanTiming, StepTrace, squared_distance};
 
@@ -168,12 +168,16 @@ impl Agent for TrueDynamicsCem {
             }
             match score {
                 Score::Iou => Ok(costs),
-                Score::Latent { model, goals } => latent_costs(model.as_ref(), &outcomes, &goals[stage]),
+                Score::Latent { model, goals } => {
+                    latent_costs(model.as_ref(), &outcomes, &goals[stage])
+                }
             }
         })?;
         let stay_cost = match &self.score {
             Score::Iou => -iou(&obs.mask, &goal.mask) as f32,
-            Score::Latent { model, goals } => latent_costs(model.as_ref(), std::slice::from_ref(obs), &goals[stage])?[0],
+            Score::Latent { model, goals } => {
+                latent_costs(model.as_ref(), std::slice::from_ref(obs), &goals[stage])?[0]
+            }
         };
         let no_op = picks.no_op().filter(|_| stay_cost <= best.cost);
         let action = no_op.unwrap_or(PickPull(best.sequence[0]));
@@ -206,7 +210,11 @@ impl Agent for TrueDynamicsCem {
 }
 
 /// ‖g(o) − z_g‖² of each observation in `model`'s latent space, encoded as one batch.
-fn latent_costs(model: &dyn LatentModel, outcomes: &[Observation], goal: &[f32]) -> Result<Vec<f32>> {
+fn latent_costs(
+    model: &dyn LatentModel,
+    outcomes: &[Observation],
+    goal: &[f32],
+) -> Result<Vec<f32>> {
     let refs: Vec<&Observation> = outcomes.iter().collect();
     let z = model.encode(&refs)?;
     Ok(z.chunks(model.latent_size())

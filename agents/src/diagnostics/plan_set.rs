@@ -94,7 +94,15 @@ impl PlanSet {
             }
             let walk = states.len() % 3;
             seed += 1;
-            let Some(state) = simulate_state(&mut env, seed - 1, walk, config.candidates, &mut rng, progress)? else {
+            let Some(state) = simulate_state(
+                &mut env,
+                seed - 1,
+                walk,
+                config.candidates,
+                &mut rng,
+                progress,
+            )?
+            else {
                 continue;
             };
             states.push(state);

@@ -93,7 +93,8 @@ pub fn planning_report(model: &dyn LatentModel, set: &PlanSet) -> Result<TaskRep
     let m = set.config.candidates;
     let (mut rank_latent, mut rank_iou, mut encoder_rank) = (Vec::new(), Vec::new(), Vec::new());
     let (mut top10_latent, mut top10_iou, mut beats, mut same_top1) = (0.0, 0.0, 0.0, 0.0);
-    let (mut start, mut chosen, mut random, mut best) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let (mut start, mut chosen, mut random, mut best) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     // per state: predicted and true next latents, for the cross-state retrieval below
     let mut predicted_all = Vec::new();
     let mut next_all = Vec::new();
@@ -104,8 +105,14 @@ pub fn planning_report(model: &dyn LatentModel, set: &PlanSet) -> Result<TaskRep
         let refs: Vec<_> = s.outcomes.iter().collect();
         let next = model.encode(&refs)?;
         let pred = model.predict(&z.repeat(m), &s.actions);
-        let model_cost: Vec<f64> = pred.chunks(k).map(|p| f64::from(squared_distance(p, &zg))).collect();
-        let latent_cost: Vec<f64> = next.chunks(k).map(|n| f64::from(squared_distance(n, &zg))).collect();
+        let model_cost: Vec<f64> = pred
+            .chunks(k)
+            .map(|p| f64::from(squared_distance(p, &zg)))
+            .collect();
+        let latent_cost: Vec<f64> = next
+            .chunks(k)
+            .map(|n| f64::from(squared_distance(n, &zg)))
+            .collect();
         let iou_cost: Vec<f64> = s.outcome_iou.iter().map(|i| 1.0 - i).collect();
         rank_latent.extend(spearman(&model_cost, &latent_cost));
         rank_iou.extend(spearman(&model_cost, &iou_cost));
@@ -163,13 +170,20 @@ fn cross_state_top1(
     }
     let (mut hits, mut shuffled_hits, mut total) = (0.0, 0.0, 0.0);
     for j in 0..set.config.candidates {
-        let pool: Vec<f32> = next.iter().flat_map(|nx| nx[j * k..(j + 1) * k].to_vec()).collect();
+        let pool: Vec<f32> = next
+            .iter()
+            .flat_map(|nx| nx[j * k..(j + 1) * k].to_vec())
+            .collect();
         let zs: Vec<f32> = z.concat();
         let rotated: Vec<[f32; 6]> = (0..n).map(|s| set.states[(s + 1) % n].actions[j]).collect();
         let shuffled = model.predict(&zs, &rotated);
         for s in 0..n {
-            hits += f64::from(u8::from(nearest(&predicted[s][j * k..(j + 1) * k], &pool, k) == s));
-            shuffled_hits += f64::from(u8::from(nearest(&shuffled[s * k..(s + 1) * k], &pool, k) == s));
+            hits += f64::from(u8::from(
+                nearest(&predicted[s][j * k..(j + 1) * k], &pool, k) == s,
+            ));
+            shuffled_hits += f64::from(u8::from(
+                nearest(&shuffled[s * k..(s + 1) * k], &pool, k) == s,
+            ));
             total += 1.0;
         }
     }
