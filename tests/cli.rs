@@ -241,8 +241,26 @@ fn bench_then_leaderboard_write_records_gifs_tables_and_the_page() {
     );
     assert!(out.contains("ran now"), "{out}");
     let lines = std::fs::read_to_string(dir.join("results.jsonl")).unwrap();
-    // mpc:8 needs a k = 8 model per scene: 4 tasks × random + the tasks with a shipped model
-    assert!(lines.lines().count() >= 4 + 2, "{lines}");
+    // 4 short tasks × 2 agents (k = 8 models ship for both scenes) × 2 trials, each once
+    let mut keys: Vec<(String, String, u64)> = lines
+        .lines()
+        .map(|l| {
+            let r: serde_json::Value = serde_json::from_str(l).unwrap();
+            (
+                r["task"].as_str().unwrap().to_string(),
+                r["agent"].as_str().unwrap().to_string(),
+                r["trial"].as_u64().unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(keys.len(), 16, "{lines}");
+    keys.sort();
+    keys.dedup();
+    assert_eq!(
+        keys.len(),
+        16,
+        "every (task, agent, trial) exactly once: {lines}"
+    );
     assert!(dir.join("rollouts/FlattenRope/mpc_8-0.gif").is_file());
     assert!(
         !dir.join("rollouts/FlattenRope/mpc_8-1.gif").exists(),

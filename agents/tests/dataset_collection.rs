@@ -121,13 +121,11 @@ fn damaged_or_foreign_data_gives_errors_that_name_the_file() {
 #[test]
 fn numpy_reads_the_shards() {
     let python = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../.venv/bin/python");
-    if !python.exists() {
-        eprintln!(
-            "skipped: no project venv at {} (run scripts/setup.sh)",
-            python.display()
-        );
-        return;
-    }
+    assert!(
+        python.exists(),
+        "no project venv at {}: run `bash scripts/setup.sh` (it creates .venv with numpy), then the tests again",
+        python.display()
+    );
     let config = tiny_config(3, 2, 5);
     let dir = TempDir::new("numpy");
     collect_into(&config, dir.path(), 1);

@@ -151,7 +151,27 @@ fn train_writes_a_checkpoint_that_evaluates_and_resumes() {
     let model = TrainedModel::load(out.path(), &Device::flex()).unwrap();
     assert_eq!(model.step, 9);
     let eval = eval_model(out.path(), data.path(), 8, 2, DeviceKind::Cpu).unwrap();
-    assert!(eval.metrics.top1 >= 0.0 && eval.metrics.pred_mse.is_some());
+    // batches of at most 8 transitions from distinct held-out trajectories: chance 1/batch,
+    // top-1 a whole number of hits out of the transitions
+    assert!(eval.batch_size >= 2 && eval.batch_size <= 8, "{}", eval.batch_size);
+    assert_eq!(eval.transitions % eval.batch_size, 0);
+    assert_eq!(eval.metrics.chance, 1.0 / eval.batch_size as f64);
+    let n = eval.transitions as f64;
+    let hits = eval.metrics.top1 * n;
+    assert!(
+        (0.0..=n).contains(&hits) && (hits - hits.round()).abs() < 1e-9,
+        "{:?}",
+        eval.metrics
+    );
+    assert!(eval.metrics.contrastive_loss.is_finite() && eval.metrics.contrastive_loss > 0.0);
+    assert!(
+        eval.metrics
+            .pred_mse
+            .is_some_and(|m| m.is_finite() && m > 0.0)
+    );
+    // evaluation is deterministic: the same checkpoint and data give the same numbers
+    let twice = eval_model(out.path(), data.path(), 8, 2, DeviceKind::Cpu).unwrap();
+    assert_eq!(twice.metrics, eval.metrics);
 
     let again = train(
         data.path(),

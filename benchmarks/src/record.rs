@@ -108,8 +108,16 @@ pub struct Timing {
 pub struct Provenance {
     /// The drape version.
     pub drape_version: String,
-    /// The git commit of the code (`unknown` outside a checkout).
+    /// The git commit of the checkout the run started in (`unknown` outside a checkout).
     pub commit: String,
+    /// The git commit the binary was built from (`unknown` if it was built outside a
+    /// checkout; empty in records made before builds embedded it).
+    #[serde(default)]
+    pub build_commit: String,
+    /// Whether the tree the binary was built from had uncommitted changes (`true`,
+    /// `false` or `unknown`; empty in records made before builds embedded it).
+    #[serde(default)]
+    pub build_dirty: String,
     /// CPU model and core count, e.g. `Intel Xeon ... (2 cores)`.
     pub machine: String,
     /// The runner: `rust` or `python`.

@@ -150,6 +150,8 @@ pub fn run(
     let provenance = Provenance {
         drape_version: env!("CARGO_PKG_VERSION").into(),
         commit: commit(),
+        build_commit: BUILD_COMMIT.into(),
+        build_dirty: BUILD_DIRTY.into(),
         machine: machine(),
         runner: "rust".into(),
         finished_unix: 0,
@@ -437,6 +439,12 @@ fn read_keys_repairing(path: &Path) -> Result<HashSet<TrialKey>> {
     }
     Ok(records.iter().map(TrialRecord::key).collect())
 }
+
+/// The git commit the running binary was built from (embedded by the build script).
+pub const BUILD_COMMIT: &str = env!("DRAPE_BUILD_COMMIT");
+
+/// Whether the built tree had uncommitted changes: `true`, `false` or `unknown`.
+pub const BUILD_DIRTY: &str = env!("DRAPE_BUILD_DIRTY");
 
 /// The git commit of the working directory, or `DRAPE_COMMIT`, or `unknown`.
 fn commit() -> String {

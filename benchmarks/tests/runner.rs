@@ -77,6 +77,14 @@ fn a_tiny_run_resumes_replays_and_shards_to_the_same_leaderboard() {
         assert_eq!(r.steps.len(), 3);
         assert!(r.final_iou >= 0.0 && r.final_iou <= 1.0);
         assert_eq!(r.provenance.runner, "rust");
+        // the build's own commit, not the checkout's at run time
+        let built = &r.provenance.build_commit;
+        assert!(
+            built == "unknown"
+                || (built.len() == 12 && built.chars().all(|c| c.is_ascii_hexdigit())),
+            "{built}"
+        );
+        assert!(["true", "false", "unknown"].contains(&r.provenance.build_dirty.as_str()));
         if r.agent == "mpc:8" {
             assert!(
                 r.steps

@@ -141,9 +141,15 @@ pub fn rank(records: &[TrialRecord], duplicates: usize) -> Leaderboard {
     let mut provenance: Vec<String> = records
         .iter()
         .map(|r| {
+            let p = &r.provenance;
+            let built = match (p.build_commit.as_str(), p.build_dirty.as_str()) {
+                ("", _) => String::new(),
+                (c, "true") => format!(", built from {c} with uncommitted changes"),
+                (c, _) => format!(", built from {c}"),
+            };
             format!(
-                "commit {} on {} ({} runner)",
-                r.provenance.commit, r.provenance.machine, r.provenance.runner
+                "commit {}{built} on {} ({} runner)",
+                p.commit, p.machine, p.runner
             )
         })
         .collect();
