@@ -153,7 +153,11 @@ fn train_writes_a_checkpoint_that_evaluates_and_resumes() {
     let eval = eval_model(out.path(), data.path(), 8, 2, DeviceKind::Cpu).unwrap();
     // batches of at most 8 transitions from distinct held-out trajectories: chance 1/batch,
     // top-1 a whole number of hits out of the transitions
-    assert!(eval.batch_size >= 2 && eval.batch_size <= 8, "{}", eval.batch_size);
+    assert!(
+        eval.batch_size >= 2 && eval.batch_size <= 8,
+        "{}",
+        eval.batch_size
+    );
     assert_eq!(eval.transitions % eval.batch_size, 0);
     assert_eq!(eval.metrics.chance, 1.0 / eval.batch_size as f64);
     let n = eval.transitions as f64;

@@ -159,6 +159,10 @@ fn print_task(r: &TaskReport) {
         "    IoU: start {:.3}, model's choice {:.3}, random candidate {:.3}, best candidate {:.3}",
         r.start_iou, r.chosen_iou, r.random_iou, r.best_iou
     );
+    println!(
+        "    model's choice beats holding still in {:.3} of the states (some candidate does in {:.3})",
+        r.chosen_improves, r.any_improves
+    );
 }
 
 /// Evaluates and prints.

@@ -48,6 +48,11 @@ pub struct TaskReport {
     pub random_iou: f64,
     /// Mean IoU after the best candidate (what a perfect ranking would choose).
     pub best_iou: f64,
+    /// Share of states where the model's best candidate ends above the start's IoU (a good
+    /// overall rank can still pick a pull that makes things worse).
+    pub chosen_improves: f64,
+    /// Share of states where some candidate ends above the start's IoU.
+    pub any_improves: f64,
 }
 
 /// One model's reports, one per plan set.
@@ -93,6 +98,7 @@ pub fn planning_report(model: &dyn LatentModel, set: &PlanSet) -> Result<TaskRep
     let m = set.config.candidates;
     let (mut rank_latent, mut rank_iou, mut encoder_rank) = (Vec::new(), Vec::new(), Vec::new());
     let (mut top10_latent, mut top10_iou, mut beats, mut same_top1) = (0.0, 0.0, 0.0, 0.0);
+    let (mut chosen_improves, mut any_improves) = (0.0, 0.0);
     let (mut start, mut chosen, mut random, mut best) =
         (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     // per state: predicted and true next latents, for the cross-state retrieval below
@@ -124,6 +130,8 @@ pub fn planning_report(model: &dyn LatentModel, set: &PlanSet) -> Result<TaskRep
             beats += f64::from(u8::from(squared_distance(p, n) < squared_distance(&z, n)));
             same_top1 += f64::from(u8::from(nearest(p, &next, k) == j));
         }
+        chosen_improves += f64::from(u8::from(s.outcome_iou[pick] > s.start_iou));
+        any_improves += f64::from(u8::from(s.outcome_iou.iter().any(|&i| i > s.start_iou)));
         start.push(s.start_iou);
         chosen.push(s.outcome_iou[pick]);
         random.push(mean(&s.outcome_iou));
@@ -151,6 +159,8 @@ pub fn planning_report(model: &dyn LatentModel, set: &PlanSet) -> Result<TaskRep
         chosen_iou: mean(&chosen),
         random_iou: mean(&random),
         best_iou: mean(&best),
+        chosen_improves: chosen_improves / n as f64,
+        any_improves: any_improves / n as f64,
     })
 }
 
