@@ -78,6 +78,13 @@ pub struct StepRecord {
     pub distance: Option<f32>,
     /// The value the hybrid's mode selector compared with ε.
     pub selector_value: Option<f32>,
+    /// Planning cost of leaving the object alone, as the agent's zero-action scoring made it
+    /// (`agent_config.zero`); absent for agents that do not plan or could not hold.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hold_cost: Option<f32>,
+    /// Planning cost of the best candidate pull, chosen or not.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub best_cost: Option<f32>,
     /// ‖ẑ' − z'‖²: prediction error of the active model on this step.
     pub prediction_error: Option<f32>,
     /// The predicted next latent ẑ' = f(z, u) of the active model.

@@ -368,6 +368,8 @@ fn to_record(
                 latent_size: s.trace.latent_size,
                 distance: s.trace.distance,
                 selector_value: s.trace.selector_value,
+                hold_cost: s.trace.hold_cost,
+                best_cost: s.trace.best_cost,
                 prediction_error: s.trace.prediction_error(),
                 predicted: s.trace.predicted.clone(),
                 actual: s.trace.actual.clone(),

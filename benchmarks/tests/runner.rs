@@ -86,11 +86,10 @@ fn a_tiny_run_resumes_replays_and_shards_to_the_same_leaderboard() {
         );
         assert!(["true", "false", "unknown"].contains(&r.provenance.build_dirty.as_str()));
         if r.agent == "mpc:8" {
-            assert!(
-                r.steps
-                    .iter()
-                    .all(|s| s.latent_size == Some(8) && s.prediction_error.is_some())
-            );
+            assert!(r.steps.iter().all(|s| s.latent_size == Some(8)
+                && s.prediction_error.is_some()
+                && s.best_cost.is_some()
+                && (s.stay || s.hold_cost.is_none_or(|h| h > s.best_cost.unwrap()))));
             assert!(r.timing.plan_ms_median.is_some());
         }
     }
