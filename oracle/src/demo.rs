@@ -18,7 +18,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
-use crate::error::Result;
+use crate::error::{OracleError, Result};
 use crate::keypoints::{Keypoint, cloth_corners, rope_endpoints};
 use crate::machine::{Decision, OracleAction, StateMachine};
 
@@ -139,6 +139,13 @@ pub fn generate_in(
         match machine.next(&obs)? {
             Decision::Act(a) => {
                 let step = env.step(&a.action)?;
+                if step.info.get("diverged").is_some_and(|d| d == true) {
+                    return Err(OracleError::Diverged {
+                        task: task.name().into(),
+                        seed,
+                        reason: step.info["divergence"].as_str().unwrap_or("").into(),
+                    });
+                }
                 obs = step.obs;
                 actions.push(a);
             }

@@ -19,6 +19,16 @@ pub enum OracleError {
         /// What was missing.
         reason: String,
     },
+    /// The simulation blew up during a demonstration (it is not physics and is not kept).
+    #[error("oracle for {task}, seed {seed}: the simulation diverged ({reason}); try another seed, and report it with the task and seed")]
+    Diverged {
+        /// Task name.
+        task: String,
+        /// The demonstration's seed.
+        seed: u64,
+        /// What MuJoCo reported.
+        reason: String,
+    },
     /// The id names no tracking task.
     #[error("'{0}' is not a tracking task; use one of {known}", known = known_tasks())]
     UnknownTask(String),
