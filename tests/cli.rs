@@ -344,11 +344,13 @@ fn eval_model_reports_planning_diagnostics_without_a_dataset() {
     std::fs::create_dir_all(&dir).unwrap();
     let json = dir.join("report.json");
     let models = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models");
-    let out = drape()
-        .args(["eval-model", "--model"])
-        .arg(models.join("rope-k8-c3"))
-        .arg(models.join("rope-k16-c3"))
-        .args([
+    let (k8, k16) = (models.join("rope-k8-c3"), models.join("rope-k16-c3"));
+    let text = run_ok(
+        &[
+            "eval-model",
+            "--model",
+            k8.to_str().unwrap(),
+            k16.to_str().unwrap(),
             "--plan-states",
             "3",
             "--plan-candidates",
@@ -356,16 +358,9 @@ fn eval_model_reports_planning_diagnostics_without_a_dataset() {
             "--plan-tasks",
             "drape/FlattenRope-v0",
             "--json",
-        ])
-        .arg(&json)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+        ],
+        &json,
     );
-    let text = String::from_utf8(out.stdout).unwrap();
     assert!(
         text.contains("planning rank") && text.contains("top 10 %"),
         "{text}"

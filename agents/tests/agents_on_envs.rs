@@ -12,6 +12,14 @@ use drape_envs::{EnvConfig, make};
 
 const TASK: &str = "drape/SmoothCloth-v0";
 
+/// A small true-dynamics search: 8 candidates × 2 rounds, one action.
+const SMALL_CEM: CemConfig = CemConfig {
+    population: 8,
+    elites: 2,
+    iterations: 2,
+    horizon: 1,
+};
+
 fn model_dir(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../models")
@@ -53,16 +61,7 @@ fn mpc_beats_random_and_true_dynamics_beats_both_on_smooth_cloth() {
     let mut mpc = MpcAgent::new(Box::new(model), MpcConfig::default()).unwrap();
     let mut random = RandomAgent::new();
     let sim = make(TASK, &EnvConfig::default()).unwrap();
-    let mut oracle_cem = TrueDynamicsCem::new(
-        sim,
-        CemConfig {
-            population: 8,
-            elites: 2,
-            iterations: 2,
-            horizon: 1,
-        },
-    )
-    .unwrap();
+    let mut oracle_cem = TrueDynamicsCem::new(sim, SMALL_CEM).unwrap();
     let r = mean_final_iou(&mut random, &seeds, actions);
     let m = mean_final_iou(&mut mpc, &seeds, actions);
     let t = mean_final_iou(&mut oracle_cem, &seeds, actions);
@@ -117,17 +116,7 @@ fn the_latent_oracle_never_moves_away_from_the_goal_in_its_latent() {
     let task = "drape/FlattenRope-v0";
     let model = CfmLatent::load(&model_dir("rope-k8-c3")).unwrap();
     let sim = make(task, &EnvConfig::default()).unwrap();
-    let mut agent = TrueDynamicsCem::latent(
-        sim,
-        CemConfig {
-            population: 8,
-            elites: 2,
-            iterations: 2,
-            horizon: 1,
-        },
-        Box::new(model),
-    )
-    .unwrap();
+    let mut agent = TrueDynamicsCem::latent(sim, SMALL_CEM, Box::new(model)).unwrap();
     assert_eq!(agent.name(), "latent-cem-k8");
     assert_eq!(agent.config()["score"], "latent");
     assert!(agent.privileged());

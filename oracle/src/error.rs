@@ -20,7 +20,9 @@ pub enum OracleError {
         reason: String,
     },
     /// The simulation blew up during a demonstration (it is not physics and is not kept).
-    #[error("oracle for {task}, seed {seed}: the simulation diverged ({reason}); try another seed, and report it with the task and seed")]
+    #[error(
+        "oracle for {task}, seed {seed}: the simulation diverged ({reason}); try another seed, and report it with the task and seed"
+    )]
     Diverged {
         /// Task name.
         task: String,
