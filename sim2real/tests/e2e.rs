@@ -225,8 +225,16 @@ fn a_real_env_episode_on_the_simulated_cell_matches_the_simulator() {
 
     // an unsafe action: lifted to the top of its range it passes the 10 cm ceiling
     std::thread::sleep(Duration::from_millis(300));
-    drain(&heard_targets, &t.ee_target).unwrap();
-    drain(&heard_grippers, &t.gripper).unwrap();
+    // positive control: the same listener, on the same domain and QoS, heard the legitimate
+    // commands of the two pulls, so its silence below means nothing was sent
+    let legit_targets = drain(&heard_targets, &t.ee_target).unwrap();
+    let legit_grippers = drain(&heard_grippers, &t.gripper).unwrap();
+    assert!(
+        !legit_targets.is_empty() && !legit_grippers.is_empty(),
+        "the listener heard {} targets and {} gripper commands of the two pulls: it cannot vouch for silence",
+        legit_targets.len(),
+        legit_grippers.len()
+    );
     let unsafe_action = PickPull::new(actions[0].0[0], actions[0].0[1], -1.0, 0.0, 0.0, 1.0);
     let e = env.step(&unsafe_action).unwrap_err();
     let EnvError::Backend(source) = &e else {
