@@ -34,10 +34,14 @@ pub struct VectorStep<O> {
     pub terminated: Vec<bool>,
     /// Truncated flags.
     pub truncated: Vec<bool>,
-    /// Infos.
+    /// Infos. With [`AutoReset::SameStep`], a sub-environment that was reset within the step
+    /// reports its reset info here (as Gymnasium's `SyncVectorEnv` does) and the ended step's
+    /// info in [`VectorStep::final_infos`].
     pub infos: Vec<Info>,
     /// With [`AutoReset::SameStep`]: the last observation of episodes that ended in this step.
     pub final_obs: Vec<Option<O>>,
+    /// With [`AutoReset::SameStep`]: the info of the step that ended an episode.
+    pub final_infos: Vec<Option<Info>>,
 }
 
 enum Command<A> {
@@ -45,7 +49,8 @@ enum Command<A> {
     Step(A),
 }
 
-type Reply<O> = Result<(O, f64, bool, bool, Info, Option<O>)>;
+/// `(obs, reward, terminated, truncated, info, the ended episode's last obs and info)`.
+type Reply<O> = Result<(O, f64, bool, bool, Info, Option<(O, Info)>)>;
 
 struct Worker<E: Env> {
     commands: Sender<Command<E::Act>>,
@@ -167,6 +172,7 @@ where
             truncated: vec![],
             infos: vec![],
             final_obs: vec![],
+            final_infos: vec![],
         };
         // read every reply before reporting an error, so no stale reply stays in a channel
         let replies: Vec<_> = (0..n).map(|i| self.receive(i)).collect();
@@ -177,7 +183,9 @@ where
             out.terminated.push(term);
             out.truncated.push(trunc);
             out.infos.push(info);
-            out.final_obs.push(fin);
+            let (fin_obs, fin_info) = fin.unzip();
+            out.final_obs.push(fin_obs);
+            out.final_infos.push(fin_info);
             self.done[i] = (term || trunc) && self.mode != AutoReset::SameStep;
         }
         Ok(out)
@@ -211,8 +219,15 @@ fn serve<E: Env>(
                      info,
                  }| {
                     if mode == AutoReset::SameStep && (terminated || truncated) {
-                        let (reset_obs, _) = env.reset(None, None)?;
-                        Ok((reset_obs, reward, terminated, truncated, info, Some(obs)))
+                        let (reset_obs, reset_info) = env.reset(None, None)?;
+                        Ok((
+                            reset_obs,
+                            reward,
+                            terminated,
+                            truncated,
+                            reset_info,
+                            Some((obs, info)),
+                        ))
                     } else {
                         Ok((obs, reward, terminated, truncated, info, None))
                     }

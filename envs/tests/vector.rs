@@ -60,6 +60,17 @@ fn same_step_autoreset_returns_the_final_observation_separately() {
         Some(&end.obs[0]),
         "obs is the new episode's first frame"
     );
+    // as Gymnasium's SyncVectorEnv: the info is the reset's, the ended step's is kept apart
+    let step_info = end.final_infos[0].as_ref().expect("the ended step's info");
+    assert!(step_info.contains_key("grasped") && step_info.contains_key("physics_steps"));
+    assert!(!end.infos[0].contains_key("grasped"), "{:?}", end.infos[0]);
+    assert!(end.infos[0].contains_key("iou"));
+    assert!(
+        end.final_infos
+            .iter()
+            .zip(&end.final_obs)
+            .all(|(i, o)| i.is_some() == o.is_some())
+    );
 }
 
 #[test]

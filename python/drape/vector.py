@@ -159,15 +159,18 @@ class DrapeVectorEnv(VectorEnv):
     def step(self, actions: Any) -> tuple[dict, np.ndarray, np.ndarray, np.ndarray, dict]:
         """Steps every sub-env with its row of ``actions`` (shape ``(num_envs, 6)``)."""
         a = as_action(actions, (self.num_envs,))
-        obs, rewards, terminated, truncated, infos, goals, subgoals, finals = self._env.step(a)
+        obs, rewards, terminated, truncated, infos, goals, subgoals, finals, final_infos = (
+            self._env.step(a)
+        )
         self._last_obs = obs
         if self._autoreset_mode == AutoresetMode.SAME_STEP:
-            # an ended sub-env was reset within the step: its obs and "goal" are the new
-            # episode's, "final_obs"/"final_info" the last of the old one
+            # as Gymnasium's SyncVectorEnv: an ended sub-env was reset within the step, so its
+            # obs, info and "goal" are the new episode's reset, and "final_obs"/"final_info"
+            # the last step of the old one
             merged: dict = {}
             for i, info in enumerate(infos):
                 if finals[i] is not None:
-                    info = {"final_obs": finals[i], "final_info": info}
+                    info = dict(info, final_obs=finals[i], final_info=final_infos[i])
                     if subgoals[i] is not None:
                         info["subgoals"] = subgoals[i]
                 info["goal"] = goals[i]

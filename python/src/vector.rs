@@ -302,7 +302,9 @@ impl RustVectorEnv {
     }
 
     /// Steps every sub-environment with its row of `actions` (float32, shape `(num_envs, 6)`):
-    /// `(obs, rewards, terminated, truncated, infos, goals, subgoals, final_obs)`.
+    /// `(obs, rewards, terminated, truncated, infos, goals, subgoals, final_obs, final_infos)`
+    /// (with `same_step` autoreset, an ended sub-env's info is its reset info and the ended
+    /// step's info is in `final_infos`).
     #[allow(clippy::type_complexity)]
     fn step<'py>(
         &mut self,
@@ -317,6 +319,7 @@ impl RustVectorEnv {
         Vec<Option<Bound<'py, PyDict>>>,
         Vec<Option<Bound<'py, PyDict>>>,
         Vec<Option<Bound<'py, PyDict>>>,
+        Vec<Option<Bound<'py, PyDict>>>,
     )> {
         let actions = actions_from_py(&actions, self.num_envs)?;
         let env = self.env_mut()?;
@@ -327,6 +330,11 @@ impl RustVectorEnv {
             .into_iter()
             .map(|f| f.map(|o| obs_to_py(py, o.obs)).transpose())
             .collect::<PyResult<Vec<_>>>()?;
+        let final_infos = vs
+            .final_infos
+            .iter()
+            .map(|f| f.as_ref().map(|i| info_to_py(py, i)).transpose())
+            .collect::<PyResult<Vec<_>>>()?;
         Ok((
             batched,
             vs.rewards.into_pyarray(py),
@@ -336,6 +344,7 @@ impl RustVectorEnv {
             goals,
             subgoals,
             finals,
+            final_infos,
         ))
     }
 }

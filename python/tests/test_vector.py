@@ -6,7 +6,7 @@ import pytest
 from gymnasium.vector import AutoresetMode
 
 import drape
-from conftest import ROPE_ID, TRACKING_ID, assert_obs_equal
+from conftest import ROPE_ID, TRACKING_ID, assert_obs_equal, mask_action
 
 N = 3
 
@@ -110,3 +110,54 @@ def test_bad_vector_actions():
         envs.step(np.zeros((3, 6)))
     with pytest.raises(ValueError, match="finite number in"):
         envs.step(np.full((2, 6), np.nan))
+
+
+def _assert_same(a, b, where):
+    """Two values from a step are equal: arrays bit for bit, dicts key by key."""
+    if isinstance(a, dict) or isinstance(b, dict):
+        assert isinstance(a, dict) and isinstance(b, dict), where
+        assert sorted(a) == sorted(b), f"{where}: keys {sorted(a)} vs {sorted(b)}"
+        for k in a:
+            _assert_same(a[k], b[k], f"{where}.{k}")
+    elif isinstance(a, np.ndarray) and a.dtype == object:
+        assert isinstance(b, np.ndarray) and a.shape == b.shape, where
+        for i, (x, y) in enumerate(zip(a, b)):
+            _assert_same(x, y, f"{where}[{i}]")
+    else:
+        np.testing.assert_array_equal(np.asarray(a), np.asarray(b), err_msg=where)
+
+
+@pytest.mark.parametrize(
+    "mode", [AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP, AutoresetMode.DISABLED]
+)
+def test_rust_vector_env_matches_sync_vector_env_across_episode_boundaries(mode):
+    """Step for step, obs, rewards, flags and infos, over three episodes of two actions."""
+    horizon, steps = 2, 7
+    rust = drape.DrapeVectorEnv(ROPE_ID, 2, autoreset_mode=mode, max_episode_steps=horizon)
+    sync = gym.vector.SyncVectorEnv(
+        [lambda: gym.make(ROPE_ID, max_episode_steps=horizon)] * 2, autoreset_mode=mode
+    )
+    a, ia = rust.reset(seed=3)
+    b, ib = sync.reset(seed=3)
+    _assert_same(a, b, "reset obs")
+    _assert_same(ia, ib, "reset info")
+    rng = np.random.default_rng(0)
+    boundaries = 0
+    for t in range(steps):
+        actions = np.stack([mask_action({k: v[i] for k, v in a.items()}, rng) for i in range(2)])
+        a, ra, ta, ua, ia = rust.step(actions)
+        b, rb, tb, ub, ib = sync.step(actions)
+        for name, x, y in [("obs", a, b), ("reward", ra, rb), ("terminated", ta, tb),
+                           ("truncated", ua, ub), ("info", ia, ib)]:
+            _assert_same(x, y, f"step {t} {name}")
+        done = ta | ua
+        boundaries += int(done.any())
+        if mode == AutoresetMode.DISABLED and done.any():
+            a, ia = rust.reset(options={"reset_mask": done})
+            b, ib = sync.reset(options={"reset_mask": done})
+            _assert_same(a, b, f"step {t} masked reset obs")
+            _assert_same(ia, ib, f"step {t} masked reset info")
+    assert boundaries >= 2, "the run must cross at least two episode boundaries"
+    if mode == AutoresetMode.SAME_STEP:
+        # the returned observation after a boundary is the fresh reset, final_obs the old end
+        assert "final_obs" in ib and ib["_final_obs"].all()
