@@ -325,16 +325,22 @@ impl RustVectorEnv {
         let env = self.env_mut()?;
         let vs = py.detach(|| env.step(&actions)).map_err(env_err)?;
         let (batched, (goals, subgoals)) = self.batch(py, &vs.obs)?;
-        let finals = vs
-            .final_obs
-            .into_iter()
-            .map(|f| f.map(|o| obs_to_py(py, o.obs)).transpose())
-            .collect::<PyResult<Vec<_>>>()?;
-        let final_infos = vs
-            .final_infos
-            .iter()
-            .map(|f| f.as_ref().map(|i| info_to_py(py, i)).transpose())
-            .collect::<PyResult<Vec<_>>>()?;
+        // the ended episodes' last observations, and their step infos with the ended
+        // episode's goal under "goal" (as a single env's step info has it)
+        let (mut finals, mut final_infos) = (Vec::new(), Vec::new());
+        for (fin, info) in vs.final_obs.into_iter().zip(&vs.final_infos) {
+            let (Some(fin), Some(info)) = (fin, info) else {
+                finals.push(None);
+                final_infos.push(None);
+                continue;
+            };
+            let d = info_to_py(py, info)?;
+            if let Some(g) = fin.goal {
+                d.set_item("goal", obs_to_py(py, g)?)?;
+            }
+            finals.push(Some(obs_to_py(py, fin.obs)?));
+            final_infos.push(Some(d));
+        }
         Ok((
             batched,
             vs.rewards.into_pyarray(py),

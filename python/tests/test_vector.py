@@ -152,12 +152,14 @@ def test_rust_vector_env_matches_sync_vector_env_across_episode_boundaries(mode)
             _assert_same(x, y, f"step {t} {name}")
         done = ta | ua
         boundaries += int(done.any())
+        if mode == AutoresetMode.SAME_STEP and done.any():
+            # the returned observation is the fresh reset, final_obs the old episode's end
+            assert (ia["_final_obs"] == done).all()
+            for i in np.flatnonzero(done):
+                assert not np.array_equal(ia["final_obs"][i]["mask"], a["mask"][i])
         if mode == AutoresetMode.DISABLED and done.any():
             a, ia = rust.reset(options={"reset_mask": done})
             b, ib = sync.reset(options={"reset_mask": done})
             _assert_same(a, b, f"step {t} masked reset obs")
             _assert_same(ia, ib, f"step {t} masked reset info")
     assert boundaries >= 2, "the run must cross at least two episode boundaries"
-    if mode == AutoresetMode.SAME_STEP:
-        # the returned observation after a boundary is the fresh reset, final_obs the old end
-        assert "final_obs" in ib and ib["_final_obs"].all()
