@@ -140,7 +140,7 @@ def test_state_round_trip_is_exact():
     env = drape.DrapeEnv(ROPE_ID)
     obs, _ = env.reset(seed=5)
     rng = np.random.default_rng(1)
-    env.step(mask_action(obs, rng))
+    saved_obs, *_ = env.step(mask_action(obs, rng))
     state = env.get_state()
     action = mask_action(obs, rng)
     after, r1, *_ = env.step(action)
@@ -148,8 +148,12 @@ def test_state_round_trip_is_exact():
     again, r2, *_ = env.step(action)
     assert_obs_equal(after, again)
     assert r1 == r2
-    restored, _ = env.reset(options={"state": state})
-    assert restored["mask"].shape == (64, 64)
+    # a reset to the saved state shows exactly the saved observation, and continues the same
+    restored, info = env.reset(options={"state": state})
+    assert_obs_equal(restored, saved_obs)
+    third, r3, *_ = env.step(action)
+    assert_obs_equal(third, after)
+    assert r3 == r1
 
 
 def test_gil_is_released_while_stepping():
