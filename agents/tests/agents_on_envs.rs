@@ -26,10 +26,10 @@ fn model_dir(name: &str) -> PathBuf {
         .join(name)
 }
 
-/// Mean final IoU of `agent` over `seeds`, each episode cut to `actions` actions.
-fn mean_final_iou(agent: &mut dyn Agent, seeds: &[u64], actions: usize) -> f64 {
+/// Mean start and final IoU of `agent` over `seeds`, each episode cut to `actions` actions.
+fn mean_start_and_final_iou(agent: &mut dyn Agent, seeds: &[u64], actions: usize) -> (f64, f64) {
     let mut env = make(TASK, &EnvConfig::default()).unwrap();
-    let mut total = 0.0;
+    let (mut start, mut total) = (0.0, 0.0);
     for &seed in seeds {
         let out = run_episode(
             &mut env,
@@ -48,13 +48,15 @@ fn mean_final_iou(agent: &mut dyn Agent, seeds: &[u64], actions: usize) -> f64 {
             out.start_iou,
             out.final_iou
         );
+        start += out.start_iou;
         total += out.final_iou;
     }
-    total / seeds.len() as f64
+    let n = seeds.len() as f64;
+    (start / n, total / n)
 }
 
 #[test]
-fn mpc_beats_random_and_true_dynamics_beats_both_on_smooth_cloth() {
+fn planners_against_random_and_against_holding_still_on_smooth_cloth() {
     let seeds = [11, 12, 13, 14];
     let actions = 8;
     let model = CfmLatent::load(&model_dir("cloth-k8-c4")).unwrap();
@@ -62,17 +64,29 @@ fn mpc_beats_random_and_true_dynamics_beats_both_on_smooth_cloth() {
     let mut random = RandomAgent::new();
     let sim = make(TASK, &EnvConfig::default()).unwrap();
     let mut oracle_cem = TrueDynamicsCem::new(sim, SMALL_CEM).unwrap();
-    let r = mean_final_iou(&mut random, &seeds, actions);
-    let m = mean_final_iou(&mut mpc, &seeds, actions);
-    let t = mean_final_iou(&mut oracle_cem, &seeds, actions);
+    let (start, r) = mean_start_and_final_iou(&mut random, &seeds, actions);
+    let (_, m) = mean_start_and_final_iou(&mut mpc, &seeds, actions);
+    let (_, t) = mean_start_and_final_iou(&mut oracle_cem, &seeds, actions);
     eprintln!(
-        "SmoothCloth, {actions} actions, {} seeds: random {r:.3}, mpc {m:.3}, true-dynamics CEM {t:.3}",
+        "SmoothCloth, {actions} actions, {} seeds: start {start:.3}, random {r:.3}, mpc {m:.3}, true-dynamics CEM {t:.3}",
         seeds.len()
     );
-    assert!(m > r + 0.05, "MPC {m:.3} must beat random {r:.3} by 0.05");
+    // holding still keeps the start: the baseline every planner is measured against
+    assert!(
+        t > start + 0.05,
+        "true-dynamics CEM {t:.3} must beat holding still ({start:.3}) by 0.05"
+    );
     assert!(
         t > m && t > r,
         "true-dynamics CEM {t:.3} must beat MPC {m:.3} and random {r:.3}"
+    );
+    assert!(m > r + 0.05, "MPC {m:.3} must beat random {r:.3} by 0.05");
+    // The shipped models do not make MPC beat holding still on SmoothCloth (docs/LEADERBOARD.md:
+    // gain -0.012 ± 0.044 over 30 trials); what it must do is not lose to it by more than
+    // noise, which its exact hold guards.
+    assert!(
+        m > start - 0.05,
+        "MPC {m:.3} lost more than 0.05 to holding still ({start:.3})"
     );
 }
 
