@@ -422,3 +422,52 @@ fn eval_model_reports_planning_diagnostics_without_a_dataset() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("drape/FlattenRope-v0"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn the_kept_records_rebuild_the_published_tables() {
+    // docs/records/ keeps the raw records behind docs/LEADERBOARD.md's newer tables; every row
+    // `drape leaderboard` makes of them must stand in the published page, word for word
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let published = std::fs::read_to_string(root.join("docs/LEADERBOARD.md")).unwrap();
+    let records = root.join("docs/records");
+    let mut sets: Vec<_> = std::fs::read_dir(&records)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.is_dir())
+        .collect();
+    sets.sort();
+    assert!(!sets.is_empty(), "no record sets in {}", records.display());
+    for set in sets {
+        let out = std::env::temp_dir().join(format!(
+            "drape-kept-{}-{}",
+            std::process::id(),
+            set.file_name().unwrap().to_string_lossy()
+        ));
+        let _ = std::fs::remove_dir_all(&out);
+        drape()
+            .arg("leaderboard")
+            .arg(&set)
+            .arg("--out")
+            .arg(&out)
+            .output()
+            .unwrap();
+        let board = std::fs::read_to_string(out.join("leaderboard.md"))
+            .unwrap_or_else(|e| panic!("leaderboard of {}: {e}", set.display()));
+        let rows: Vec<&str> = board
+            .lines()
+            .filter(|l| l.starts_with("| ") && l.chars().nth(2).is_some_and(|c| c.is_ascii_digit()))
+            .collect();
+        assert!(!rows.is_empty(), "{board}");
+        for row in rows {
+            // without the rank, which depends on which agents a table holds
+            let cells = row.splitn(3, '|').nth(2).unwrap();
+            assert!(
+                published.contains(cells),
+                "{}: the row `{row}` is not in docs/LEADERBOARD.md; rebuild it with `drape leaderboard {}`",
+                set.display(),
+                set.display()
+            );
+        }
+        std::fs::remove_dir_all(&out).unwrap();
+    }
+}

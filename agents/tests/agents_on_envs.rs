@@ -82,7 +82,7 @@ fn planners_against_random_and_against_holding_still_on_smooth_cloth() {
     );
     assert!(m > r + 0.05, "MPC {m:.3} must beat random {r:.3} by 0.05");
     // The shipped models do not make MPC beat holding still on SmoothCloth (docs/LEADERBOARD.md:
-    // gain -0.012 ± 0.044 over 30 trials); what it must do is not lose to it by more than
+    // gain -0.012 ± 0.046 over 30 trials); what it must do is not lose to it by more than
     // noise, which its exact hold guards.
     assert!(
         m > start - 0.05,

@@ -390,12 +390,18 @@ fn append(file: &mut File, path: &Path, record: &TrialRecord) -> Result<()> {
 
 /// Reads the records of a results file (none if it does not exist). A last line without its
 /// newline — a write cut short — is ignored; any other bad line is an error.
+///
+/// A file whose name ends in `.gz` is read through gzip (kept record sets, docs/records/).
 pub fn read_records(path: &Path) -> Result<Vec<TrialRecord>> {
     let Ok(file) = File::open(path) else {
         return Ok(Vec::new());
     };
-    let text =
-        std::io::read_to_string(BufReader::new(file)).map_err(|e| BenchError::io(path, e))?;
+    let text = if path.extension().is_some_and(|x| x == "gz") {
+        std::io::read_to_string(flate2::read::GzDecoder::new(BufReader::new(file)))
+    } else {
+        std::io::read_to_string(BufReader::new(file))
+    }
+    .map_err(|e| BenchError::io(path, e))?;
     let complete = match text.rfind('\n') {
         Some(i) => &text[..=i],
         None => "",

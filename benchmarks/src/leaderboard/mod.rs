@@ -64,8 +64,8 @@ pub struct Leaderboard {
     pub provenance: Vec<String>,
 }
 
-/// Reads every `*.jsonl` file in `dirs` (or the files themselves) and merges them: the first
-/// record of each trial key wins.
+/// Reads every `*.jsonl` (or gzipped `*.jsonl.gz`) file in `dirs` (or the files themselves)
+/// and merges them: the first record of each trial key wins.
 pub fn load(dirs: &[PathBuf]) -> Result<(Vec<TrialRecord>, usize)> {
     let mut files = Vec::new();
     for d in dirs {
@@ -76,11 +76,17 @@ pub fn load(dirs: &[PathBuf]) -> Result<(Vec<TrialRecord>, usize)> {
         let rd = std::fs::read_dir(d).map_err(|e| BenchError::io(d, e))?;
         let mut found: Vec<PathBuf> = rd
             .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|x| x == "jsonl"))
+            .filter(|p| {
+                let name = p
+                    .file_name()
+                    .map(|n| n.to_string_lossy())
+                    .unwrap_or_default();
+                name.ends_with(".jsonl") || name.ends_with(".jsonl.gz")
+            })
             .collect();
         if found.is_empty() {
             return Err(BenchError::Usage(format!(
-                "{} holds no results (*.jsonl); give the --out folder of a `drape bench` run",
+                "{} holds no results (*.jsonl or *.jsonl.gz); give the --out folder of a `drape bench` run",
                 d.display()
             )));
         }
