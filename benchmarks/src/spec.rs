@@ -191,6 +191,12 @@ impl fmt::Display for AgentSpec {
     }
 }
 
+/// An agent spec as part of a file name (rollout GIFs, plots): the characters that mean
+/// something in specs (`:` `,` `=` `/`) become `_`, e.g. `mpc:8/zero=model` → `mpc_8_zero_model`.
+pub fn file_stem(spec: &str) -> String {
+    spec.replace([':', ',', '=', '/'], "_")
+}
+
 /// Every agent spelling, for messages and `--help`.
 pub const AGENT_SPELLINGS: &str = "random, mpc:K, cem:K, hybrid-prox:K1,K2, hybrid-conv=EPS:K1,K2 (latent planners take /zero=exact|model|relative), true-cem, latent-cem:K or oracle";
 

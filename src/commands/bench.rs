@@ -201,6 +201,32 @@ fn save_rollout(out: &Path, r: &TrialResult) -> Result<()> {
             None => left,
         });
     }
-    let agent = rec.agent.replace([':', ',', '='], "_");
+    let agent = drape_bench::spec::file_stem(&rec.agent);
     pictures::save_gif(&frames, 50, &dir.join(format!("{agent}-{}.gif", rec.trial)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn agent_lists_split_at_commas_outside_a_hybrids_sizes() {
+        let specs =
+            parse_agents("random,mpc:8/zero=model,hybrid-prox:8,32/zero=relative,cem:16").unwrap();
+        let names: Vec<String> = specs.iter().map(ToString::to_string).collect();
+        assert_eq!(
+            names,
+            [
+                "random",
+                "mpc:8/zero=model",
+                "hybrid-prox:8,32/zero=relative",
+                "cem:16"
+            ]
+        );
+        let err = parse_agents("mpc:8,latent-cem").unwrap_err().to_string();
+        assert!(
+            err.contains("latent-cem") && err.contains("latent-cem:K"),
+            "{err}"
+        );
+    }
 }

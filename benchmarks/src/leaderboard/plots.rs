@@ -78,7 +78,7 @@ pub fn draw(board: &Leaderboard, out: &Path) -> Result<Vec<Plot>> {
                 .collect(),
         });
         for e in t.entries.iter().filter(|e| e.switching.len() > 1) {
-            let agent = e.agent.replace([':', ',', '='], "_");
+            let agent = crate::spec::file_stem(&e.agent);
             let file = format!("plots/{}-{agent}-switching.png", short(&t.task));
             render(&out.join(&file), |area| switching(e, area))?;
             plots.push(Plot {
