@@ -41,7 +41,8 @@ enum Command {
     Collect(commands::collect::CollectArgs),
     /// Train a contrastive forward model on a collected dataset (checkpointed; resumable).
     Train(commands::train::TrainArgs),
-    /// Print a trained model's held-out metrics on a dataset.
+    /// Print trained models' held-out metrics on a dataset, and their planning diagnostics
+    /// (do they rank simulated candidate pulls like the simulator?).
     EvalModel(commands::eval_model::EvalModelArgs),
     /// Run a benchmark suite: agents × tasks × trials on worker threads, one JSON record per
     /// trial in OUT/results.jsonl (resumable, shardable), rollout GIFs in OUT/rollouts/.
