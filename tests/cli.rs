@@ -444,13 +444,19 @@ fn the_kept_records_rebuild_the_published_tables() {
             set.file_name().unwrap().to_string_lossy()
         ));
         let _ = std::fs::remove_dir_all(&out);
-        drape()
+        let run = drape()
             .arg("leaderboard")
             .arg(&set)
             .arg("--out")
             .arg(&out)
             .output()
             .unwrap();
+        assert!(
+            run.status.success(),
+            "drape leaderboard {}: {}",
+            set.display(),
+            String::from_utf8_lossy(&run.stderr)
+        );
         let board = std::fs::read_to_string(out.join("leaderboard.md"))
             .unwrap_or_else(|e| panic!("leaderboard of {}: {e}", set.display()));
         let rows: Vec<&str> = board

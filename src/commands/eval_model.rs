@@ -112,13 +112,23 @@ fn scene_of(model: &Path) -> Result<String> {
         .with_context(|| format!("{} names no scene; give --plan-tasks", path.display()))
 }
 
-/// The default plan tasks of a scene: the task's own goal, then a random reachable one.
+/// The default plan tasks of a scene, from the registry: its short tasks with random starts,
+/// the one with the flat goal (flat cloth, straight rope) first, then the random goal.
 fn default_tasks(scene: &str) -> Result<Vec<String>> {
-    Ok(match scene {
-        "cloth" => vec!["drape/SmoothCloth-v0".into(), "drape/RandomCloth-v0".into()],
-        "rope" => vec!["drape/FlattenRope-v0".into(), "drape/RandomRope-v0".into()],
-        other => bail!("unknown scene '{other}'; give --plan-tasks"),
-    })
+    use drape_envs::tasks::{Goal, Start};
+    let mut tasks: Vec<_> = drape_envs::registry()
+        .into_iter()
+        .filter(|s| {
+            s.task.scene.name() == scene
+                && s.task.tracking.is_none()
+                && s.task.start == Start::Random
+        })
+        .collect();
+    tasks.sort_by_key(|s| s.task.goal != Goal::Flat);
+    if tasks.is_empty() {
+        bail!("no short tasks with random starts for scene '{scene}'; give --plan-tasks");
+    }
+    Ok(tasks.into_iter().map(|s| s.id).collect())
 }
 
 fn corr(c: &Option<Correlation>) -> String {

@@ -179,12 +179,12 @@ fn cross_state_top1(
         return (f64::NAN, f64::NAN);
     }
     let (mut hits, mut shuffled_hits, mut total) = (0.0, 0.0, 0.0);
+    let zs: Vec<f32> = z.concat();
     for j in 0..set.config.candidates {
         let pool: Vec<f32> = next
             .iter()
             .flat_map(|nx| nx[j * k..(j + 1) * k].to_vec())
             .collect();
-        let zs: Vec<f32> = z.concat();
         let rotated: Vec<[f32; 6]> = (0..n).map(|s| set.states[(s + 1) % n].actions[j]).collect();
         let shuffled = model.predict(&zs, &rotated);
         for s in 0..n {
