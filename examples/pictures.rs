@@ -7,9 +7,7 @@ use drape_envs::tasks::{Goal, Start, TaskSpec};
 use drape_envs::{Env, EnvConfig, ManipulationEnv, PickPull, make};
 use rand::SeedableRng;
 
-#[allow(dead_code)]
-#[path = "../src/pictures.rs"]
-mod pictures;
+use drape::pictures;
 
 fn main() -> anyhow::Result<()> {
     let out =
@@ -23,7 +21,7 @@ fn main() -> anyhow::Result<()> {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
         let mut frames = vec![];
         for seed in 0..3 {
-            let (mut obs, _) = env.reset(Some(seed), None)?;
+            let (mut obs, _) = env.reset(Some(seed))?;
             frames.push(pictures::rgb_image(&env.render(128)?));
             for _ in 0..3 {
                 let a = drape_envs::PickPullSpace.sample_on_mask(&obs, &mut rng);
@@ -36,7 +34,7 @@ fn main() -> anyhow::Result<()> {
             &out.join(format!("{name}.png")),
         )?;
         // the 64x64 observation triple: rgb, depth, mask
-        let (obs, _) = env.reset(Some(0), None)?;
+        let (obs, _) = env.reset(Some(0))?;
         let depth = image::RgbImage::from_fn(64, 64, |x, y| {
             let d = obs.depth[[y as usize, x as usize]];
             let g = (255.0 * (1.0 - (d - 0.4).clamp(0.0, 0.35) / 0.35)) as u8;
@@ -54,7 +52,7 @@ fn main() -> anyhow::Result<()> {
     // a corner-to-corner fold in one action
     let task = TaskSpec::short(SceneKind::Cloth, Start::Flat, Goal::Flat);
     let mut env = ManipulationEnv::new(task, EnvConfig::default())?;
-    let (obs, _) = env.reset(Some(0), None)?;
+    let (obs, _) = env.reset(Some(0))?;
     let before = pictures::rgb_image(&env.render(192)?);
     let (u, v, _) = env
         .camera()

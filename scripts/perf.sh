@@ -7,7 +7,7 @@
 #                                            with --with-torch, which installs torch into .venv)
 #   Python binding overhead                 (python/benchmarks/step_loop.py)
 # JSON of each part and a Markdown summary land in out/perf/ (summary.md); copy the summary
-# into docs/PERFORMANCE.md with the machine it came from.
+# into docs/performance.md with the machine it came from.
 #
 #   bash scripts/perf.sh [--with-torch]
 set -euo pipefail

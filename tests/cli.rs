@@ -425,10 +425,10 @@ fn eval_model_reports_planning_diagnostics_without_a_dataset() {
 
 #[test]
 fn the_kept_records_rebuild_the_published_tables() {
-    // docs/records/ keeps the raw records behind docs/LEADERBOARD.md's newer tables; every row
+    // docs/records/ keeps the raw records behind docs/leaderboard.md's newer tables; every row
     // `drape leaderboard` makes of them must stand in the published page, word for word
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    let published = std::fs::read_to_string(root.join("docs/LEADERBOARD.md")).unwrap();
+    let published = std::fs::read_to_string(root.join("docs/leaderboard.md")).unwrap();
     let records = root.join("docs/records");
     let mut sets: Vec<_> = std::fs::read_dir(&records)
         .unwrap()
@@ -469,7 +469,7 @@ fn the_kept_records_rebuild_the_published_tables() {
             let cells = row.splitn(3, '|').nth(2).unwrap();
             assert!(
                 published.contains(cells),
-                "{}: the row `{row}` is not in docs/LEADERBOARD.md; rebuild it with `drape leaderboard {}`",
+                "{}: the row `{row}` is not in docs/leaderboard.md; rebuild it with `drape leaderboard {}`",
                 set.display(),
                 set.display()
             );

@@ -81,7 +81,7 @@ fn planners_against_random_and_against_holding_still_on_smooth_cloth() {
         "true-dynamics CEM {t:.3} must beat MPC {m:.3} and random {r:.3}"
     );
     assert!(m > r + 0.05, "MPC {m:.3} must beat random {r:.3} by 0.05");
-    // The shipped models do not make MPC beat holding still on SmoothCloth (docs/LEADERBOARD.md:
+    // The shipped models do not make MPC beat holding still on SmoothCloth (docs/leaderboard.md:
     // gain -0.012 ± 0.046 over 30 trials); what it must do is not lose to it by more than
     // noise, which its exact hold guards.
     assert!(

@@ -13,7 +13,7 @@ use std::sync::{Arc, Mutex, mpsc};
 use drape_agents::control::{
     Agent, EpisodeOptions, EpisodeOutcome, EpisodeSeeds, context_of, run_episode_with,
 };
-use drape_envs::{EnvSpec, ManipEnv, Observation};
+use drape_envs::{EnvSpec, Observation, SimEnv};
 
 use crate::error::{BenchError, Result};
 use crate::record::{FORMAT_VERSION, Provenance, StepRecord, Timing, TrialKey, TrialRecord};
@@ -239,7 +239,7 @@ fn worker(
     provenance: &Provenance,
     tx: &mpsc::Sender<Result<TrialResult>>,
 ) {
-    let mut envs: HashMap<String, ManipEnv> = HashMap::new();
+    let mut envs: HashMap<String, SimEnv> = HashMap::new();
     let mut agents: HashMap<(String, String), Box<dyn Agent>> = HashMap::new();
     loop {
         let Some(unit) = queue.lock().expect("queue lock").pop_front() else {
@@ -257,7 +257,7 @@ fn run_unit(
     options: &RunOptions,
     unit: &Unit,
     provenance: &Provenance,
-    envs: &mut HashMap<String, ManipEnv>,
+    envs: &mut HashMap<String, SimEnv>,
     agents: &mut HashMap<(String, String), Box<dyn Agent>>,
 ) -> Result<TrialResult> {
     let started = std::time::Instant::now();

@@ -1,22 +1,21 @@
-//! Agents as named on the command line and in result records:
+//! Agents as named on the command line and in result records. Every agent `drape bench` can
+//! run is one row of [`AGENTS`] (its name, what its spec takes, a line of help and the function
+//! that builds it); parsing, printing, the error messages and `drape bench --help` all read that
+//! table. A spec is `NAME[=EPS][:K,…][/zero=MODE]`:
 //!
-//! | spec | agent |
-//! |---|---|
-//! | `random` | [`RandomAgent`] |
-//! | `mpc:8` | [`MpcAgent`] with the shipped model of latent size 8 for the task's scene |
-//! | `cem:8` | [`CemAgent`] with that model |
-//! | `hybrid-prox:8,32` | [`HybridAgent`], G-prox, models k = 8 → 32, ε calibrated from the k = 8 model's `latent_scale.json` ([`HybridConfig::calibrated`]) |
-//! | `hybrid-conv=1:8,64` | [`HybridAgent`], G-conv with ε = 1 given (the thesis's value) |
-//! | `true-cem` | [`TrueDynamicsCem`] (privileged: simulates the true state, scores by IoU) |
-//! | `latent-cem:8` | [`TrueDynamicsCem::latent`] (privileged: simulates the true state, scores in model 8's latent) |
-//! | `oracle` | [`OracleAgent`] (the forward tracking task ClothFold) |
+//! - `:K` picks the shipped model of latent size K for the task's scene (`mpc:8`), a hybrid
+//!   takes several, coarse first (`hybrid-prox:8,32`);
+//! - `=EPS` sets a hybrid's switching threshold (`hybrid-conv=1:8,64`, the thesis's value);
+//!   without it ε comes from the coarse model's `latent_scale.json`
+//!   ([`HybridConfig::calibrated`]);
+//! - the latent planners take `/zero=MODE`, how the zero action is scored ([`ZeroAction`]):
+//!   `exact` (the default, written without the suffix), `model` (the thesis's Algorithm 2) or
+//!   `relative`, e.g. `mpc:8/zero=model`.
 //!
-//! The latent planners (`mpc`, `cem`, `hybrid-…`) take a suffix `/zero=MODE` that says how the
-//! zero action is scored ([`ZeroAction`]): `exact` (the default, written without the suffix),
-//! `model` (the thesis's Algorithm 2) or `relative`, e.g. `mpc:8/zero=model`.
-//!
-//! Models are found in the models folder as `<scene>-k<k>-c<channels>` (RGB-D preferred, then
-//! RGB, then depth).
+//! Adding an agent: write it in `drape-agents` (one file implementing
+//! [`Agent`](drape_agents::control::Agent)), then add its row to [`AGENTS`] with a build
+//! function. Models are found in the models folder as `<scene>-k<k>-c<channels>` (RGB-D
+//! preferred, then RGB, then depth).
 
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -31,55 +30,177 @@ use drape_envs::{EnvConfig, EnvSpec};
 
 use crate::error::{BenchError, Result};
 
-/// An agent of the benchmark.
+/// How many models (latent sizes) an agent's spec names.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Models {
+    /// None (`random`).
+    None,
+    /// Exactly one (`mpc:8`).
+    One,
+    /// Two or more, strictly growing: coarse to fine (`hybrid-prox:8,32`).
+    CoarseToFine,
+}
+
+/// One kind of agent `drape bench` can run: a row of [`AGENTS`].
+#[derive(Debug)]
+pub struct AgentKind {
+    /// The name that starts its spec.
+    pub name: &'static str,
+    /// How its spec is written, for help and errors (`hybrid-prox[=EPS]:K1,K2`).
+    pub usage: &'static str,
+    /// One line on what it does, for `drape bench --help`.
+    pub help: &'static str,
+    /// The models its spec names.
+    pub models: Models,
+    /// Whether it takes `=EPS`.
+    pub epsilon: bool,
+    /// Whether it is a latent planner (it takes `/zero=MODE`).
+    pub zero: bool,
+    /// Whether it can run on a task (the oracle plays only the forward tracking task).
+    pub applies_to: fn(&EnvSpec) -> bool,
+    /// Builds it for a task.
+    pub build: fn(&AgentSpec, &EnvSpec, &AgentContext) -> Result<Box<dyn Agent>>,
+}
+
+/// Every agent of the benchmark, in the order help lists them.
+pub const AGENTS: &[AgentKind] = &[
+    AgentKind {
+        name: "random",
+        usage: "random",
+        help: "a random pick on the object, a uniform pull (the datasets' policy)",
+        models: Models::None,
+        epsilon: false,
+        zero: false,
+        applies_to: any_task,
+        build: build_random,
+    },
+    AgentKind {
+        name: "mpc",
+        usage: "mpc:K",
+        help: "random-shooting latent MPC with model K (thesis Algorithm 2)",
+        models: Models::One,
+        epsilon: false,
+        zero: true,
+        applies_to: any_task,
+        build: build_mpc,
+    },
+    AgentKind {
+        name: "cem",
+        usage: "cem:K",
+        help: "the cross-entropy method in model K's latent space",
+        models: Models::One,
+        epsilon: false,
+        zero: true,
+        applies_to: any_task,
+        build: build_cem,
+    },
+    AgentKind {
+        name: "hybrid-prox",
+        usage: "hybrid-prox[=EPS]:K1,K2",
+        help: "the coarse-to-fine hybrid (thesis Algorithm 1), G-prox switching; ε from the coarse model's latent_scale.json unless =EPS",
+        models: Models::CoarseToFine,
+        epsilon: true,
+        zero: true,
+        applies_to: any_task,
+        build: build_hybrid,
+    },
+    AgentKind {
+        name: "hybrid-conv",
+        usage: "hybrid-conv[=EPS]:K1,K2",
+        help: "the same hybrid with G-conv switching",
+        models: Models::CoarseToFine,
+        epsilon: true,
+        zero: true,
+        applies_to: any_task,
+        build: build_hybrid,
+    },
+    AgentKind {
+        name: "true-cem",
+        usage: "true-cem",
+        help: "privileged upper bound: CEM over simulated outcomes, scored by IoU",
+        models: Models::None,
+        epsilon: false,
+        zero: false,
+        applies_to: any_task,
+        build: build_true_cem,
+    },
+    AgentKind {
+        name: "latent-cem",
+        usage: "latent-cem:K",
+        help: "privileged latent oracle: CEM over simulated outcomes scored in model K's latent (what a perfect forward model would give)",
+        models: Models::One,
+        epsilon: false,
+        zero: false,
+        applies_to: any_task,
+        build: build_latent_cem,
+    },
+    AgentKind {
+        name: "oracle",
+        usage: "oracle",
+        help: "the keypoint oracle's state machine (ClothFold, the forward tracking task)",
+        models: Models::None,
+        epsilon: false,
+        zero: false,
+        applies_to: forward_tracking_task,
+        build: build_oracle,
+    },
+];
+
+/// A row of [`AGENTS`], compared by name.
+#[derive(Debug, Clone, Copy)]
+struct KindRef(&'static AgentKind);
+
+impl PartialEq for KindRef {
+    fn eq(&self, other: &Self) -> bool {
+        self.0.name == other.0.name
+    }
+}
+
+/// A parsed agent spec (`mpc:8`, `hybrid-prox=4:8,32/zero=model`): a row of [`AGENTS`] with the
+/// latent sizes and settings the spec names.
 #[derive(Debug, Clone, PartialEq)]
-pub enum AgentSpec {
-    /// Random picks on the object, random pulls.
-    Random,
-    /// Random-shooting latent MPC with one model.
-    Mpc {
-        /// Latent size.
-        k: usize,
-        /// How the zero action is scored.
-        zero: ZeroAction,
-    },
-    /// CEM in one model's latent space.
-    Cem {
-        /// Latent size.
-        k: usize,
-        /// How the zero action is scored.
-        zero: ZeroAction,
-    },
-    /// The coarse-to-fine hybrid controller.
-    Hybrid {
-        /// G-prox or G-conv.
-        criterion: Criterion,
-        /// ε, or the thesis's default for the criterion.
-        epsilon: Option<f32>,
-        /// Latent sizes, coarse → fine.
-        ks: Vec<usize>,
-        /// How the zero action is scored.
-        zero: ZeroAction,
-    },
-    /// Privileged CEM through the true simulator, scored by IoU to the goal.
-    TrueCem,
-    /// Privileged CEM through the true simulator, scored by the squared latent distance of
-    /// the simulated outcome to the goal in one model's latent space: what a perfect forward
-    /// model would give with that encoder.
-    LatentCem {
-        /// Latent size.
-        k: usize,
-    },
-    /// The scripted oracle (tracking tasks).
-    Oracle,
+pub struct AgentSpec {
+    kind: KindRef,
+    /// Latent sizes of the models, coarse first (empty for agents without models).
+    pub ks: Vec<usize>,
+    /// A hybrid's ε, when given.
+    pub epsilon: Option<f32>,
+    /// How a latent planner scores the zero action (`Exact` for the other agents).
+    pub zero: ZeroAction,
+}
+
+/// Every agent spelling, for messages: `random, mpc:K, … or oracle (…/zero=…)`.
+pub fn agent_spellings() -> String {
+    let usages: Vec<&str> = AGENTS.iter().map(|a| a.usage).collect();
+    let (last, rest) = usages.split_last().expect("AGENTS is not empty");
+    let planners: Vec<&str> = AGENTS.iter().filter(|a| a.zero).map(|a| a.name).collect();
+    format!(
+        "{} or {last} (the latent planners {} take /zero=exact|model|relative)",
+        rest.join(", "),
+        planners.join(", ")
+    )
+}
+
+/// The agents' part of `drape bench --help`: one line per row of [`AGENTS`].
+pub fn agents_help() -> String {
+    let width = AGENTS.iter().map(|a| a.usage.len()).max().unwrap_or(0);
+    let mut out = String::from("Agents (K picks models/<scene>-k<K>-c*):\n");
+    for a in AGENTS {
+        out.push_str(&format!("  {:width$}  {}\n", a.usage, a.help));
+    }
+    out.push_str(
+        "The latent planners take /zero=MODE, how the zero action (leave the object alone) is scored: exact (default: the\nhold with the exact latent), model (the thesis: {0}^6 through the forward model), relative (every prediction as\nz + f(z,u) - f(z,0)), e.g. mpc:8/zero=model.",
+    );
+    out
 }
 
 impl std::str::FromStr for AgentSpec {
     type Err = BenchError;
 
     fn from_str(text: &str) -> Result<Self> {
-        let bad =
-            |why: &str| BenchError::Usage(format!("agent '{text}': {why}; use {AGENT_SPELLINGS}"));
+        let bad = |why: &str| {
+            BenchError::Usage(format!("agent '{text}': {why}; use {}", agent_spellings()))
+        };
         let (text_without_zero, zero) = match text.split_once("/zero=") {
             Some((spec, mode)) => (
                 spec,
@@ -92,7 +213,7 @@ impl std::str::FromStr for AgentSpec {
         };
         let (head, ks) = match text_without_zero.split_once(':') {
             Some((h, ks)) => (h, Some(ks)),
-            None => (text, None),
+            None => (text_without_zero, None),
         };
         let ks = ks
             .map(|ks| {
@@ -105,89 +226,66 @@ impl std::str::FromStr for AgentSpec {
                     .collect::<Result<Vec<_>>>()
             })
             .transpose()?;
-        let (kind, epsilon) = match head.split_once('=') {
-            Some((kind, e)) => (
-                kind,
+        let (name, epsilon) = match head.split_once('=') {
+            Some((name, e)) => (
+                name,
                 Some(e.parse::<f32>().map_err(|_| bad("ε must be a number"))?),
             ),
             None => (head, None),
         };
-        let one = |ks: Option<Vec<usize>>| match ks.as_deref() {
-            Some([k]) => Ok(*k),
-            _ => Err(bad("give exactly one latent size, e.g. mpc:8")),
-        };
-        let latent_planner = matches!(kind, "mpc" | "cem" | "hybrid-prox" | "hybrid-conv");
-        if zero.is_some() && !latent_planner {
+        let kind = AGENTS
+            .iter()
+            .find(|a| a.name == name)
+            .ok_or_else(|| bad("unknown agent"))?;
+        if epsilon.is_some() && !kind.epsilon {
+            return Err(bad(&format!("{name} takes no =EPS")));
+        }
+        if zero.is_some() && !kind.zero {
             return Err(bad(
                 "only the latent planners (mpc, cem, hybrid-…) take /zero=MODE",
             ));
         }
-        let zero = zero.unwrap_or_default();
-        let spec = match kind {
-            "random" | "true-cem" | "oracle" if ks.is_none() && epsilon.is_none() => match kind {
-                "random" => Self::Random,
-                "true-cem" => Self::TrueCem,
-                _ => Self::Oracle,
-            },
-            "mpc" if epsilon.is_none() => Self::Mpc { k: one(ks)?, zero },
-            "cem" if epsilon.is_none() => Self::Cem { k: one(ks)?, zero },
-            "latent-cem" if epsilon.is_none() => Self::LatentCem { k: one(ks)? },
-            "hybrid-prox" | "hybrid-conv" => {
-                let ks = ks
-                    .filter(|k| k.len() >= 2)
-                    .ok_or_else(|| bad("a hybrid needs at least two latent sizes, coarse first"))?;
+        let ks = match (kind.models, ks) {
+            (Models::None, None) => Vec::new(),
+            (Models::None, Some(_)) => return Err(bad(&format!("{name} takes no models"))),
+            (Models::One, Some(ks)) if ks.len() == 1 => ks,
+            (Models::One, _) => return Err(bad("give exactly one latent size, e.g. mpc:8")),
+            (Models::CoarseToFine, Some(ks)) if ks.len() >= 2 => {
                 if ks.windows(2).any(|w| w[0] >= w[1]) {
                     return Err(bad("latent sizes must grow from coarse to fine"));
                 }
-                let criterion = if kind == "hybrid-prox" {
-                    Criterion::Prox
-                } else {
-                    Criterion::Conv
-                };
-                Self::Hybrid {
-                    criterion,
-                    epsilon,
-                    ks,
-                    zero,
-                }
+                ks
             }
-            _ => return Err(bad("unknown agent")),
+            (Models::CoarseToFine, _) => {
+                return Err(bad(
+                    "a hybrid needs at least two latent sizes, coarse first",
+                ));
+            }
         };
-        Ok(spec)
+        Ok(Self {
+            kind: KindRef(kind),
+            ks,
+            epsilon,
+            zero: zero.unwrap_or_default(),
+        })
     }
 }
 
 impl fmt::Display for AgentSpec {
     /// The canonical spelling (what result records store).
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Random => write!(f, "random"),
-            Self::Mpc { k, .. } => write!(f, "mpc:{k}"),
-            Self::Cem { k, .. } => write!(f, "cem:{k}"),
-            Self::Hybrid {
-                criterion,
-                epsilon,
-                ks,
-                ..
-            } => {
-                let c = match criterion {
-                    Criterion::Prox => "prox",
-                    Criterion::Conv => "conv",
-                };
-                let ks: Vec<String> = ks.iter().map(usize::to_string).collect();
-                match epsilon {
-                    Some(e) => write!(f, "hybrid-{c}={e}:{}", ks.join(",")),
-                    None => write!(f, "hybrid-{c}:{}", ks.join(",")),
-                }
-            }
-            Self::TrueCem => write!(f, "true-cem"),
-            Self::LatentCem { k } => write!(f, "latent-cem:{k}"),
-            Self::Oracle => write!(f, "oracle"),
-        }?;
-        match self.zero() {
-            Some(z) if z != ZeroAction::Exact => write!(f, "/zero={z}"),
-            _ => Ok(()),
+        write!(f, "{}", self.kind.0.name)?;
+        if let Some(e) = self.epsilon {
+            write!(f, "={e}")?;
         }
+        if !self.ks.is_empty() {
+            let ks: Vec<String> = self.ks.iter().map(usize::to_string).collect();
+            write!(f, ":{}", ks.join(","))?;
+        }
+        if self.zero != ZeroAction::Exact {
+            write!(f, "/zero={}", self.zero)?;
+        }
+        Ok(())
     }
 }
 
@@ -196,9 +294,6 @@ impl fmt::Display for AgentSpec {
 pub fn file_stem(spec: &str) -> String {
     spec.replace([':', ',', '=', '/'], "_")
 }
-
-/// Every agent spelling, for messages and `--help`.
-pub const AGENT_SPELLINGS: &str = "random, mpc:K, cem:K, hybrid-prox:K1,K2, hybrid-conv=EPS:K1,K2 (latent planners take /zero=exact|model|relative), true-cem, latent-cem:K or oracle";
 
 /// Where agents find their models, and the settings of the environments they plan in.
 #[derive(Debug, Clone)]
@@ -210,87 +305,125 @@ pub struct AgentContext {
 }
 
 impl AgentSpec {
-    /// Whether the agent can run on `task` (the oracle plays only the tracking tasks it makes
-    /// forwards: ClothFold).
+    /// The row of [`AGENTS`] this spec names.
+    pub fn kind(&self) -> &'static AgentKind {
+        self.kind.0
+    }
+
+    /// Whether the agent can run on `task`.
     pub fn applies_to(&self, task: &EnvSpec) -> bool {
-        !matches!(self, Self::Oracle)
-            || task
-                .task
-                .tracking
-                .is_some_and(|t| t.direction() == drape_envs::tasks::Direction::Forward)
+        (self.kind.0.applies_to)(task)
     }
 
     /// How a latent planner scores the zero action (`None` for the other agents).
     pub fn zero(&self) -> Option<ZeroAction> {
-        match self {
-            Self::Mpc { zero, .. } | Self::Cem { zero, .. } | Self::Hybrid { zero, .. } => {
-                Some(*zero)
-            }
-            _ => None,
-        }
+        self.kind.0.zero.then_some(self.zero)
     }
 
     /// Latent sizes of the models the agent needs.
     pub fn latent_sizes(&self) -> Vec<usize> {
-        match self {
-            Self::Mpc { k, .. } | Self::Cem { k, .. } | Self::LatentCem { k } => vec![*k],
-            Self::Hybrid { ks, .. } => ks.clone(),
-            _ => Vec::new(),
-        }
+        self.ks.clone()
     }
 
     /// Builds the agent for `task`.
     pub fn build(&self, task: &EnvSpec, context: &AgentContext) -> Result<Box<dyn Agent>> {
-        let scene = task.task.scene;
-        let model = |k: usize| -> Result<Box<dyn LatentModel>> {
-            Ok(Box::new(CfmLatent::load(&find_model(
-                &context.models,
-                scene,
-                k,
-            )?)?))
-        };
-        Ok(match self {
-            Self::Random => Box::new(RandomAgent::new()),
-            Self::Mpc { k, zero } => {
-                Box::new(MpcAgent::new(model(*k)?, MpcConfig::default())?.with_zero(*zero))
-            }
-            Self::Cem { k, zero } => {
-                Box::new(CemAgent::new(model(*k)?, CemConfig::default())?.with_zero(*zero))
-            }
-            Self::Hybrid {
-                criterion,
-                epsilon,
-                ks,
-                zero,
-            } => {
-                let config = match epsilon {
-                    Some(e) => HybridConfig {
-                        epsilon: *e,
-                        ..HybridConfig::thesis(*criterion)
-                    },
-                    None => HybridConfig::calibrated(
-                        *criterion,
-                        &latent_scale(&find_model(&context.models, scene, ks[0])?, self)?,
-                    ),
-                };
-                let models = ks.iter().map(|&k| model(k)).collect::<Result<Vec<_>>>()?;
-                Box::new(HybridAgent::new(models, config)?.with_zero(*zero))
-            }
-            Self::TrueCem => {
-                let sim = drape_oracle::make(&task.id, &context.env_config)?;
-                Box::new(TrueDynamicsCem::new(sim, TrueDynamicsCem::small())?)
-            }
-            Self::LatentCem { k } => {
-                let sim = drape_oracle::make(&task.id, &context.env_config)?;
-                Box::new(TrueDynamicsCem::latent(
-                    sim,
-                    TrueDynamicsCem::small(),
-                    model(*k)?,
-                )?)
-            }
-            Self::Oracle => Box::new(OracleAgent::for_env(task)?),
-        })
+        (self.kind.0.build)(self, task, context)
     }
+
+    /// The shipped model of latent size `k` for `task`'s scene.
+    fn model(
+        &self,
+        k: usize,
+        task: &EnvSpec,
+        context: &AgentContext,
+    ) -> Result<Box<dyn LatentModel>> {
+        let dir = find_model(&context.models, task.task.scene, k)?;
+        Ok(Box::new(CfmLatent::load(&dir)?))
+    }
+}
+
+fn any_task(_: &EnvSpec) -> bool {
+    true
+}
+
+fn forward_tracking_task(task: &EnvSpec) -> bool {
+    task.task
+        .tracking
+        .is_some_and(|t| t.direction() == drape_envs::tasks::Direction::Forward)
+}
+
+fn build_random(_: &AgentSpec, _: &EnvSpec, _: &AgentContext) -> Result<Box<dyn Agent>> {
+    Ok(Box::new(RandomAgent::new()))
+}
+
+fn build_mpc(spec: &AgentSpec, task: &EnvSpec, context: &AgentContext) -> Result<Box<dyn Agent>> {
+    let model = spec.model(spec.ks[0], task, context)?;
+    Ok(Box::new(
+        MpcAgent::new(model, MpcConfig::default())?.with_zero(spec.zero),
+    ))
+}
+
+fn build_cem(spec: &AgentSpec, task: &EnvSpec, context: &AgentContext) -> Result<Box<dyn Agent>> {
+    let model = spec.model(spec.ks[0], task, context)?;
+    Ok(Box::new(
+        CemAgent::new(model, CemConfig::default())?.with_zero(spec.zero),
+    ))
+}
+
+fn build_hybrid(
+    spec: &AgentSpec,
+    task: &EnvSpec,
+    context: &AgentContext,
+) -> Result<Box<dyn Agent>> {
+    let criterion = if spec.kind.0.name == "hybrid-prox" {
+        Criterion::Prox
+    } else {
+        Criterion::Conv
+    };
+    let config = match spec.epsilon {
+        Some(e) => HybridConfig {
+            epsilon: e,
+            ..HybridConfig::thesis(criterion)
+        },
+        None => {
+            let coarse = find_model(&context.models, task.task.scene, spec.ks[0])?;
+            HybridConfig::calibrated(criterion, &latent_scale(&coarse, spec)?)
+        }
+    };
+    let models = spec
+        .ks
+        .iter()
+        .map(|&k| spec.model(k, task, context))
+        .collect::<Result<Vec<_>>>()?;
+    Ok(Box::new(
+        HybridAgent::new(models, config)?.with_zero(spec.zero),
+    ))
+}
+
+fn build_true_cem(_: &AgentSpec, task: &EnvSpec, context: &AgentContext) -> Result<Box<dyn Agent>> {
+    let sim = drape_oracle::make(&task.id, &context.env_config)?;
+    Ok(Box::new(TrueDynamicsCem::new(
+        sim,
+        TrueDynamicsCem::small(),
+    )?))
+}
+
+fn build_latent_cem(
+    spec: &AgentSpec,
+    task: &EnvSpec,
+    context: &AgentContext,
+) -> Result<Box<dyn Agent>> {
+    let sim = drape_oracle::make(&task.id, &context.env_config)?;
+    let model = spec.model(spec.ks[0], task, context)?;
+    Ok(Box::new(TrueDynamicsCem::latent(
+        sim,
+        TrueDynamicsCem::small(),
+        model,
+    )?))
+}
+
+fn build_oracle(_: &AgentSpec, task: &EnvSpec, _: &AgentContext) -> Result<Box<dyn Agent>> {
+    Ok(Box::new(OracleAgent::for_env(task)?))
 }
 
 /// The measured latent scale of the checkpoint in `dir`, which `spec` (a hybrid without an
@@ -366,22 +499,22 @@ mod tests {
         let exact: AgentSpec = "mpc:8/zero=exact".parse().unwrap();
         assert_eq!(exact, "mpc:8".parse().unwrap());
         assert_eq!(exact.to_string(), "mpc:8");
+        let relative: AgentSpec = "mpc:8/zero=relative".parse().unwrap();
         assert_eq!(
-            "mpc:8/zero=relative".parse::<AgentSpec>().unwrap(),
-            AgentSpec::Mpc {
-                k: 8,
-                zero: ZeroAction::Relative
-            }
+            (
+                relative.kind().name,
+                relative.ks.as_slice(),
+                relative.zero()
+            ),
+            ("mpc", &[8][..], Some(ZeroAction::Relative))
         );
+        let hybrid: AgentSpec = "hybrid-prox=4:8,32".parse().unwrap();
         assert_eq!(
-            "hybrid-prox=4:8,32".parse::<AgentSpec>().unwrap(),
-            AgentSpec::Hybrid {
-                criterion: Criterion::Prox,
-                epsilon: Some(4.0),
-                ks: vec![8, 32],
-                zero: ZeroAction::Exact,
-            }
+            (hybrid.kind().name, hybrid.epsilon, hybrid.latent_sizes()),
+            ("hybrid-prox", Some(4.0), vec![8, 32])
         );
+        assert_eq!(hybrid.zero(), Some(ZeroAction::Exact));
+        assert_eq!("true-cem".parse::<AgentSpec>().unwrap().zero(), None);
     }
 
     #[test]
@@ -397,6 +530,8 @@ mod tests {
             "mpc:8/zero=thesis",
             "random/zero=model",
             "latent-cem",
+            "mpc=3:8",
+            "true-cem:8",
         ] {
             let err = text.parse::<AgentSpec>().unwrap_err().to_string();
             assert!(
@@ -404,6 +539,25 @@ mod tests {
                 "{err}"
             );
         }
+    }
+
+    #[test]
+    fn every_row_of_the_table_parses_from_its_usage_and_is_in_the_help() {
+        let help = agents_help();
+        for kind in AGENTS {
+            let example = kind
+                .usage
+                .replace("[=EPS]", "")
+                .replace("K1,K2", "8,32")
+                .replace('K', "8");
+            let spec: AgentSpec = example.parse().unwrap_or_else(|e| panic!("{example}: {e}"));
+            assert_eq!(spec.kind().name, kind.name);
+            assert_eq!(spec.to_string(), example);
+            assert!(help.contains(kind.usage) && help.contains(kind.help));
+            assert!(agent_spellings().contains(kind.usage));
+        }
+        let names: std::collections::HashSet<_> = AGENTS.iter().map(|a| a.name).collect();
+        assert_eq!(names.len(), AGENTS.len(), "agent names are unique");
     }
 
     #[test]

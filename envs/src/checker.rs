@@ -1,10 +1,12 @@
-//! `check_env`: the conformance test every registered environment passes, as a library
-//! function so that new environments (and the real robot's) can run it too.
+//! `check_env` and `check_stateful_env`: the conformance tests every registered environment
+//! passes, as library functions so that new environments (and the real robot's) can run them
+//! too. Each checks one trait's contract: [`check_env`] the [`Env`] one, which any pick-pull
+//! env can run; [`check_stateful_env`] adds the [`StatefulEnv`] one.
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use crate::env::Env;
+use crate::env::{Env, StatefulEnv};
 use crate::error::{EnvError, Result};
 use crate::obs::Observation;
 use crate::pickpull::PickPull;
@@ -44,7 +46,7 @@ fn rollout<E: Env<Obs = Observation, Act = PickPull>>(
     seed: u64,
     steps: usize,
 ) -> Result<Vec<(Observation, f64, bool)>> {
-    let (obs, _) = env.reset(Some(seed), None)?;
+    let (obs, _) = env.reset(Some(seed))?;
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut out = vec![(obs.clone(), 0.0, false)];
     let mut last = obs;
@@ -61,9 +63,16 @@ fn rollout<E: Env<Obs = Observation, Act = PickPull>>(
     Ok(out)
 }
 
-/// Checks the `Env` contract on `env`: determinism under a seed, observations inside their
-/// space, non-constant observations, randomised initial states, rejection of bad actions without
-/// a state change, exact state save/restore, and `TimeLimit` truncation.
+/// Actions every env must reject: a NaN and an out-of-range component.
+const BAD_ACTIONS: [[f32; 6]; 2] = [
+    [f32::NAN, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.0, 0.0, 0.0, 0.0, 2.0, 0.0],
+];
+
+/// Checks the [`Env`] contract on a pick-pull env: determinism under a seed, observations inside
+/// their space, non-constant observations, randomised (or fixed) initial states, rejection of
+/// bad actions, and `TimeLimit` truncation. Envs that save states also run
+/// [`check_stateful_env`].
 pub fn check_env<E: Env<Obs = Observation, Act = PickPull>>(
     env: &mut E,
     opts: &CheckOptions,
@@ -104,7 +113,7 @@ pub fn check_env<E: Env<Obs = Observation, Act = PickPull>>(
         )));
     }
     // randomised (or fixed) initial states
-    let (other, _) = env.reset(Some(opts.seed + 1), None)?;
+    let (other, _) = env.reset(Some(opts.seed + 1))?;
     if opts.random_start && other == *first {
         return Err(fail(format!(
             "seeds {} and {} gave the same initial observation",
@@ -117,37 +126,15 @@ pub fn check_env<E: Env<Obs = Observation, Act = PickPull>>(
             "a fixed-start task gave different initial states for different seeds".into(),
         ));
     }
-    // bad actions are rejected and change nothing
-    let before = env.get_state()?;
-    for bad in [
-        [f32::NAN, 0.0, 0.0, 0.0, 0.0, 0.0],
-        [0.0, 0.0, 0.0, 0.0, 2.0, 0.0],
-    ] {
+    // bad actions are rejected
+    for bad in BAD_ACTIONS {
         if env.step(&PickPull(bad)).is_ok() {
             return Err(fail(format!("the action {bad:?} was accepted")));
         }
     }
-    if env.get_state()? != before {
-        return Err(fail("a rejected action changed the state".into()));
-    }
-    // save / restore gives bit-identical continuations
-    let mut rng = ChaCha8Rng::seed_from_u64(opts.seed + 7);
-    let actions: Vec<PickPull> = (0..2)
-        .map(|_| PickPullSpace.sample_on_mask(&other, &mut rng))
-        .collect();
-    let run = |env: &mut E| -> Result<Vec<Observation>> {
-        actions.iter().map(|a| env.step(a).map(|s| s.obs)).collect()
-    };
-    let first_run = run(env)?;
-    env.set_state(&before)?;
-    if run(env)? != first_run {
-        return Err(fail(
-            "replaying the same actions from a restored state gave different observations".into(),
-        ));
-    }
     // TimeLimit truncates exactly at the horizon
     if let Some(h) = opts.horizon {
-        let (obs, _) = env.reset(Some(opts.seed), None)?;
+        let (obs, _) = env.reset(Some(opts.seed))?;
         // an action that picks off the object changes nothing, so only the time limit can end
         // the episode
         let (row, col) = obs
@@ -177,6 +164,56 @@ pub fn check_env<E: Env<Obs = Observation, Act = PickPull>>(
                 "step() after truncation was accepted; it must ask for reset()".into(),
             ));
         }
+    }
+    Ok(())
+}
+
+/// Runs [`check_env`], then checks the [`StatefulEnv`] contract: a rejected action leaves the
+/// state unchanged, a restored state gives bit-identical continuations, and an episode started
+/// with [`StatefulEnv::reset_from`] from a saved start is the saved episode.
+pub fn check_stateful_env<E>(env: &mut E, opts: &CheckOptions) -> Result<()>
+where
+    E: StatefulEnv + Env<Obs = Observation, Act = PickPull>,
+    E::State: PartialEq,
+{
+    check_env(env, opts)?;
+    let (start, _) = env.reset(Some(opts.seed + 1))?;
+    let saved_start = env.get_state()?;
+    // rejected actions change nothing
+    for bad in BAD_ACTIONS {
+        if env.step(&PickPull(bad)).is_ok() {
+            return Err(fail(format!("the action {bad:?} was accepted")));
+        }
+    }
+    if env.get_state()? != saved_start {
+        return Err(fail("a rejected action changed the state".into()));
+    }
+    // save / restore gives bit-identical continuations
+    let mut rng = ChaCha8Rng::seed_from_u64(opts.seed + 7);
+    let actions: Vec<PickPull> = (0..2)
+        .map(|_| PickPullSpace.sample_on_mask(&start, &mut rng))
+        .collect();
+    let run = |env: &mut E| -> Result<Vec<Observation>> {
+        actions.iter().map(|a| env.step(a).map(|s| s.obs)).collect()
+    };
+    let first_run = run(env)?;
+    env.set_state(&saved_start)?;
+    if run(env)? != first_run {
+        return Err(fail(
+            "replaying the same actions from a restored state gave different observations".into(),
+        ));
+    }
+    // an episode started from the saved start is the saved episode
+    let (again, _) = env.reset_from(None, &saved_start)?;
+    if again != start || env.elapsed_steps() != 0 {
+        return Err(fail(
+            "reset_from(the state saved right after a reset) did not give that reset's observation at step 0".into(),
+        ));
+    }
+    if run(env)? != first_run {
+        return Err(fail(
+            "the same actions after reset_from gave different observations".into(),
+        ));
     }
     Ok(())
 }

@@ -1,17 +1,17 @@
-//! The `Env` trait: Gymnasium 1.x semantics in Rust.
+//! The `Env` trait (Gymnasium 1.x semantics in Rust) and the two capabilities some envs add:
+//! [`StatefulEnv`] (saved states) and [`GoalEnv`] (goals and sub-goals).
 //!
-//! - `reset(seed, options)` starts an episode; a `Some(seed)` reseeds the environment's RNG, a
+//! - `reset(seed)` starts an episode; a `Some(seed)` reseeds the environment's RNG, a
 //!   `None` continues its stream (the first reset of an env never seeded draws its seed from the
 //!   operating system, as Gymnasium does).
 //! - `step(action)` returns a [`Step`]: observation, reward, `terminated` (the task reached a
 //!   terminal state: success, failure, divergence) and `truncated` (a time limit: only the
 //!   [`TimeLimit`](crate::wrappers::TimeLimit) wrapper sets it).
 //! - `info` is a JSON object, so wrappers and tools can add fields and save it as is.
+//! - Gymnasium's `reset(options={"state": …})` is [`StatefulEnv::reset_from`].
 
-use serde::{Deserialize, Serialize};
-
-use crate::error::{EnvError, Result};
-use crate::registry::EnvSpec;
+use crate::env_spec::EnvSpec;
+use crate::error::Result;
 use crate::space::Space;
 
 /// Per-reset and per-step diagnostic values.
@@ -39,22 +39,17 @@ impl<O> Step<O> {
     }
 }
 
-/// Options of a reset (Gymnasium's `options` dict, typed).
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ResetOptions {
-    /// Start the episode from this saved state instead of drawing a new one.
-    #[serde(default)]
-    pub state: Option<crate::manipulation::EnvState>,
-}
-
-/// A reinforcement-learning environment.
+/// A reinforcement-learning environment: episodes of observations, actions and rewards.
+///
+/// What some environments can do beyond this lives in traits of its own, so that an env that
+/// cannot do it does not implement it (a compile-time fact, not a run-time refusal):
+/// [`StatefulEnv`] (exact save and restore) and [`GoalEnv`] (goal images and sub-goals).
 ///
 /// ```no_run
 /// use drape_envs::{make, EnvConfig, Env, Space};
 /// use rand::SeedableRng;
 /// let mut env = make("drape/SmoothCloth-v0", &EnvConfig::default())?;
-/// let (obs, _info) = env.reset(Some(0), None)?;
+/// let (obs, _info) = env.reset(Some(0))?;
 /// let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
 /// loop {
 ///     let action = env.action_space().sample(&mut rng);
@@ -72,28 +67,52 @@ pub trait Env: Send {
     type ObsSpace: Space<Self::Obs>;
     /// The space of actions.
     type ActSpace: Space<Self::Act>;
+    /// What [`Env::render`] returns: a picture of the scene.
+    type Frame: Clone + Send;
 
     /// Starts a new episode.
-    fn reset(
-        &mut self,
-        seed: Option<u64>,
-        options: Option<&ResetOptions>,
-    ) -> Result<(Self::Obs, Info)>;
+    fn reset(&mut self, seed: Option<u64>) -> Result<(Self::Obs, Info)>;
     /// Applies one action.
     fn step(&mut self, action: &Self::Act) -> Result<Step<Self::Obs>>;
     /// The observation space.
     fn observation_space(&self) -> Self::ObsSpace;
     /// The action space.
     fn action_space(&self) -> Self::ActSpace;
-    /// Renders the current state as an RGB-D frame of `size`×`size` pixels (for pictures; the
+    /// Renders the current scene as a picture about `size` pixels wide (for people; the
     /// observation itself is rendered at the configured size).
-    fn render(&mut self, size: usize) -> Result<Self::Obs>;
-    /// The goal of the current episode, if the task has one.
-    fn goal(&self) -> Option<&Self::Obs> {
+    fn render(&mut self, size: usize) -> Result<Self::Frame>;
+    /// The registry entry this env was made from, if any.
+    fn spec(&self) -> Option<&EnvSpec> {
         None
     }
+    /// Steps taken in the current episode.
+    fn elapsed_steps(&self) -> usize;
+}
+
+/// An environment whose complete state can be saved and restored bit-exactly: the same
+/// actions from a restored state give the same observations.
+pub trait StatefulEnv: Env {
+    /// A saved state (everything the episode's continuation depends on).
+    type State: Clone + Send;
+
+    /// Saves the complete state of the current episode.
+    fn get_state(&self) -> Result<Self::State>;
+    /// Restores a state saved by [`StatefulEnv::get_state`], in the middle of an episode.
+    fn set_state(&mut self, state: &Self::State) -> Result<()>;
+    /// Starts an episode from a saved state (Gymnasium's `reset(seed, options={"state": …})`):
+    /// like [`Env::reset`] with `seed`, except that the scene, goal and step count come from
+    /// `state`.
+    fn reset_from(&mut self, seed: Option<u64>, state: &Self::State) -> Result<(Self::Obs, Info)>;
+}
+
+/// A goal-conditioned environment: each episode has a goal observation, and a tracking episode
+/// has a sequence of sub-goals.
+pub trait GoalEnv: Env {
+    /// The goal of the current episode (the active sub-goal of a tracking episode), if the
+    /// episode has one.
+    fn goal(&self) -> Option<&Self::Obs>;
     /// The sub-goal sequence of a tracking episode, in order (the last is the task's target);
-    /// empty for short-horizon tasks. [`Env::goal`] is the active one.
+    /// empty for short-horizon tasks.
     fn subgoals(&self) -> &[Self::Obs] {
         &[]
     }
@@ -101,22 +120,4 @@ pub trait Env: Send {
     fn stage_budget(&self) -> Option<usize> {
         None
     }
-    /// The registry entry this env was made from, if any.
-    fn spec(&self) -> Option<&EnvSpec> {
-        None
-    }
-    /// Saves the complete state of the current episode.
-    fn get_state(&self) -> Result<crate::manipulation::EnvState> {
-        Err(EnvError::StateMismatch(
-            "this environment cannot save its state".into(),
-        ))
-    }
-    /// Restores a state saved by [`Env::get_state`].
-    fn set_state(&mut self, _state: &crate::manipulation::EnvState) -> Result<()> {
-        Err(EnvError::StateMismatch(
-            "this environment cannot restore a state".into(),
-        ))
-    }
-    /// Steps taken in the current episode.
-    fn elapsed_steps(&self) -> usize;
 }

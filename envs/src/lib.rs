@@ -3,23 +3,25 @@
 //! ```no_run
 //! use drape_envs::{make, EnvConfig, Env, PickPull};
 //! let mut env = make("drape/SmoothCloth-v0", &EnvConfig::default())?;
-//! let (obs, info) = env.reset(Some(42), None)?;
+//! let (obs, info) = env.reset(Some(42))?;
 //! println!("IoU to the flat goal: {}", info["iou"]);
 //! let step = env.step(&PickPull::new(0.0, 0.0, -1.0, 0.3, 0.3, 0.0))?;
 //! println!("grasped: {}, IoU now {}", step.info["grasped"], step.info["iou"]);
 //! # Ok::<(), drape_envs::EnvError>(())
 //! ```
 //!
-//! Layout (one concept per module): [`env`] (the trait), [`space`], [`registry`] (`make`),
-//! [`wrappers`], [`vector`], [`checker`]; the simulation: [`scenes`], [`physics`],
-//! [`pickpull`], [`mujoco_log`], [`domain`], [`tasks`], [`manipulation`] (the environment itself); the camera
-//! and pictures: [`camera`], [`render`], [`obs`]; scores: [`metrics`].
+//! Layout (one concept per module): [`env`] (the traits), [`pickpull_env`] (the pick-pull
+//! bundles agents run on), [`env_spec`], [`space`], [`registry`] (`make`), [`wrappers`],
+//! [`vector`], [`checker`]; the simulation: [`scenes`], [`physics`], [`pickpull`],
+//! [`mujoco_log`], [`randomisation`] (domain randomisation), [`tasks`], [`manipulation`] (the
+//! environment itself); the camera and pictures: [`camera`], [`render`], [`obs`]; scores:
+//! [`metrics`].
 #![deny(missing_docs)]
 
 pub mod camera;
 pub mod checker;
-pub mod domain;
 pub mod env;
+pub mod env_spec;
 pub mod error;
 pub mod manipulation;
 pub mod metrics;
@@ -27,8 +29,10 @@ pub mod mujoco_log;
 pub mod obs;
 pub mod physics;
 pub mod pickpull;
+pub mod pickpull_env;
 #[cfg(feature = "python")]
 pub mod python;
+pub mod randomisation;
 pub mod registry;
 pub mod render;
 pub mod scenes;
@@ -38,12 +42,14 @@ pub mod vector;
 pub mod wrappers;
 
 pub use camera::Camera;
-pub use checker::{CheckOptions, check_env};
-pub use env::{Env, Info, ResetOptions, Step};
+pub use checker::{CheckOptions, check_env, check_stateful_env};
+pub use env::{Env, GoalEnv, Info, StatefulEnv, Step};
+pub use env_spec::EnvSpec;
 pub use error::{EnvError, Result};
 pub use manipulation::{EnvConfig, EnvState, ManipulationEnv};
 pub use obs::Observation;
 pub use pickpull::PickPull;
-pub use registry::{EnvSpec, ManipEnv, make, make_with_references, registry};
+pub use pickpull_env::{PickPullEnv, SimEnv, SimPickPullEnv};
+pub use registry::{make, make_with_references, registry};
 pub use space::{BoxSpace, ObservationSpace, PickPullSpace, Space};
 pub use vector::{AutoReset, VectorEnv, VectorStep};

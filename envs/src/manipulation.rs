@@ -11,14 +11,14 @@ use serde::{Deserialize, Serialize};
 use serde_json::json;
 
 use crate::camera::{Camera, Vec3};
-use crate::domain::DomainParams;
-use crate::env::{Env, Info, ResetOptions, Step};
+use crate::env::{Env, GoalEnv, Info, StatefulEnv, Step};
+use crate::env_spec::EnvSpec;
 use crate::error::{EnvError, Result};
 use crate::metrics::{iou, shape_distance};
 use crate::obs::Observation;
 use crate::physics::{Physics, PhysicsState};
 use crate::pickpull::{self, PickPull};
-use crate::registry::EnvSpec;
+use crate::randomisation::DomainParams;
 use crate::render::{Geometry, Renderer, Shape, object_shapes, table_shape};
 use crate::scenes::{SceneSpec, TABLE_HALF};
 use crate::space::{ObservationSpace, PickPullSpace};
@@ -226,6 +226,27 @@ impl ManipulationEnv {
     }
 
     /// Renders the current scene through `camera`, or the observation camera when `None`.
+    /// Reseeds the RNG for a reset (`None`: continue the stream, or draw a seed from the
+    /// operating system on the first reset of an env never seeded, as Gymnasium does).
+    fn reseed(&mut self, seed: Option<u64>) {
+        match seed {
+            Some(s) => self.rng = ChaCha8Rng::seed_from_u64(s),
+            None if !self.seeded => self.rng = ChaCha8Rng::seed_from_u64(rand::rng().random()),
+            None => {}
+        }
+        self.seeded = true;
+    }
+
+    /// The first observation and info of an episode whose scene is in place.
+    fn episode_start(&mut self) -> (Observation, Info) {
+        self.needs_reset = false;
+        let obs = self.render_with(None);
+        let mut info = Info::new();
+        self.metrics_info(&obs, self.elapsed, &mut info);
+        self.obs = Some(obs.clone());
+        (obs, info)
+    }
+
     fn render_with(&mut self, camera: Option<&Camera>) -> Observation {
         let shapes = self.shapes();
         self.renderer.render(
@@ -362,28 +383,18 @@ impl Env for ManipulationEnv {
     type Act = PickPull;
     type ObsSpace = ObservationSpace;
     type ActSpace = PickPullSpace;
+    type Frame = Observation;
 
-    fn reset(
-        &mut self,
-        seed: Option<u64>,
-        options: Option<&ResetOptions>,
-    ) -> Result<(Observation, Info)> {
-        match seed {
-            Some(s) => self.rng = ChaCha8Rng::seed_from_u64(s),
-            None if !self.seeded => self.rng = ChaCha8Rng::seed_from_u64(rand::rng().random()),
-            None => {}
-        }
-        self.seeded = true;
-        if let Some(state) = options.and_then(|o| o.state.as_ref()) {
-            self.set_state(state)?;
-        } else if self.task.start == Start::Reference {
+    fn reset(&mut self, seed: Option<u64>) -> Result<(Observation, Info)> {
+        self.reseed(seed);
+        if self.task.start == Start::Reference {
             if self.references.is_empty() {
                 let name = self
                     .task
                     .tracking
                     .map_or("this tracking task", |t| t.name());
                 return Err(EnvError::Config(format!(
-                    "{name} starts from oracle demonstrations and this env has none: build it with drape_oracle::make, or reset with ResetOptions {{ state }} from a demonstration (drape oracle generate)"
+                    "{name} starts from oracle demonstrations and this env has none: build it with drape_oracle::make, or start it with reset_from and the start state of a demonstration (drape oracle generate)"
                 )));
             }
             let pick = self.rng.random_range(0..self.references.len());
@@ -401,12 +412,7 @@ impl Env for ManipulationEnv {
             self.draw_configuration(self.task.start);
             self.elapsed = 0;
         }
-        self.needs_reset = false;
-        let obs = self.render_with(None);
-        let mut info = Info::new();
-        self.metrics_info(&obs, self.elapsed, &mut info);
-        self.obs = Some(obs.clone());
-        Ok((obs, info))
+        Ok(self.episode_start())
     }
 
     fn step(&mut self, action: &PickPull) -> Result<Step<Observation>> {
@@ -477,6 +483,16 @@ impl Env for ManipulationEnv {
         Ok(self.render_with(Some(&camera)))
     }
 
+    fn spec(&self) -> Option<&EnvSpec> {
+        self.spec.as_ref()
+    }
+
+    fn elapsed_steps(&self) -> usize {
+        self.elapsed
+    }
+}
+
+impl GoalEnv for ManipulationEnv {
     fn goal(&self) -> Option<&Observation> {
         self.active_goal(self.elapsed).map(|g| g.0)
     }
@@ -490,10 +506,10 @@ impl Env for ManipulationEnv {
     fn stage_budget(&self) -> Option<usize> {
         self.tracking.as_ref().map(|t| t.budget)
     }
+}
 
-    fn spec(&self) -> Option<&EnvSpec> {
-        self.spec.as_ref()
-    }
+impl StatefulEnv for ManipulationEnv {
+    type State = EnvState;
 
     fn get_state(&self) -> Result<EnvState> {
         let (goal, goal_vertices) = self
@@ -522,7 +538,9 @@ impl Env for ManipulationEnv {
         Ok(())
     }
 
-    fn elapsed_steps(&self) -> usize {
-        self.elapsed
+    fn reset_from(&mut self, seed: Option<u64>, state: &EnvState) -> Result<(Observation, Info)> {
+        self.reseed(seed);
+        self.set_state(state)?;
+        Ok(self.episode_start())
     }
 }

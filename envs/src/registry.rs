@@ -3,38 +3,13 @@
 //! `make` always builds the same stack: `ActionChecker(TimeLimit(ManipulationEnv))`. Versions
 //! bump whenever dynamics, observations or rewards change, so results stay comparable per id.
 
-use serde::{Deserialize, Serialize};
-
-use crate::env::Env;
+pub use crate::env_spec::EnvSpec;
 use crate::error::{EnvError, Result};
-use crate::manipulation::{EnvConfig, ManipulationEnv};
-use crate::obs::Observation;
-use crate::pickpull::PickPull;
+use crate::manipulation::{EnvConfig, EnvState, ManipulationEnv};
+use crate::pickpull_env::SimEnv;
 use crate::scenes::SceneKind;
-use crate::space::{ObservationSpace, PickPullSpace};
 use crate::tasks::{Goal, Start, TaskSpec, TrackingTask};
 use crate::wrappers::{ActionChecker, TimeLimit};
-
-/// A registered environment.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct EnvSpec {
-    /// The id, e.g. `drape/SmoothCloth-v0`.
-    pub id: String,
-    /// One line saying what the task is.
-    pub description: String,
-    /// The task.
-    pub task: TaskSpec,
-}
-
-/// The type `make` returns: any manipulation environment behind the standard wrappers.
-pub type ManipEnv = Box<
-    dyn Env<
-            Obs = Observation,
-            Act = PickPull,
-            ObsSpace = ObservationSpace,
-            ActSpace = PickPullSpace,
-        >,
->;
 
 /// Seed of the fixed start of the "-X" variants.
 pub const FIXED_START_SEED: u64 = 2020;
@@ -122,29 +97,32 @@ pub fn spec(id: &str) -> Result<EnvSpec> {
 /// Builds the environment registered as `id` with `config`, wrapped in the standard stack.
 ///
 /// Tracking tasks (`drape/RopeUnloop-v0`, `drape/ClothUnfoldI-v0`, …) start from reference
-/// demonstrations: build them with [`make_with_references`] (or `drape_oracle::make`, which
-/// makes the references with the oracle), or reset them with
-/// [`ResetOptions::state`](crate::ResetOptions) taken from a stored demonstration.
+/// demonstrations, so `make` refuses them with the fix in the error: build them with
+/// [`make_with_references`] or `drape_oracle::make` (which makes the references with the
+/// oracle).
 ///
 /// ```no_run
 /// let env = drape_envs::make("drape/FlattenRope-v0", &drape_envs::EnvConfig::default())?;
 /// # Ok::<(), drape_envs::EnvError>(())
 /// ```
-pub fn make(id: &str, config: &EnvConfig) -> Result<ManipEnv> {
+pub fn make(id: &str, config: &EnvConfig) -> Result<SimEnv> {
     make_with_references(id, config, Vec::new())
 }
 
 /// [`make`] for a tracking task with its reference start states (each an [`EnvState`] that
-/// carries the sub-goals, as a demonstration stores it); a reset without a state option picks
-/// one of them with the reset seed.
-///
-/// [`EnvState`]: crate::EnvState
+/// carries the sub-goals, as a demonstration stores it); a plain reset picks one of them with
+/// the reset seed.
 pub fn make_with_references(
     id: &str,
     config: &EnvConfig,
-    references: Vec<crate::EnvState>,
-) -> Result<ManipEnv> {
+    references: Vec<EnvState>,
+) -> Result<SimEnv> {
     let spec = spec(id)?;
+    if spec.task.start == Start::Reference && references.is_empty() {
+        return Err(EnvError::Config(format!(
+            "{id} starts from oracle demonstrations and none were given: build it with drape_oracle::make (the oracle makes its reference demonstration), or with drape_envs::make_with_references and the start states of demonstrations written by `drape oracle generate`"
+        )));
+    }
     let max_steps = config.max_episode_steps.unwrap_or(spec.task.horizon);
     let base = ManipulationEnv::new(spec.task.clone(), config.clone())?
         .with_spec(spec)

@@ -208,7 +208,7 @@ fn serve<E: Env>(
     while let Ok(command) = commands.recv() {
         let reply = match command {
             Command::Reset(seed) => env
-                .reset(seed, None)
+                .reset(seed)
                 .map(|(o, info)| (o, 0.0, false, false, info, None)),
             Command::Step(a) => env.step(&a).and_then(
                 |Step {
@@ -219,7 +219,7 @@ fn serve<E: Env>(
                      info,
                  }| {
                     if mode == AutoReset::SameStep && (terminated || truncated) {
-                        let (reset_obs, reset_info) = env.reset(None, None)?;
+                        let (reset_obs, reset_info) = env.reset(None)?;
                         Ok((
                             reset_obs,
                             reward,

@@ -7,7 +7,7 @@ use drape_envs::{Env, EnvConfig, EnvError, PickPull, make};
 #[test]
 fn nan_inf_and_out_of_range_actions_are_rejected_without_a_state_change() {
     let mut env = make("drape/FlattenRope-v0", &EnvConfig::default()).unwrap();
-    env.reset(Some(0), None).unwrap();
+    env.reset(Some(0)).unwrap();
     let before = env.get_state().unwrap();
     let cases = [
         (
@@ -49,7 +49,7 @@ fn step_before_reset_asks_for_reset() {
 #[test]
 fn a_pick_off_the_object_grasps_nothing_and_says_so() {
     let mut env = make("drape/FlattenRopeX-v0", &EnvConfig::default()).unwrap();
-    let (obs, _) = env.reset(Some(0), None).unwrap();
+    let (obs, _) = env.reset(Some(0)).unwrap();
     let (r, c) = obs
         .mask
         .indexed_iter()

@@ -1,9 +1,9 @@
-//! Every registered environment passes `check_env`: determinism under a seed, observations in
+//! Every registered environment passes `check_stateful_env`: determinism under a seed, observations in
 //! their space, non-constant observations, randomised (or fixed) initial states, rejected bad
 //! actions, exact state restore, and `TimeLimit` truncation at the task's horizon.
 
 use drape_envs::tasks::Start;
-use drape_envs::{CheckOptions, EnvConfig, check_env, make, registry};
+use drape_envs::{CheckOptions, EnvConfig, check_stateful_env, make, registry};
 
 fn conform(id: &str) {
     let spec = registry()
@@ -17,7 +17,7 @@ fn conform(id: &str) {
         random_start: spec.task.start == Start::Random,
         horizon: Some(spec.task.horizon),
     };
-    check_env(&mut env, &opts).unwrap_or_else(|e| panic!("{id}: {e}"));
+    check_stateful_env(&mut env, &opts).unwrap_or_else(|e| panic!("{id}: {e}"));
 }
 
 #[test]
@@ -65,16 +65,16 @@ fn domain_randomisation_changes_pictures_but_not_the_mask_semantics() {
         ..EnvConfig::default()
     };
     let mut env = make("drape/FlattenRopeX-v0", &config).unwrap();
-    let (a, _) = env.reset(Some(1), None).unwrap();
-    let (b, _) = env.reset(Some(2), None).unwrap();
+    let (a, _) = env.reset(Some(1)).unwrap();
+    let (b, _) = env.reset(Some(2)).unwrap();
     assert_ne!(
         a.rgb, b.rgb,
         "different seeds draw different lighting and colours"
     );
-    let (a2, _) = env.reset(Some(1), None).unwrap();
+    let (a2, _) = env.reset(Some(1)).unwrap();
     assert_eq!(a, a2, "the same seed draws the same domain");
     let mut plain = make("drape/FlattenRopeX-v0", &EnvConfig::default()).unwrap();
-    let (p, _) = plain.reset(Some(1), None).unwrap();
+    let (p, _) = plain.reset(Some(1)).unwrap();
     assert_ne!(p.rgb, a.rgb);
     assert!(a.mask_area() > 0 && b.mask_area() > 0);
 }

@@ -10,7 +10,7 @@ use drape_envs::scenes::{SceneKind, cloth};
 /// Lifts cloth corner `from` over the opposite corner `to` in one action and checks the fold.
 fn fold(from: (usize, usize), to: (usize, usize)) {
     let mut env = flat_env(SceneKind::Cloth);
-    let (flat, _) = env.reset(Some(0), None).unwrap();
+    let (flat, _) = env.reset(Some(0)).unwrap();
     let target = env.vertices()[cloth::vertex(to.0, to.1)];
     let a = pull_to(
         &env,
@@ -99,7 +99,7 @@ fn crosses(a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3]) -> bool {
 #[test]
 fn rope_bends_into_a_loop_that_lies_over_itself() {
     let mut env = flat_env(SceneKind::Rope);
-    let (mut obs, _) = env.reset(Some(0), None).unwrap();
+    let (mut obs, _) = env.reset(Some(0)).unwrap();
     let end = drape_envs::scenes::rope::VERTICES - 1;
     // carry the free end up, around and back across the rope, in pulls of at most γ per axis
     let waypoints = [

@@ -79,7 +79,7 @@ fn the_env_terminates_a_diverged_step_and_says_why() {
         .unwrap()
         .task;
     let mut env = ManipulationEnv::new(task, EnvConfig::default()).unwrap();
-    let (obs, _) = env.reset(Some(3), None).unwrap();
+    let (obs, _) = env.reset(Some(3)).unwrap();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
     env.physics_mut().set_vertex_force(40, [0.0, 0.0, 1e25]);
     let action = PickPullSpace.sample_on_mask(&obs, &mut rng);
@@ -94,7 +94,7 @@ fn the_env_terminates_a_diverged_step_and_says_why() {
     assert!(matches!(env.step(&action), Err(EnvError::NeedsReset(_))));
     // a fresh episode is physics again
     env.physics_mut().clear_forces();
-    let (obs, _) = env.reset(Some(3), None).unwrap();
+    let (obs, _) = env.reset(Some(3)).unwrap();
     let step = env
         .step(&PickPullSpace.sample_on_mask(&obs, &mut rng))
         .unwrap();

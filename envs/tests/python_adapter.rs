@@ -9,7 +9,9 @@ use std::sync::Once;
 use drape_envs::python::{
     GymCodec, GymSpace, GymValue, ManipulationCodec, PythonEnv, activate_venv,
 };
-use drape_envs::{CheckOptions, Env, EnvConfig, EnvError, PickPull, Space, check_env, make};
+use drape_envs::{
+    CheckOptions, Env, EnvConfig, EnvError, GoalEnv, PickPull, Space, check_stateful_env, make,
+};
 use rand::SeedableRng;
 
 fn python() {
@@ -28,8 +30,8 @@ fn cartpole_runs_through_the_generic_codec() {
     assert_eq!(env.action_space(), GymSpace::Discrete { n: 2, start: 0 });
     let space = env.observation_space();
     assert_eq!(space.shape(), vec![4]);
-    let (a, _) = env.reset(Some(0), None).unwrap();
-    let (b, _) = env.reset(Some(0), None).unwrap();
+    let (a, _) = env.reset(Some(0)).unwrap();
+    let (b, _) = env.reset(Some(0)).unwrap();
     assert_eq!(a, b, "same seed, same start");
     assert!(space.contains(&a));
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
@@ -58,7 +60,7 @@ fn python_exceptions_become_typed_errors() {
         "{err}"
     );
     let mut env = PythonEnv::<ManipulationCodec>::make("drape:drape/FlattenRope-v0").unwrap();
-    env.reset(Some(0), None).unwrap();
+    env.reset(Some(0)).unwrap();
     let err = env
         .step(&PickPull([0.0, 0.0, 0.0, 0.0, 0.0, f32::NAN]))
         .unwrap_err();
@@ -73,8 +75,8 @@ fn drape_python_env_matches_the_native_env_bit_for_bit() {
     python();
     let mut py_env = PythonEnv::<ManipulationCodec>::make("drape:drape/FlattenRope-v0").unwrap();
     let mut native = make("drape/FlattenRope-v0", &EnvConfig::default()).unwrap();
-    let (a, info_a) = py_env.reset(Some(11), None).unwrap();
-    let (b, info_b) = native.reset(Some(11), None).unwrap();
+    let (a, info_a) = py_env.reset(Some(11)).unwrap();
+    let (b, info_b) = native.reset(Some(11)).unwrap();
     assert_eq!(a, b);
     assert_eq!(info_a["iou"], info_b["iou"]);
     assert_eq!(py_env.goal(), native.goal());
@@ -95,15 +97,42 @@ fn drape_python_env_matches_the_native_env_bit_for_bit() {
 fn drape_check_env_passes_on_the_python_env() {
     python();
     let mut env = PythonEnv::<ManipulationCodec>::make("drape:drape/FlattenRope-v0").unwrap();
-    check_env(&mut env, &CheckOptions::default()).unwrap();
+    check_stateful_env(&mut env, &CheckOptions::default()).unwrap();
 }
 
 #[test]
 fn tracking_subgoals_cross_over() {
     python();
     let mut env = PythonEnv::<ManipulationCodec>::make("drape:drape/RopeUnloop-v0").unwrap();
-    env.reset(Some(0), None).unwrap();
+    env.reset(Some(0)).unwrap();
     assert_eq!(env.subgoals().len(), 4);
     assert_eq!(env.goal(), Some(&env.subgoals()[0]));
     assert_eq!(env.stage_budget(), Some(20));
+}
+
+#[test]
+fn render_returns_the_python_envs_rgb_frame_or_names_the_render_mode() {
+    python();
+    let mut plain = PythonEnv::<ManipulationCodec>::make("drape:drape/FlattenRope-v0").unwrap();
+    plain.reset(Some(3)).unwrap();
+    let err = plain.render(64).unwrap_err().to_string();
+    assert!(err.contains("render_mode=\"rgb_array\""), "{err}");
+
+    let kwargs = serde_json::json!({ "render_mode": "rgb_array" });
+    let mut env = PythonEnv::<ManipulationCodec>::make_with(
+        "drape:drape/FlattenRope-v0",
+        kwargs.as_object().unwrap(),
+    )
+    .unwrap();
+    env.reset(Some(3)).unwrap();
+    let frame = env.render(64).unwrap();
+    let (h, w, c) = frame.dim();
+    assert_eq!((c, h), (3, w), "a square RGB frame");
+    let mut native = make("drape/FlattenRope-v0", &EnvConfig::default()).unwrap();
+    native.reset(Some(3)).unwrap();
+    assert_eq!(
+        frame,
+        native.render(h).unwrap().rgb,
+        "the frame is the native env's render at the same size"
+    );
 }

@@ -19,7 +19,7 @@ fn long_run(id: &str, var: &str) {
         },
     )
     .unwrap();
-    let (mut obs, _) = env.reset(Some(0), None).unwrap();
+    let (mut obs, _) = env.reset(Some(0)).unwrap();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
     let mut divergences = Vec::new();
     for t in 0..n {
@@ -39,7 +39,7 @@ fn long_run(id: &str, var: &str) {
             eprintln!("{id}: {} actions, {} divergences", t + 1, divergences.len());
         }
         if step.terminated {
-            obs = env.reset(None, None).unwrap().0;
+            obs = env.reset(None).unwrap().0;
         }
     }
     eprintln!(

@@ -2,7 +2,7 @@
 
 mod common;
 
-use drape_envs::{Env, EnvConfig, PickPull, ResetOptions, Space, make};
+use drape_envs::{Env, EnvConfig, GoalEnv, PickPull, Space, StatefulEnv, make};
 use rand::SeedableRng;
 
 fn actions(n: usize, seed: u64) -> Vec<PickPull> {
@@ -26,13 +26,13 @@ fn on_object(obs: &drape_envs::Observation, a: PickPull) -> PickPull {
 
 fn replay_is_bit_identical(id: &str) {
     let mut env = make(id, &EnvConfig::default()).unwrap();
-    let (mut obs, _) = env.reset(Some(5), None).unwrap();
+    let (mut obs, _) = env.reset(Some(5)).unwrap();
     for a in actions(2, 1) {
         obs = env.step(&on_object(&obs, a)).unwrap().obs;
     }
     let saved = env.get_state().unwrap();
     let saved_obs = obs.clone();
-    let run = |env: &mut drape_envs::ManipEnv, mut obs: drape_envs::Observation| {
+    let run = |env: &mut drape_envs::SimEnv, mut obs: drape_envs::Observation| {
         let mut out = vec![];
         for a in actions(3, 2) {
             let s = env.step(&on_object(&obs, a)).unwrap();
@@ -58,14 +58,7 @@ fn replay_is_bit_identical(id: &str) {
     );
     // a fresh env reset from the state continues identically too
     let mut other = make(id, &EnvConfig::default()).unwrap();
-    let (o, _) = other
-        .reset(
-            None,
-            Some(&ResetOptions {
-                state: Some(restored),
-            }),
-        )
-        .unwrap();
+    let (o, _) = other.reset_from(None, &restored).unwrap();
     assert_eq!(o, saved_obs);
     assert_eq!(
         run(&mut other, saved_obs),
@@ -87,7 +80,7 @@ fn cloth_state_restore_is_exact() {
 #[test]
 fn a_rope_state_does_not_fit_the_cloth() {
     let mut rope = make("drape/FlattenRope-v0", &EnvConfig::default()).unwrap();
-    rope.reset(Some(0), None).unwrap();
+    rope.reset(Some(0)).unwrap();
     let state = rope.get_state().unwrap();
     let mut cloth = make("drape/SmoothCloth-v0", &EnvConfig::default()).unwrap();
     let err = cloth.set_state(&state).unwrap_err().to_string();
@@ -101,12 +94,12 @@ fn a_rope_state_does_not_fit_the_cloth() {
 fn same_seed_same_episode_and_unseeded_reset_continues_the_stream() {
     let mut a = make("drape/RandomRope-v0", &EnvConfig::default()).unwrap();
     let mut b = make("drape/RandomRope-v0", &EnvConfig::default()).unwrap();
-    let (a0, _) = a.reset(Some(9), None).unwrap();
-    let (b0, _) = b.reset(Some(9), None).unwrap();
+    let (a0, _) = a.reset(Some(9)).unwrap();
+    let (b0, _) = b.reset(Some(9)).unwrap();
     assert_eq!(a0, b0);
     assert_eq!(a.goal(), b.goal());
-    let (a1, _) = a.reset(None, None).unwrap();
-    let (b1, _) = b.reset(None, None).unwrap();
+    let (a1, _) = a.reset(None).unwrap();
+    let (b1, _) = b.reset(None).unwrap();
     assert_eq!(a1, b1, "unseeded resets continue the same stream");
     assert_ne!(a1, a0);
 }

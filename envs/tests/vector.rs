@@ -9,7 +9,7 @@ fn config() -> EnvConfig {
     }
 }
 
-fn vector(mode: AutoReset) -> VectorEnv<drape_envs::ManipEnv> {
+fn vector(mode: AutoReset) -> VectorEnv<drape_envs::SimEnv> {
     VectorEnv::new(2, mode, |_| make("drape/FlattenRope-v0", &config())).unwrap()
 }
 
@@ -19,7 +19,7 @@ fn sub_envs_are_seeded_like_single_envs() {
     let (obs, _) = venv.reset(Some(100)).unwrap();
     for (i, o) in obs.iter().enumerate() {
         let mut single = make("drape/FlattenRope-v0", &config()).unwrap();
-        let (s, _) = single.reset(Some(100 + i as u64), None).unwrap();
+        let (s, _) = single.reset(Some(100 + i as u64)).unwrap();
         assert_eq!(
             *o, s,
             "sub-env {i} equals a single env seeded with seed + {i}"

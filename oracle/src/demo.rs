@@ -21,6 +21,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::{OracleError, Result};
 use crate::keypoints::{Keypoint, cloth_corners, rope_endpoints};
 use crate::machine::{Decision, OracleAction, StateMachine};
+use drape_envs::StatefulEnv;
 
 /// Largest shift of the target configuration (metres per axis).
 pub const MAX_SHIFT: f64 = 0.02;

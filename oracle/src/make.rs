@@ -6,7 +6,7 @@ use std::path::Path;
 use std::sync::{Arc, Mutex, OnceLock};
 
 use drape_envs::tasks::TrackingTask;
-use drape_envs::{EnvConfig, EnvState, ManipEnv, make_with_references};
+use drape_envs::{EnvConfig, EnvState, SimEnv, make_with_references};
 
 use crate::demo::generate;
 use crate::error::Result;
@@ -44,13 +44,13 @@ pub fn default_reference(task: TrackingTask, config: &EnvConfig) -> Result<EnvSt
 /// Builds any registered env; tracking tasks get the default reference demonstration.
 ///
 /// ```no_run
-/// use drape_envs::{Env, EnvConfig};
+/// use drape_envs::{Env, EnvConfig, GoalEnv};
 /// let mut env = drape_oracle::make("drape/ClothUnfoldII-v0", &EnvConfig::default())?;
-/// let (obs, info) = env.reset(Some(0), None)?;
+/// let (obs, info) = env.reset(Some(0))?;
 /// println!("{} sub-goals, IoU to the first {}", env.subgoals().len(), info["stage_iou"]);
 /// # Ok::<(), drape_oracle::OracleError>(())
 /// ```
-pub fn make(id: &str, config: &EnvConfig) -> Result<ManipEnv> {
+pub fn make(id: &str, config: &EnvConfig) -> Result<SimEnv> {
     let spec = drape_envs::registry::spec(id)?;
     let references = match spec.task.tracking {
         Some(task) => vec![default_reference(task, config)?],
@@ -61,7 +61,7 @@ pub fn make(id: &str, config: &EnvConfig) -> Result<ManipEnv> {
 
 /// Builds a tracking env whose references are the demonstrations stored under `dir` (written
 /// by `drape oracle generate`); a seeded reset picks one of them.
-pub fn make_from_demos(id: &str, config: &EnvConfig, dir: &Path) -> Result<ManipEnv> {
+pub fn make_from_demos(id: &str, config: &EnvConfig, dir: &Path) -> Result<SimEnv> {
     let demos = load_dir(dir)?;
     let references = demos.into_iter().map(|d| d.start).collect();
     Ok(make_with_references(id, config, references)?)

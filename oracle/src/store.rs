@@ -13,8 +13,8 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use drape_envs::camera::Vec3;
-use drape_envs::domain::DomainParams;
 use drape_envs::physics::PhysicsState;
+use drape_envs::randomisation::DomainParams;
 use drape_envs::tasks::{Direction, Tracking};
 use drape_envs::{EnvState, Observation};
 use ndarray::{Array1, Array2, Array3, Array4, Axis, s};

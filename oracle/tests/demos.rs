@@ -2,8 +2,8 @@
 
 use std::path::Path;
 
-use drape_envs::tasks::TrackingTask;
-use drape_envs::{Env, EnvConfig, ResetOptions};
+use drape_envs::tasks::{TaskSpec, TrackingTask};
+use drape_envs::{Env, EnvConfig, GoalEnv, ManipulationEnv, StatefulEnv};
 use drape_oracle::store::{Manifest, ManifestEntry, load, save, save_manifest};
 use drape_oracle::{OracleError, generate, make_from_demos};
 
@@ -97,7 +97,7 @@ fn tracking_env_resets_exactly_from_a_stored_demonstration() {
     )
     .unwrap();
     let mut from_disk = make_from_demos(&task.id(), &config, &set).unwrap();
-    let (obs, info) = from_disk.reset(Some(11), None).unwrap();
+    let (obs, info) = from_disk.reset(Some(11)).unwrap();
     assert_eq!(
         obs, demo.start_obs,
         "the episode starts bit-identical to the demonstration"
@@ -110,11 +110,8 @@ fn tracking_env_resets_exactly_from_a_stored_demonstration() {
     );
     assert_eq!(info["stage"], 0);
     // the same actions from the in-memory state and from the stored one give identical frames
-    let mut in_memory = drape_envs::make(&task.id(), &config).unwrap();
-    let options = ResetOptions {
-        state: Some(demo.start.clone()),
-    };
-    let (obs2, _) = in_memory.reset(Some(0), Some(&options)).unwrap();
+    let mut in_memory = drape_oracle::make(&task.id(), &config).unwrap();
+    let (obs2, _) = in_memory.reset_from(Some(0), &demo.start).unwrap();
     assert_eq!(obs2, obs);
     let budget = from_disk.stage_budget().unwrap();
     assert_eq!(budget, 20);
@@ -137,19 +134,24 @@ fn tracking_env_resets_exactly_from_a_stored_demonstration() {
 }
 
 #[test]
-fn tracking_env_without_references_says_how_to_get_them() {
-    let mut env = drape_envs::make("drape/ClothFold-v0", &EnvConfig::default()).unwrap();
-    let err = env.reset(Some(0), None).unwrap_err().to_string();
-    assert!(
-        err.contains("drape_oracle::make") && err.contains("drape oracle generate"),
-        "{err}"
-    );
-    // a short-horizon state is refused by a tracking env, and the other way round
+fn tracking_ids_without_references_are_refused_with_the_fix() {
+    let says_how =
+        |err: &str| err.contains("drape_oracle::make") && err.contains("drape oracle generate");
+    let err = match drape_envs::make("drape/ClothFold-v0", &EnvConfig::default()) {
+        Ok(_) => panic!("make built a tracking env without references"),
+        Err(e) => e.to_string(),
+    };
+    assert!(says_how(&err), "{err}");
+    // the bare env refuses a plain reset the same way
+    let task = TaskSpec::tracking(TrackingTask::ClothFold);
+    let mut env = ManipulationEnv::new(task, EnvConfig::default()).unwrap();
+    let err = env.reset(Some(0)).unwrap_err().to_string();
+    assert!(says_how(&err), "{err}");
+    // a short-horizon state is refused by a tracking env
     let mut short = drape_envs::make("drape/SmoothCloth-v0", &EnvConfig::default()).unwrap();
-    short.reset(Some(0), None).unwrap();
+    short.reset(Some(0)).unwrap();
     let state = short.get_state().unwrap();
-    let options = ResetOptions { state: Some(state) };
-    let err = env.reset(Some(0), Some(&options)).unwrap_err().to_string();
+    let err = env.reset_from(Some(0), &state).unwrap_err().to_string();
     assert!(err.contains("no sub-goals"), "{err}");
 }
 
@@ -165,7 +167,7 @@ fn conform(id: &str) {
         horizon: (spec.task.scene == drape_envs::scenes::SceneKind::Rope)
             .then_some(spec.task.horizon),
     };
-    drape_envs::check_env(&mut env, &opts).unwrap_or_else(|e| panic!("{id}: {e}"));
+    drape_envs::check_stateful_env(&mut env, &opts).unwrap_or_else(|e| panic!("{id}: {e}"));
     // after a reset the env carries its sub-goals
     assert_eq!(
         spec.task.horizon,

@@ -143,7 +143,7 @@ fn rope_endpoints_are_found_within_two_pixels() {
     }
     let mut random = env(SceneKind::Rope, Start::Random);
     for seed in 0..FRAMES {
-        let (obs, _) = random.reset(Some(seed), None).unwrap();
+        let (obs, _) = random.reset(Some(seed)).unwrap();
         tally(&random, &obs);
     }
     eprintln!(

@@ -45,12 +45,12 @@ pub fn rust_step_loop(
         let start = Instant::now();
         let cpu = thread_cpu_seconds();
         let mut total = 0.0;
-        env.reset(Some(seed), None)?;
+        env.reset(Some(seed))?;
         for a in &actions {
             let step = env.step(a)?;
             total += step.reward;
             if step.done() {
-                env.reset(None, None)?;
+                env.reset(None)?;
             }
         }
         Ok((

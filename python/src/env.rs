@@ -2,7 +2,7 @@
 
 use std::sync::{Mutex, MutexGuard};
 
-use drape_envs::{Env, EnvConfig, EnvState, ManipEnv, ResetOptions};
+use drape_envs::{Env, EnvConfig, EnvState, GoalEnv, SimEnv, StatefulEnv};
 use numpy::{IntoPyArray, PyArray3, PyReadonlyArray1};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
@@ -13,7 +13,7 @@ use crate::error::{env_err, oracle_err};
 
 /// Builds the env registered as `id` (tracking ids with the oracle's default reference
 /// demonstration) with the GIL released, since the oracle may run for seconds.
-pub fn build(py: Python<'_>, id: &str, config: &EnvConfig) -> PyResult<ManipEnv> {
+pub fn build(py: Python<'_>, id: &str, config: &EnvConfig) -> PyResult<SimEnv> {
     config.validate().map_err(env_err)?;
     py.detach(|| drape_oracle::make(id, config))
         .map_err(oracle_err)
@@ -39,7 +39,7 @@ pub fn config(
 /// it through `Mutex::get_mut`, without locking.
 #[pyclass(module = "drape._drape")]
 pub struct RustEnv {
-    env: Mutex<ManipEnv>,
+    env: Mutex<SimEnv>,
     id: String,
     height: usize,
     width: usize,
@@ -47,13 +47,13 @@ pub struct RustEnv {
 }
 
 impl RustEnv {
-    fn env_mut(&mut self) -> PyResult<&mut ManipEnv> {
+    fn env_mut(&mut self) -> PyResult<&mut SimEnv> {
         self.env.get_mut().map_err(|_| {
             PyRuntimeError::new_err("the environment panicked earlier; make a new one")
         })
     }
 
-    fn env_ref(&self) -> PyResult<MutexGuard<'_, ManipEnv>> {
+    fn env_ref(&self) -> PyResult<MutexGuard<'_, SimEnv>> {
         self.env.lock().map_err(|_| {
             PyRuntimeError::new_err("the environment panicked earlier; make a new one")
         })
@@ -121,15 +121,13 @@ impl RustEnv {
         seed: Option<u64>,
         state: Option<&str>,
     ) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyDict>)> {
-        let options = match state {
-            Some(s) => Some(ResetOptions {
-                state: Some(parse_state(s)?),
-            }),
-            None => None,
-        };
+        let state = state.map(parse_state).transpose()?;
         let env = self.env_mut()?;
         let (obs, info) = py
-            .detach(|| env.reset(seed, options.as_ref()))
+            .detach(|| match &state {
+                Some(state) => env.reset_from(seed, state),
+                None => env.reset(seed),
+            })
             .map_err(env_err)?;
         Ok((obs_to_py(py, obs)?, info_to_py(py, &info)?))
     }

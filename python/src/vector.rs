@@ -8,8 +8,8 @@
 use std::sync::{Arc, Mutex};
 
 use drape_envs::{
-    AutoReset, Env, Info, ManipEnv, Observation, ObservationSpace, PickPull, PickPullSpace,
-    ResetOptions, Space, Step, VectorEnv,
+    AutoReset, Env, GoalEnv, Info, Observation, ObservationSpace, PickPull, PickPullSpace, SimEnv,
+    Space, Step, VectorEnv,
 };
 use numpy::{IntoPyArray, PyReadonlyArray2};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
@@ -56,7 +56,7 @@ impl Space<GoalObs> for GoalObsSpace {
 }
 
 /// Wraps an env so that its observations carry the active goal (see [`GoalObs`]).
-pub struct WithGoal(pub ManipEnv);
+pub struct WithGoal(pub SimEnv);
 
 impl WithGoal {
     fn wrap(&self, obs: Observation, with_subgoals: bool) -> GoalObs {
@@ -75,12 +75,10 @@ impl Env for WithGoal {
     type ObsSpace = GoalObsSpace;
     type ActSpace = PickPullSpace;
 
-    fn reset(
-        &mut self,
-        seed: Option<u64>,
-        options: Option<&ResetOptions>,
-    ) -> drape_envs::Result<(GoalObs, Info)> {
-        let (obs, info) = self.0.reset(seed, options)?;
+    type Frame = Observation;
+
+    fn reset(&mut self, seed: Option<u64>) -> drape_envs::Result<(GoalObs, Info)> {
+        let (obs, info) = self.0.reset(seed)?;
         Ok((self.wrap(obs, true), info))
     }
 
@@ -103,9 +101,8 @@ impl Env for WithGoal {
         self.0.action_space()
     }
 
-    fn render(&mut self, size: usize) -> drape_envs::Result<GoalObs> {
-        let frame = self.0.render(size)?;
-        Ok(self.wrap(frame, false))
+    fn render(&mut self, size: usize) -> drape_envs::Result<Observation> {
+        self.0.render(size)
     }
 
     fn elapsed_steps(&self) -> usize {

@@ -13,7 +13,7 @@ use std::path::Path;
 
 use drape_envs::metrics::iou;
 use drape_envs::{
-    Env, EnvError, Info, Observation, ObservationSpace, PickPull, PickPullSpace, ResetOptions, Step,
+    Env, EnvError, GoalEnv, Info, Observation, ObservationSpace, PickPull, PickPullSpace, Step,
 };
 use opencv::core::Rect;
 use serde_json::json;
@@ -149,17 +149,10 @@ impl Env for BagReplayEnv {
     type ObsSpace = ObservationSpace;
     type ActSpace = PickPullSpace;
 
+    type Frame = Observation;
+
     /// Back to the recorded reset; the seed is ignored (the recording is the episode).
-    fn reset(
-        &mut self,
-        _seed: Option<u64>,
-        options: Option<&ResetOptions>,
-    ) -> drape_envs::Result<(Observation, Info)> {
-        if options.is_some_and(|o| o.state.is_some()) {
-            return Err(EnvError::StateMismatch(
-                "a recorded episode cannot start from a saved state; reset without ResetOptions::state".into(),
-            ));
-        }
+    fn reset(&mut self, _seed: Option<u64>) -> drape_envs::Result<(Observation, Info)> {
         self.elapsed = 0;
         self.started = true;
         let obs = self.observations[0].clone();
@@ -225,11 +218,15 @@ impl Env for BagReplayEnv {
         Ok(self.observations[self.elapsed].clone())
     }
 
-    fn goal(&self) -> Option<&Observation> {
-        self.goal.as_ref()
-    }
-
     fn elapsed_steps(&self) -> usize {
         self.elapsed
+    }
+}
+
+/// The recorded goal. A replay has no saved states: it is not a
+/// [`StatefulEnv`](drape_envs::StatefulEnv).
+impl GoalEnv for BagReplayEnv {
+    fn goal(&self) -> Option<&Observation> {
+        self.goal.as_ref()
     }
 }

@@ -3,7 +3,8 @@
 //!
 //! - `reset`: waits for the robot's status (where the arm is) and a camera frame, detects the
 //!   AprilTag (the calibration of the episode), and observes. The seed is ignored: the real
-//!   world draws its own start; `ResetOptions::state` is refused.
+//!   world draws its own start. A real cell has no saved states, so `RealEnv` is no
+//!   [`StatefulEnv`](drape_envs::StatefulEnv).
 //! - `step`: maps the action to pick and place points in the robot base frame exactly as the
 //!   simulator does ([`actions`](crate::actions)); a pick pixel off the object mask grasps
 //!   nothing in the simulator, so nothing moves here either. Otherwise it plans the pick and
@@ -24,8 +25,8 @@ use std::time::{Duration, Instant};
 use drape_envs::metrics::iou;
 use drape_envs::scenes::{PullParams, SceneKind};
 use drape_envs::{
-    Camera, Env, EnvError, Info, Observation, ObservationSpace, PickPull, PickPullSpace,
-    ResetOptions, Step,
+    Camera, Env, EnvError, GoalEnv, Info, Observation, ObservationSpace, PickPull, PickPullSpace,
+    Step,
 };
 use opencv::core::Rect;
 use ros2_client::{Publisher, Subscription};
@@ -484,17 +485,10 @@ impl Env for RealEnv {
     type ObsSpace = ObservationSpace;
     type ActSpace = PickPullSpace;
 
-    fn reset(
-        &mut self,
-        _seed: Option<u64>,
-        options: Option<&ResetOptions>,
-    ) -> drape_envs::Result<(Observation, Info)> {
-        if options.is_some_and(|o| o.state.is_some()) {
-            return Err(EnvError::StateMismatch(
-                "a real cell cannot be set to a saved state; reset without ResetOptions::state"
-                    .into(),
-            ));
-        }
+    type Frame = Observation;
+
+    /// The seed is ignored: the real world draws its own start.
+    fn reset(&mut self, _seed: Option<u64>) -> drape_envs::Result<(Observation, Info)> {
         Ok(self.try_reset()?)
     }
 
@@ -542,11 +536,15 @@ impl Env for RealEnv {
         Ok(obs)
     }
 
-    fn goal(&self) -> Option<&Observation> {
-        self.options.goal.as_ref()
-    }
-
     fn elapsed_steps(&self) -> usize {
         self.elapsed
+    }
+}
+
+/// The goal given in [`RealEnvOptions::goal`]. A real cell cannot be set to a saved state: it
+/// is not a [`StatefulEnv`](drape_envs::StatefulEnv).
+impl GoalEnv for RealEnv {
+    fn goal(&self) -> Option<&Observation> {
+        self.options.goal.as_ref()
     }
 }

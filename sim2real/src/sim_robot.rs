@@ -26,7 +26,7 @@ use std::time::{Duration, Instant};
 use drape_envs::physics::Physics;
 use drape_envs::render::{Renderer, Shape, object_shapes, table_shape};
 use drape_envs::scenes::TABLE_HALF;
-use drape_envs::{Camera, Env, EnvConfig, EnvState, Observation, make, pickpull};
+use drape_envs::{Camera, Env, EnvConfig, EnvState, Observation, StatefulEnv, make, pickpull};
 
 use crate::actions::base_t_task;
 use crate::config::RealConfig;
@@ -113,7 +113,7 @@ impl SimRobot {
             max_episode_steps: None,
         };
         let mut env = make(&options.env_id, &env_config).map_err(env_err)?;
-        env.reset(Some(options.seed), None).map_err(env_err)?;
+        env.reset(Some(options.seed)).map_err(env_err)?;
         let state = env.get_state().map_err(env_err)?;
         let scene = env
             .spec()

@@ -51,7 +51,7 @@ fn the_true_calibration_gives_the_simulators_pick_and_place() {
     assert!((camera.fx - sim_camera.fx).abs() < 1e-9 && (camera.cx - sim_camera.cx).abs() < 1e-9);
     assert!(close(camera.position, sim_camera.position, 1e-9));
     let mut env = make("drape/SmoothCloth-v0", &EnvConfig::default()).unwrap();
-    let (obs, _) = env.reset(Some(2), None).unwrap();
+    let (obs, _) = env.reset(Some(2)).unwrap();
     let to_base = base_t_task(&config.workspace);
     for a in [
         PickPull::new(0.1, -0.2, -1.0, 0.3, 0.4, -0.5),

@@ -14,7 +14,7 @@ use std::time::{Duration, Instant};
 
 use drape_envs::metrics::iou;
 use drape_envs::scenes::SceneKind;
-use drape_envs::{Env, EnvConfig, EnvError, Observation, PickPull, make};
+use drape_envs::{Env, EnvConfig, EnvError, GoalEnv, Observation, PickPull, make};
 use drape_sim2real::RealError;
 use drape_sim2real::bag::read_topic;
 use drape_sim2real::bag_replay::BagReplayEnv;
@@ -165,7 +165,7 @@ fn a_real_env_episode_on_the_simulated_cell_matches_the_simulator() {
     let bag_dir = std::env::temp_dir().join(format!("drape-e2e-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&bag_dir);
     let mut direct = make(ENV_ID, &EnvConfig::default()).unwrap();
-    let (sim_obs, _) = direct.reset(Some(SEED), None).unwrap();
+    let (sim_obs, _) = direct.reset(Some(SEED)).unwrap();
     let mut env = RealEnv::new(
         config.clone(),
         RealEnvOptions {
@@ -188,7 +188,7 @@ fn a_real_env_episode_on_the_simulated_cell_matches_the_simulator() {
         .unwrap();
 
     let start = Instant::now();
-    let (mut real_obs, info) = env.reset(None, None).unwrap();
+    let (mut real_obs, info) = env.reset(None).unwrap();
     let reset_s = start.elapsed().as_secs_f64();
     let mut ious = vec![iou(&real_obs.mask, &sim_obs.mask)];
     eprintln!("e2e: reset in {reset_s:.1} s, info {info:?}");
@@ -309,7 +309,7 @@ fn a_real_env_episode_on_the_simulated_cell_matches_the_simulator() {
     // replayed offline through the same perception
     let mut replay = BagReplayEnv::open(&bag, &config, &Segmentation::default(), None).unwrap();
     assert_eq!(replay.recorded_actions(), &actions[..]);
-    let (first, _) = replay.reset(None, None).unwrap();
+    let (first, _) = replay.reset(None).unwrap();
     let mut replayed = vec![first];
     for a in &actions {
         replayed.push(replay.step(a).unwrap().obs);
@@ -321,7 +321,7 @@ fn a_real_env_episode_on_the_simulated_cell_matches_the_simulator() {
     let e = replay.step(&actions[0]).unwrap_err();
     assert!(e.to_string().contains("last step"), "{e}");
     let mut replay = BagReplayEnv::open(&bag, &config, &Segmentation::default(), None).unwrap();
-    replay.reset(None, None).unwrap();
+    replay.reset(None).unwrap();
     let e = replay.step(&actions[1]).unwrap_err().to_string();
     assert!(e.contains("recorded with action"), "{e}");
     std::fs::remove_dir_all(&bag_dir).unwrap();
@@ -349,7 +349,7 @@ fn a_missing_robot_is_a_timeout_naming_the_topic() {
     )
     .unwrap();
     let start = Instant::now();
-    let e = env.reset(None, None).unwrap_err().to_string();
+    let e = env.reset(None).unwrap_err().to_string();
     assert!(
         start.elapsed() < Duration::from_secs(3),
         "the wait is bounded"
@@ -383,7 +383,7 @@ fn the_rope_cell_observes_and_pulls_like_the_simulator() {
     let bag_dir = std::env::temp_dir().join(format!("drape-e2e-rope-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&bag_dir);
     let mut direct = make("drape/FlattenRope-v0", &EnvConfig::default()).unwrap();
-    let (sim_obs, _) = direct.reset(Some(SEED), None).unwrap();
+    let (sim_obs, _) = direct.reset(Some(SEED)).unwrap();
     let mut env = RealEnv::new(
         config,
         RealEnvOptions {
@@ -395,7 +395,7 @@ fn the_rope_cell_observes_and_pulls_like_the_simulator() {
         },
     )
     .unwrap();
-    let (real_obs, info) = env.reset(None, None).unwrap();
+    let (real_obs, info) = env.reset(None).unwrap();
     eprintln!("e2e rope: camera_t_tag {}", info["camera_t_tag"]);
     let mut ious = vec![iou(&real_obs.mask, &sim_obs.mask)];
     let action = scripted_action(&sim_obs, &real_obs, 0, 1.0);

@@ -41,7 +41,7 @@ fn frame(obs: &Observation) -> Frame {
 }
 
 /// The render camera's intrinsics at the native size.
-fn intrinsics(env: &drape_envs::ManipEnv) -> Intrinsics {
+fn intrinsics(env: &drape_envs::SimEnv) -> Intrinsics {
     Intrinsics::of_camera(&env.spec().unwrap().task.scene_spec().camera(NATIVE))
 }
 
@@ -55,7 +55,7 @@ fn the_mask_from_native_frames_matches_the_simulator() {
     for id in ["drape/SmoothCloth-v0", "drape/FlattenRope-v0"] {
         let mut env = make(id, &config).unwrap();
         for seed in 0..10 {
-            env.reset(Some(seed), None).unwrap();
+            env.reset(Some(seed)).unwrap();
             let native = env.render(NATIVE).unwrap();
             let k = intrinsics(&env);
             let (seen, map) = observe(
@@ -86,7 +86,7 @@ fn the_mask_from_native_frames_matches_the_simulator() {
 #[test]
 fn the_robot_is_removed_by_its_height() {
     let mut env = make("drape/SmoothCloth-v0", &EnvConfig::default()).unwrap();
-    env.reset(Some(1), None).unwrap();
+    env.reset(Some(1)).unwrap();
     let native = env.render(NATIVE).unwrap();
     let mut f = frame(&native);
     // a grey gripper 20 cm above the table over part of the cloth

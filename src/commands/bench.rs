@@ -17,20 +17,7 @@ use crate::pictures;
 
 /// Options of `drape bench`.
 #[derive(Debug, Args)]
-#[command(after_help = "Examples:
-  drape bench --suite quick --trials 3 --out out/bench
-  drape bench --suite short --agents random,mpc:8,hybrid-prox:8,32 --trials 20 --workers 2 --out out/short
-  drape bench --suite tracking --trials 50 --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT --out shared/tracking
-
-Agents: random, mpc:K, cem:K, hybrid-prox:K1,K2, hybrid-conv:K1,K2 (ε from the coarse model's latent_scale.json;
-hybrid-prox=EPS:... sets it),
-true-cem (privileged upper bound, scores simulated outcomes by IoU), latent-cem:K (privileged latent oracle: scores
-simulated outcomes in model K's latent, what a perfect forward model would give), oracle (ClothFold, the forward
-tracking task). K picks models/<scene>-k<K>-c*.
-The latent planners take /zero=MODE, how the zero action (leave the object alone) is scored: exact (default: the
-hold with the exact latent), model (the thesis: {0}^6 through the forward model), relative (every prediction as
-z + f(z,u) - f(z,0)), e.g. mpc:8/zero=model.
-An interrupted run continues where it stopped when started again with the same --out.")]
+#[command(after_help = after_help())]
 pub struct BenchArgs {
     /// Suite: quick, short, tracking or thesis.
     #[arg(long, default_value = "quick")]
@@ -66,6 +53,20 @@ pub struct BenchArgs {
     /// Output folder (results.jsonl, rollouts/).
     #[arg(long)]
     pub out: PathBuf,
+}
+
+/// Examples, then the agents (from the benchmark's table of agents).
+fn after_help() -> String {
+    format!(
+        "Examples:
+  drape bench --suite quick --trials 3 --out out/bench
+  drape bench --suite short --agents random,mpc:8,hybrid-prox:8,32 --trials 20 --workers 2 --out out/short
+  drape bench --suite tracking --trials 50 --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT --out shared/tracking
+
+{}
+An interrupted run continues where it stopped when started again with the same --out.",
+        drape_bench::spec::agents_help()
+    )
 }
 
 /// Splits `random,mpc:8,hybrid-prox:8,32/zero=model` into specs (a piece that starts with a

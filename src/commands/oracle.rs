@@ -37,8 +37,8 @@ pub enum OracleCommand {
 pub struct GenerateArgs {
     /// Tracking task: RopeUnloop, ClothUnfoldI, ClothUnfoldII, ClothFold or ClothCover (or its
     /// env id, drape/<Task>-v0).
-    #[arg(long)]
-    pub task: String,
+    #[arg(long, value_parser = parse_task)]
+    pub task: TrackingTask,
     /// Number of demonstrations.
     #[arg(long, default_value_t = 1)]
     pub n: u64,
@@ -81,7 +81,7 @@ fn parse_task(text: &str) -> Result<TrackingTask> {
 }
 
 fn generate(args: &GenerateArgs) -> Result<()> {
-    let task = parse_task(&args.task)?;
+    let task = args.task;
     if args.n == 0 {
         bail!("--n 0 makes nothing; ask for at least 1 demonstration");
     }

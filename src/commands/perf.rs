@@ -55,7 +55,7 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
                 ..EnvConfig::default()
             },
         )?;
-        let (mut obs, _) = env.reset(Some(0), None)?;
+        let (mut obs, _) = env.reset(Some(0))?;
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
         let (steps0, mj0) = (env.physics().total_steps(), env.physics().step_time());
         let bar = indicatif::ProgressBar::new(args.actions as u64).with_message(scene.name());
@@ -67,7 +67,7 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
             env_time += t.elapsed();
             obs = step.obs;
             if step.terminated {
-                env.reset(None, None)?;
+                env.reset(None)?;
             }
             bar.inc(1);
         }
@@ -132,7 +132,7 @@ fn unchanged_fraction(
 ) -> Result<(f64, f64)> {
     let mut counts = [0usize; 2];
     for (k, count) in counts.iter_mut().enumerate() {
-        let (mut obs, _) = env.reset(Some(100 + k as u64), None)?;
+        let (mut obs, _) = env.reset(Some(100 + k as u64))?;
         for _ in 0..n {
             let a = if k == 1 {
                 drape_envs::PickPullSpace.sample_on_mask(&obs, rng)
@@ -152,7 +152,7 @@ fn unchanged_fraction(
             *count += usize::from(moved < 1e-3);
             obs = step.obs;
             if step.terminated {
-                obs = env.reset(None, None)?.0;
+                obs = env.reset(None)?.0;
             }
         }
     }

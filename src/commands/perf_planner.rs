@@ -9,7 +9,7 @@ use drape_agents::burn::tensor::Device;
 use drape_agents::control::{Agent, CfmLatent, EpisodeContext, MpcAgent, MpcConfig};
 use drape_agents::model::{Cfm, Channels, ModelConfig};
 use drape_agents::train::{Preset, TrainConfig};
-use drape_envs::{EnvConfig, make};
+use drape_envs::{EnvConfig, GoalEnv, make};
 use serde_json::json;
 
 /// Options of `drape perf planner`.
@@ -38,7 +38,7 @@ pub struct PerfPlannerArgs {
 /// Runs the measurement and prints one line per latent size.
 pub fn run(args: &PerfPlannerArgs) -> Result<()> {
     let mut env = make("drape/SmoothCloth-v0", &EnvConfig::default())?;
-    let (obs, _) = env.reset(Some(0), None)?;
+    let (obs, _) = env.reset(Some(0))?;
     let goal = env.goal().cloned().expect("SmoothCloth has a goal");
     let device = Device::flex();
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());

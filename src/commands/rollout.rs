@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use anyhow::{Context, Result};
 use clap::Args;
 use drape_envs::wrappers::Recorder;
-use drape_envs::{Env, EnvConfig, Space};
+use drape_envs::{Env, EnvConfig, GoalEnv, Space};
 use drape_oracle::make;
 use rand::SeedableRng;
 use serde_json::json;
@@ -57,7 +57,7 @@ pub fn run(args: &RolloutArgs) -> Result<()> {
         .with_context(|| format!("creating {}", args.out.display()))?;
     let mut env = Recorder::new(make(&args.env, &config)?, Some(args.picture_size));
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(args.seed ^ 0x5eed);
-    let (mut obs, _) = env.reset(Some(args.seed), None)?;
+    let (mut obs, _) = env.reset(Some(args.seed))?;
     let bar = indicatif::ProgressBar::new(env.spec().map(|s| s.task.horizon as u64).unwrap_or(0));
     loop {
         let a = if args.agent == RolloutAgent::Random {

@@ -3,28 +3,12 @@
 
 use std::time::Instant;
 
-use drape_envs::{Env, Info, Observation, ObservationSpace, PickPull, PickPullSpace};
+use drape_envs::{EnvState, Info, Observation, PickPullEnv, SimPickPullEnv};
 use serde::{Deserialize, Serialize};
 
 use super::agent::{Agent, EpisodeContext};
 use super::error::{AgentError, Result};
 use super::trace::{PlanTiming, StepTrace};
-
-/// The environments agents run on: manipulation observations and pick-pull actions.
-pub trait ManipulationEnv:
-    Env<Obs = Observation, Act = PickPull, ObsSpace = ObservationSpace, ActSpace = PickPullSpace>
-{
-}
-
-impl<E> ManipulationEnv for E where
-    E: Env<
-            Obs = Observation,
-            Act = PickPull,
-            ObsSpace = ObservationSpace,
-            ActSpace = PickPullSpace,
-        > + ?Sized
-{
-}
 
 /// One step of an episode.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -83,10 +67,10 @@ pub struct EpisodeSeeds {
     pub agent: u64,
 }
 
-/// Runs one episode: resets `env` with `seeds.env`, tells `agent` the goals, then alternates
-/// `act` and `step` until the episode ends (or after `max_actions`, if given). Privileged
-/// agents get the simulator's state before every action.
-pub fn run_episode<E: ManipulationEnv + ?Sized>(
+/// Runs one episode on a simulated env: resets `env` with `seeds.env`, tells `agent` the goals,
+/// then alternates `act` and `step` until the episode ends (or after `max_actions`, if given).
+/// Privileged agents get the simulator's state before every action.
+pub fn run_episode<E: SimPickPullEnv + ?Sized>(
     env: &mut E,
     agent: &mut dyn Agent,
     seeds: EpisodeSeeds,
@@ -100,14 +84,45 @@ pub fn run_episode<E: ManipulationEnv + ?Sized>(
 }
 
 /// [`run_episode`] with all options.
-pub fn run_episode_with<E: ManipulationEnv + ?Sized>(
+pub fn run_episode_with<E: SimPickPullEnv + ?Sized>(
     env: &mut E,
     agent: &mut dyn Agent,
     seeds: EpisodeSeeds,
     options: &EpisodeOptions,
 ) -> Result<EpisodeOutcome> {
+    run_loop(env, agent, seeds, options, |env| Ok(env.get_state()?))
+}
+
+/// [`run_episode_with`] for envs that cannot save a state (the real cell, a bag replay): the
+/// same loop, but a privileged agent (one that reads the simulator's state) is refused.
+pub fn run_stateless_episode_with<E: PickPullEnv + ?Sized>(
+    env: &mut E,
+    agent: &mut dyn Agent,
+    seeds: EpisodeSeeds,
+    options: &EpisodeOptions,
+) -> Result<EpisodeOutcome> {
+    if agent.privileged() {
+        return Err(AgentError::Episode {
+            agent: agent.name(),
+            reason: "it is privileged (it reads the simulator's state) and this environment cannot save one; run it on a simulated env".into(),
+        });
+    }
+    run_loop(env, agent, seeds, options, |_| {
+        unreachable!("an unprivileged agent never asks for the state")
+    })
+}
+
+/// The episode loop; `state_of` is asked for the env's state before each action of a
+/// privileged agent.
+fn run_loop<E: PickPullEnv + ?Sized>(
+    env: &mut E,
+    agent: &mut dyn Agent,
+    seeds: EpisodeSeeds,
+    options: &EpisodeOptions,
+    state_of: impl Fn(&E) -> Result<EnvState>,
+) -> Result<EpisodeOutcome> {
     let max_actions = options.max_actions;
-    let (mut obs, info) = env.reset(Some(seeds.env), None)?;
+    let (mut obs, info) = env.reset(Some(seeds.env))?;
     let mut frames = Vec::new();
     if options.keep_frames {
         frames.push(obs.clone());
@@ -121,7 +136,7 @@ pub fn run_episode_with<E: ManipulationEnv + ?Sized>(
     while steps.len() < limit {
         let t = Instant::now();
         if agent.privileged() {
-            agent.sync_state(&env.get_state()?)?;
+            agent.sync_state(&state_of(env)?)?;
         }
         let mut decision = agent.act(&obs)?;
         let agent_seconds = t.elapsed().as_secs_f64();
@@ -159,7 +174,7 @@ pub fn run_episode_with<E: ManipulationEnv + ?Sized>(
 }
 
 /// The context an agent gets for the episode `env` has just started.
-pub fn context_of<E: ManipulationEnv + ?Sized>(env: &E, seed: u64) -> Result<EpisodeContext> {
+pub fn context_of<E: PickPullEnv + ?Sized>(env: &E, seed: u64) -> Result<EpisodeContext> {
     let subgoals = env.subgoals();
     if !subgoals.is_empty() {
         return Ok(EpisodeContext {

@@ -43,8 +43,8 @@ mod zero;
 pub use agent::{Agent, Decision, EpisodeContext};
 pub use cem::{CemAgent, CemConfig};
 pub use episode::{
-    EpisodeOptions, EpisodeOutcome, EpisodeSeeds, ManipulationEnv, StepOutcome, context_of,
-    run_episode, run_episode_with,
+    EpisodeOptions, EpisodeOutcome, EpisodeSeeds, StepOutcome, context_of, run_episode,
+    run_episode_with, run_stateless_episode_with,
 };
 pub use error::{AgentError, Result};
 pub use hybrid::{HybridAgent, HybridConfig};

@@ -9,7 +9,7 @@
 //! the gap between it and `mpc:K` is what the forward model loses.
 
 use drape_envs::metrics::iou;
-use drape_envs::{EnvState, ManipEnv, Observation, PickPull};
+use drape_envs::{EnvState, Observation, PickPull, SimEnv, StatefulEnv};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde_json::{Value, json};
@@ -38,7 +38,7 @@ enum Score {
 /// distance, see [`TrueDynamicsCem::latent`]) after simulating the sequence in a private copy
 /// of the environment, restored to the true state first.
 pub struct TrueDynamicsCem {
-    sim: ManipEnv,
+    sim: SimEnv,
     config: CemConfig,
     score: Score,
     state: Option<EnvState>,
@@ -50,7 +50,7 @@ pub struct TrueDynamicsCem {
 impl TrueDynamicsCem {
     /// A planner simulating in `sim`, an environment of the same task and settings as the one
     /// it will act in (e.g. a second `make` of the same id).
-    pub fn new(sim: ManipEnv, config: CemConfig) -> Result<Self> {
+    pub fn new(sim: SimEnv, config: CemConfig) -> Result<Self> {
         config.search().validate()?;
         Ok(Self {
             sim,
@@ -65,7 +65,7 @@ impl TrueDynamicsCem {
 
     /// The latent oracle: the same search, scoring each simulated outcome o′ by
     /// ‖g(o′) − z_g‖² in `model`'s latent space (g: the model's encoder).
-    pub fn latent(sim: ManipEnv, config: CemConfig, model: Box<dyn LatentModel>) -> Result<Self> {
+    pub fn latent(sim: SimEnv, config: CemConfig, model: Box<dyn LatentModel>) -> Result<Self> {
         let mut agent = Self::new(sim, config)?;
         agent.score = Score::Latent {
             model,

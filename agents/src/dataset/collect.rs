@@ -162,7 +162,7 @@ fn push_obs(data: &mut ShardData, obs: &Observation) {
 fn collect_shard(
     config: &CollectConfig,
     shard: usize,
-    env: &mut Option<drape_envs::ManipEnv>,
+    env: &mut Option<drape_envs::SimEnv>,
     progress: &dyn Progress,
 ) -> Result<ShardData, DatasetError> {
     let env_err = |source| DatasetError::Env { shard, source };
@@ -212,12 +212,12 @@ fn collect_shard(
 #[allow(clippy::type_complexity)]
 fn run_episode(
     config: &CollectConfig,
-    env: &mut drape_envs::ManipEnv,
+    env: &mut drape_envs::SimEnv,
     seed: u64,
     env_err: impl Fn(drape_envs::EnvError) -> DatasetError,
 ) -> Result<Option<(Vec<Observation>, Vec<PickPull>)>, DatasetError> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let (mut obs, _) = env.reset(Some(seed), None).map_err(&env_err)?;
+    let (mut obs, _) = env.reset(Some(seed)).map_err(&env_err)?;
     let mut frames = vec![obs.clone()];
     let mut actions = Vec::with_capacity(config.traj_len);
     for _ in 0..config.traj_len {

@@ -1,7 +1,7 @@
 //! A plan set: states of a task, each with candidate pulls simulated from the exact state.
 
 use drape_envs::metrics::iou;
-use drape_envs::{Env, EnvConfig, Observation};
+use drape_envs::{Env, EnvConfig, GoalEnv, Observation, StatefulEnv};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -118,14 +118,14 @@ impl PlanSet {
 /// One plan state from the reset of `seed` and `walk` random pulls; `None` if the object left
 /// the view on the way.
 fn simulate_state(
-    env: &mut drape_envs::ManipEnv,
+    env: &mut drape_envs::SimEnv,
     seed: u64,
     walk: usize,
     candidates: usize,
     rng: &mut ChaCha8Rng,
     progress: &dyn Progress,
 ) -> Result<Option<PlanState>> {
-    let (mut obs, _) = env.reset(Some(seed), None)?;
+    let (mut obs, _) = env.reset(Some(seed))?;
     for _ in 0..walk {
         let step = env.step(&MaskPicks::new(&obs).sample_action(rng))?;
         if step.done() {

@@ -7,8 +7,9 @@
 //!   nested in dicts and tuples as the space is), spaces are [`GymSpace`]s (Box, Discrete,
 //!   MultiBinary, MultiDiscrete, Dict, Tuple).
 //! - [`ManipulationCodec`]: drape's envs (`drape:drape/SmoothCloth-v0`), with the native
-//!   [`Observation`] and [`PickPull`] types, goals, sub-goals and exact state save/restore, so
-//!   drape's own [`check_env`](crate::check_env) runs on them.
+//!   [`Observation`] and [`PickPull`] types, goals, sub-goals and exact state save/restore
+//!   ([`StatefulEnv`]), so drape's own [`check_stateful_env`](crate::check_stateful_env) runs
+//!   on them.
 //!
 //! Files: this module (the env, the [`Codec`] trait, [`activate_venv`]), [`gym`] (the generic
 //! values and spaces), [`manipulation`] (drape's own types).
@@ -23,7 +24,7 @@
 //! pyo3::Python::initialize();
 //! activate_venv(std::path::Path::new(".venv"))?;
 //! let mut env = PythonEnv::<GymCodec>::make("CartPole-v1")?;
-//! let (obs, _) = env.reset(Some(0), None)?;
+//! let (obs, _) = env.reset(Some(0))?;
 //! # Ok::<(), drape_envs::EnvError>(())
 //! ```
 
@@ -32,9 +33,10 @@ use std::path::Path;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 
-use crate::env::{Env, Info, ResetOptions, Step};
+use crate::env::{Env, GoalEnv, Info, StatefulEnv, Step};
 use crate::error::{EnvError, Result};
 use crate::manipulation::EnvState;
+use crate::obs::Observation;
 use crate::space::Space;
 
 pub mod gym;
@@ -115,7 +117,7 @@ pub trait Codec: Send + 'static {
 ///
 /// `info` comes back as JSON (numbers, strings, lists, dicts; numpy values through `tolist`;
 /// anything else as its `repr`). An `info["goal"]` / `info["subgoals"]` (drape's envs) become
-/// [`Env::goal`] / [`Env::subgoals`] and are left out of the JSON.
+/// [`GoalEnv::goal`] / [`GoalEnv::subgoals`] and are left out of the JSON.
 pub struct PythonEnv<C: Codec> {
     env: Py<PyAny>,
     obs_space: C::ObsSpace,
@@ -270,24 +272,14 @@ pub fn json_from_py(v: &Bound<'_, PyAny>) -> Result<serde_json::Value> {
     Ok(Value::String(v.repr().map_err(py_err)?.to_string()))
 }
 
-impl<C: Codec> Env for PythonEnv<C> {
-    type Obs = C::Obs;
-    type Act = C::Act;
-    type ObsSpace = C::ObsSpace;
-    type ActSpace = C::ActSpace;
-
-    fn reset(
-        &mut self,
-        seed: Option<u64>,
-        options: Option<&ResetOptions>,
-    ) -> Result<(C::Obs, Info)> {
+impl<C: Codec> PythonEnv<C> {
+    /// Calls the env's `reset(seed=…, options=…)`; `state` becomes `options={"state": JSON}`.
+    fn reset_with(&mut self, seed: Option<u64>, state: Option<&str>) -> Result<(C::Obs, Info)> {
         Python::attach(|py| {
             let kw = PyDict::new(py);
             kw.set_item("seed", seed).map_err(py_err)?;
-            if let Some(state) = options.and_then(|o| o.state.as_ref()) {
+            if let Some(text) = state {
                 let opts = PyDict::new(py);
-                let text = serde_json::to_string(state)
-                    .map_err(|e| EnvError::StateMismatch(e.to_string()))?;
                 opts.set_item("state", text).map_err(py_err)?;
                 kw.set_item("options", opts).map_err(py_err)?;
             }
@@ -303,6 +295,19 @@ impl<C: Codec> Env for PythonEnv<C> {
             self.elapsed = 0;
             Ok((obs, info))
         })
+    }
+}
+
+impl<C: Codec> Env for PythonEnv<C> {
+    type Obs = C::Obs;
+    type Act = C::Act;
+    type ObsSpace = C::ObsSpace;
+    type ActSpace = C::ActSpace;
+    /// The RGB picture (height × width × 3) the env's `render()` returns.
+    type Frame = ndarray::Array3<u8>;
+
+    fn reset(&mut self, seed: Option<u64>) -> Result<(C::Obs, Info)> {
+        self.reset_with(seed, None)
     }
 
     fn step(&mut self, action: &C::Act) -> Result<Step<C::Obs>> {
@@ -341,13 +346,36 @@ impl<C: Codec> Env for PythonEnv<C> {
         self.act_space.clone()
     }
 
-    /// Calls the env's `render()`; `size` is ignored (the Python env decides its frame size).
-    fn render(&mut self, _size: usize) -> Result<C::Obs> {
-        Err(EnvError::Python(
-            "render through the Python adapter is not supported; render the Python env (render_mode='rgb_array') directly".into(),
-        ))
+    /// Calls the env's `render()`, which must return an RGB array: make the env with
+    /// `render_mode="rgb_array"` (`PythonEnv::make_with`). `size` is ignored: the Python env
+    /// decides its frame size.
+    fn render(&mut self, _size: usize) -> Result<ndarray::Array3<u8>> {
+        Python::attach(|py| {
+            let frame = self.env.bind(py).call_method0("render").map_err(py_err)?;
+            if frame.is_none() {
+                return Err(EnvError::Python(
+                    "render() returned None: make the env with render_mode=\"rgb_array\" (PythonEnv::make_with(id, {\"render_mode\": \"rgb_array\"}))".into(),
+                ));
+            }
+            let array = frame
+                .cast::<numpy::PyArray3<u8>>()
+                .map_err(|_| {
+                    EnvError::Python(
+                        "render() did not return a height × width × 3 uint8 array; use render_mode=\"rgb_array\"".into(),
+                    )
+                })?;
+            Ok(numpy::PyArrayMethods::to_owned_array(array))
+        })
     }
 
+    fn elapsed_steps(&self) -> usize {
+        self.elapsed
+    }
+}
+
+/// An `info["goal"]` / `info["subgoals"]` of the Python env (drape's envs) become the goal and
+/// sub-goals; envs without them have none.
+impl<C: Codec> GoalEnv for PythonEnv<C> {
     fn goal(&self) -> Option<&C::Obs> {
         self.goal.as_ref()
     }
@@ -367,8 +395,14 @@ impl<C: Codec> Env for PythonEnv<C> {
                 .flatten()
         })
     }
+}
 
-    /// The state from the env's `unwrapped.get_state()` (drape's envs: a JSON string).
+/// drape's own Python envs save and restore [`EnvState`]s (as JSON through the env's
+/// `unwrapped.get_state()` / `set_state()` and `reset(options={"state": …})`). Other Gymnasium
+/// envs have no such interface, so only the [`ManipulationCodec`] adapter is a [`StatefulEnv`].
+impl StatefulEnv for PythonEnv<ManipulationCodec> {
+    type State = EnvState;
+
     fn get_state(&self) -> Result<EnvState> {
         Python::attach(|py| {
             let text: String = self
@@ -383,8 +417,7 @@ impl<C: Codec> Env for PythonEnv<C> {
     }
 
     fn set_state(&mut self, state: &EnvState) -> Result<()> {
-        let text =
-            serde_json::to_string(state).map_err(|e| EnvError::StateMismatch(e.to_string()))?;
+        let text = state_json(state)?;
         Python::attach(|py| {
             self.env
                 .bind(py)
@@ -397,7 +430,14 @@ impl<C: Codec> Env for PythonEnv<C> {
         Ok(())
     }
 
-    fn elapsed_steps(&self) -> usize {
-        self.elapsed
+    fn reset_from(&mut self, seed: Option<u64>, state: &EnvState) -> Result<(Observation, Info)> {
+        let text = state_json(state)?;
+        let start = self.reset_with(seed, Some(&text))?;
+        self.elapsed = state.elapsed_steps;
+        Ok(start)
     }
+}
+
+fn state_json(state: &EnvState) -> Result<String> {
+    serde_json::to_string(state).map_err(|e| EnvError::StateMismatch(e.to_string()))
 }

@@ -4,11 +4,12 @@
 //! The sub-goals and the start configuration come from a *reference*: a demonstration made by
 //! the scripted keypoint oracle (crate `drape-oracle`), stored as the [`EnvState`] the episode
 //! starts from, with the sub-goals inside it. An environment of a tracking task is reset either
-//! from one of the references it was built with (chosen by the reset seed) or from a state passed
-//! in [`ResetOptions::state`](crate::ResetOptions), e.g. one loaded from a demonstration file.
+//! from one of the references it was built with (chosen by the reset seed) or from a state
+//! passed to [`StatefulEnv::reset_from`](crate::StatefulEnv::reset_from), e.g. one loaded from
+//! a demonstration file.
 //!
 //! Stage `s` is active for actions `s·budget .. (s+1)·budget` (the last stage stays active to the
-//! end); [`Env::goal`](crate::Env::goal) is the active sub-goal. The reward of an action is the
+//! end); [`GoalEnv::goal`](crate::GoalEnv::goal) is the active sub-goal. The reward of an action is the
 //! mask IoU to the sub-goal that was active when it was chosen; `info` reports that `stage`, the
 //! `next_stage`, `stage_iou` (= the reward), `final_iou` and `final_shape_distance` (to the last
 //! sub-goal, the task's target) and `stages` (M).

@@ -1,9 +1,8 @@
 //! `ActionChecker`: rejects malformed actions before they reach the simulator, and checks that
 //! observations stay inside the observation space.
 
-use crate::env::{Env, Info, ResetOptions, Step};
+use crate::env::{Env, Info, StatefulEnv, Step};
 use crate::error::{EnvError, Result};
-use crate::manipulation::EnvState;
 use crate::pickpull::PickPull;
 use crate::space::Space;
 
@@ -49,12 +48,8 @@ where
 {
     super::wrapper_types!(E);
 
-    fn reset(
-        &mut self,
-        seed: Option<u64>,
-        options: Option<&ResetOptions>,
-    ) -> Result<(E::Obs, Info)> {
-        let (obs, info) = self.env.reset(seed, options)?;
+    fn reset(&mut self, seed: Option<u64>) -> Result<(E::Obs, Info)> {
+        let (obs, info) = self.env.reset(seed)?;
         self.check_obs(&obs)?;
         Ok((obs, info))
     }
@@ -66,9 +61,28 @@ where
         Ok(step)
     }
 
-    fn set_state(&mut self, state: &EnvState) -> Result<()> {
+    super::forward_env!();
+}
+
+super::forward_goal_env!(ActionChecker);
+
+impl<E: StatefulEnv> StatefulEnv for ActionChecker<E>
+where
+    E::Act: CheckAction,
+{
+    type State = E::State;
+
+    fn get_state(&self) -> Result<E::State> {
+        self.env.get_state()
+    }
+
+    fn set_state(&mut self, state: &E::State) -> Result<()> {
         self.env.set_state(state)
     }
 
-    super::forward_env!();
+    fn reset_from(&mut self, seed: Option<u64>, state: &E::State) -> Result<(E::Obs, Info)> {
+        let (obs, info) = self.env.reset_from(seed, state)?;
+        self.check_obs(&obs)?;
+        Ok((obs, info))
+    }
 }

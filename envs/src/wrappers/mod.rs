@@ -1,4 +1,5 @@
-//! Wrappers: generic structs that change one aspect of an environment.
+//! Wrappers: generic structs that change one aspect of an environment. Each forwards the
+//! capabilities its inner env has ([`GoalEnv`], [`StatefulEnv`]) and nothing more.
 
 mod action_checker;
 mod recorder;
@@ -8,10 +9,9 @@ pub use action_checker::{ActionChecker, CheckAction};
 pub use recorder::{EpisodeRecord, Recorder, StepRecord};
 pub use time_limit::TimeLimit;
 
-use crate::env::Env;
+use crate::env::{Env, GoalEnv, Info, StatefulEnv, Step};
+use crate::env_spec::EnvSpec;
 use crate::error::Result;
-use crate::manipulation::EnvState;
-use crate::registry::EnvSpec;
 
 /// The associated types of a wrapper around `E`: the same as `E`'s.
 macro_rules! wrapper_types {
@@ -20,11 +20,12 @@ macro_rules! wrapper_types {
         type Act = $e::Act;
         type ObsSpace = $e::ObsSpace;
         type ActSpace = $e::ActSpace;
+        type Frame = $e::Frame;
     };
 }
 pub(crate) use wrapper_types;
 
-/// Forwards every `Env` method except those a wrapper overrides.
+/// Forwards the `Env` methods a wrapper does not change.
 macro_rules! forward_env {
     () => {
         fn observation_space(&self) -> Self::ObsSpace {
@@ -33,23 +34,11 @@ macro_rules! forward_env {
         fn action_space(&self) -> Self::ActSpace {
             self.env.action_space()
         }
-        fn render(&mut self, size: usize) -> $crate::error::Result<Self::Obs> {
+        fn render(&mut self, size: usize) -> $crate::error::Result<Self::Frame> {
             self.env.render(size)
         }
-        fn goal(&self) -> Option<&Self::Obs> {
-            self.env.goal()
-        }
-        fn subgoals(&self) -> &[Self::Obs] {
-            self.env.subgoals()
-        }
-        fn stage_budget(&self) -> Option<usize> {
-            self.env.stage_budget()
-        }
-        fn spec(&self) -> Option<&$crate::registry::EnvSpec> {
+        fn spec(&self) -> Option<&$crate::env_spec::EnvSpec> {
             self.env.spec()
-        }
-        fn get_state(&self) -> $crate::error::Result<$crate::manipulation::EnvState> {
-            self.env.get_state()
         }
         fn elapsed_steps(&self) -> usize {
             self.env.elapsed_steps()
@@ -58,20 +47,38 @@ macro_rules! forward_env {
 }
 pub(crate) use forward_env;
 
+/// `impl GoalEnv for Wrapper<E> where E: GoalEnv`, forwarding to the inner env.
+macro_rules! forward_goal_env {
+    ($w:ident) => {
+        impl<E: $crate::env::GoalEnv> $crate::env::GoalEnv for $w<E>
+        where
+            $w<E>: $crate::env::Env<Obs = E::Obs>,
+        {
+            fn goal(&self) -> Option<&E::Obs> {
+                self.env.goal()
+            }
+            fn subgoals(&self) -> &[E::Obs] {
+                self.env.subgoals()
+            }
+            fn stage_budget(&self) -> Option<usize> {
+                self.env.stage_budget()
+            }
+        }
+    };
+}
+pub(crate) use forward_goal_env;
+
 impl<E: Env + ?Sized> Env for Box<E> {
     type Obs = E::Obs;
     type Act = E::Act;
     type ObsSpace = E::ObsSpace;
     type ActSpace = E::ActSpace;
+    type Frame = E::Frame;
 
-    fn reset(
-        &mut self,
-        seed: Option<u64>,
-        options: Option<&crate::env::ResetOptions>,
-    ) -> Result<(Self::Obs, crate::env::Info)> {
-        (**self).reset(seed, options)
+    fn reset(&mut self, seed: Option<u64>) -> Result<(Self::Obs, Info)> {
+        (**self).reset(seed)
     }
-    fn step(&mut self, action: &Self::Act) -> Result<crate::env::Step<Self::Obs>> {
+    fn step(&mut self, action: &Self::Act) -> Result<Step<Self::Obs>> {
         (**self).step(action)
     }
     fn observation_space(&self) -> Self::ObsSpace {
@@ -80,9 +87,18 @@ impl<E: Env + ?Sized> Env for Box<E> {
     fn action_space(&self) -> Self::ActSpace {
         (**self).action_space()
     }
-    fn render(&mut self, size: usize) -> Result<Self::Obs> {
+    fn render(&mut self, size: usize) -> Result<Self::Frame> {
         (**self).render(size)
     }
+    fn spec(&self) -> Option<&EnvSpec> {
+        (**self).spec()
+    }
+    fn elapsed_steps(&self) -> usize {
+        (**self).elapsed_steps()
+    }
+}
+
+impl<E: GoalEnv + ?Sized> GoalEnv for Box<E> {
     fn goal(&self) -> Option<&Self::Obs> {
         (**self).goal()
     }
@@ -92,16 +108,18 @@ impl<E: Env + ?Sized> Env for Box<E> {
     fn stage_budget(&self) -> Option<usize> {
         (**self).stage_budget()
     }
-    fn spec(&self) -> Option<&EnvSpec> {
-        (**self).spec()
-    }
-    fn get_state(&self) -> Result<EnvState> {
+}
+
+impl<E: StatefulEnv + ?Sized> StatefulEnv for Box<E> {
+    type State = E::State;
+
+    fn get_state(&self) -> Result<Self::State> {
         (**self).get_state()
     }
-    fn set_state(&mut self, state: &EnvState) -> Result<()> {
+    fn set_state(&mut self, state: &Self::State) -> Result<()> {
         (**self).set_state(state)
     }
-    fn elapsed_steps(&self) -> usize {
-        (**self).elapsed_steps()
+    fn reset_from(&mut self, seed: Option<u64>, state: &Self::State) -> Result<(Self::Obs, Info)> {
+        (**self).reset_from(seed, state)
     }
 }

@@ -3,9 +3,8 @@
 
 use serde::Serialize;
 
-use crate::env::{Env, Info, ResetOptions, Step};
+use crate::env::{Env, Info, StatefulEnv, Step};
 use crate::error::Result;
-use crate::manipulation::EnvState;
 
 /// One recorded transition.
 #[derive(Debug, Clone, Serialize)]
@@ -24,13 +23,13 @@ pub struct StepRecord<A> {
 
 /// A recorded episode: `frames[0]` is the reset observation, `frames[t+1]` follows `steps[t]`.
 #[derive(Debug, Clone)]
-pub struct EpisodeRecord<O, A> {
+pub struct EpisodeRecord<O, A, F = O> {
     /// Seed given to the reset, if any.
     pub seed: Option<u64>,
     /// Observations.
     pub frames: Vec<O>,
     /// Larger renders, one per frame, when a picture size was set.
-    pub pictures: Vec<O>,
+    pub pictures: Vec<F>,
     /// Reset info.
     pub reset_info: Info,
     /// Transitions.
@@ -42,7 +41,7 @@ pub struct EpisodeRecord<O, A> {
 pub struct Recorder<E: Env> {
     env: E,
     picture_size: Option<usize>,
-    episode: EpisodeRecord<E::Obs, E::Act>,
+    episode: EpisodeRecord<E::Obs, E::Act, E::Frame>,
 }
 
 impl<E: Env> Recorder<E> {
@@ -63,13 +62,25 @@ impl<E: Env> Recorder<E> {
     }
 
     /// The episode recorded so far.
-    pub fn episode(&self) -> &EpisodeRecord<E::Obs, E::Act> {
+    pub fn episode(&self) -> &EpisodeRecord<E::Obs, E::Act, E::Frame> {
         &self.episode
     }
 
     /// The wrapped environment.
     pub fn inner(&self) -> &E {
         &self.env
+    }
+
+    /// Starts a new record with the reset observation.
+    fn start(&mut self, seed: Option<u64>, obs: &E::Obs, info: &Info) -> Result<()> {
+        self.episode = EpisodeRecord {
+            seed,
+            frames: vec![obs.clone()],
+            pictures: vec![],
+            reset_info: info.clone(),
+            steps: vec![],
+        };
+        self.picture()
     }
 
     fn picture(&mut self) -> Result<()> {
@@ -84,20 +95,9 @@ impl<E: Env> Recorder<E> {
 impl<E: Env> Env for Recorder<E> {
     super::wrapper_types!(E);
 
-    fn reset(
-        &mut self,
-        seed: Option<u64>,
-        options: Option<&ResetOptions>,
-    ) -> Result<(E::Obs, Info)> {
-        let (obs, info) = self.env.reset(seed, options)?;
-        self.episode = EpisodeRecord {
-            seed,
-            frames: vec![obs.clone()],
-            pictures: vec![],
-            reset_info: info.clone(),
-            steps: vec![],
-        };
-        self.picture()?;
+    fn reset(&mut self, seed: Option<u64>) -> Result<(E::Obs, Info)> {
+        let (obs, info) = self.env.reset(seed)?;
+        self.start(seed, &obs, &info)?;
         Ok((obs, info))
     }
 
@@ -115,9 +115,26 @@ impl<E: Env> Env for Recorder<E> {
         Ok(step)
     }
 
-    fn set_state(&mut self, state: &EnvState) -> Result<()> {
+    super::forward_env!();
+}
+
+super::forward_goal_env!(Recorder);
+
+impl<E: StatefulEnv> StatefulEnv for Recorder<E> {
+    type State = E::State;
+
+    fn get_state(&self) -> Result<E::State> {
+        self.env.get_state()
+    }
+
+    /// Restores the state; the record goes on (a restore in mid-episode is not a new episode).
+    fn set_state(&mut self, state: &E::State) -> Result<()> {
         self.env.set_state(state)
     }
 
-    super::forward_env!();
+    fn reset_from(&mut self, seed: Option<u64>, state: &E::State) -> Result<(E::Obs, Info)> {
+        let (obs, info) = self.env.reset_from(seed, state)?;
+        self.start(seed, &obs, &info)?;
+        Ok((obs, info))
+    }
 }

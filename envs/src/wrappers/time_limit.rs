@@ -1,8 +1,7 @@
 //! `TimeLimit`: truncates episodes after a number of steps; the only source of truncation.
 
-use crate::env::{Env, Info, ResetOptions, Step};
+use crate::env::{Env, Info, StatefulEnv, Step};
 use crate::error::{EnvError, Result};
-use crate::manipulation::EnvState;
 
 /// Sets `truncated` once `max_steps` actions have been taken; a further `step` is an error.
 #[derive(Debug)]
@@ -31,13 +30,9 @@ impl<E: Env> TimeLimit<E> {
 impl<E: Env> Env for TimeLimit<E> {
     super::wrapper_types!(E);
 
-    fn reset(
-        &mut self,
-        seed: Option<u64>,
-        options: Option<&ResetOptions>,
-    ) -> Result<(E::Obs, Info)> {
+    fn reset(&mut self, seed: Option<u64>) -> Result<(E::Obs, Info)> {
         self.over = false;
-        self.env.reset(seed, options)
+        self.env.reset(seed)
     }
 
     fn step(&mut self, action: &E::Act) -> Result<Step<E::Obs>> {
@@ -57,11 +52,27 @@ impl<E: Env> Env for TimeLimit<E> {
         Ok(step)
     }
 
-    fn set_state(&mut self, state: &EnvState) -> Result<()> {
+    super::forward_env!();
+}
+
+super::forward_goal_env!(TimeLimit);
+
+impl<E: StatefulEnv> StatefulEnv for TimeLimit<E> {
+    type State = E::State;
+
+    fn get_state(&self) -> Result<E::State> {
+        self.env.get_state()
+    }
+
+    fn set_state(&mut self, state: &E::State) -> Result<()> {
         self.env.set_state(state)?;
         self.over = self.env.elapsed_steps() >= self.max_steps;
         Ok(())
     }
 
-    super::forward_env!();
+    fn reset_from(&mut self, seed: Option<u64>, state: &E::State) -> Result<(E::Obs, Info)> {
+        let start = self.env.reset_from(seed, state)?;
+        self.over = self.env.elapsed_steps() >= self.max_steps;
+        Ok(start)
+    }
 }

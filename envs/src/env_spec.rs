@@ -1,0 +1,16 @@
+//! `EnvSpec`: what the registry says about one environment id.
+
+use serde::{Deserialize, Serialize};
+
+use crate::tasks::TaskSpec;
+
+/// A registered environment.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EnvSpec {
+    /// The id, e.g. `drape/SmoothCloth-v0`.
+    pub id: String,
+    /// One line saying what the task is.
+    pub description: String,
+    /// The task.
+    pub task: TaskSpec,
+}

@@ -1,0 +1,91 @@
+//! The command line's parser ([`Cli`], what `drape --help` prints) and its dispatch ([`run`]).
+
+use anyhow::Result;
+use clap::{Parser, Subcommand};
+
+use crate::commands;
+
+/// drape: benchmark and deploy robot manipulation of deformable objects (rope, cloth).
+///
+/// Examples:
+///   drape envs
+///   drape rollout --env drape/SmoothCloth-v0 --agent random --seed 0 --out out/cloth
+///   drape oracle generate --task ClothUnfoldII --n 20 --seed 0 --out out/demos
+///   drape bench --suite quick --trials 3 --out out/bench
+///   drape perf env --actions 100
+///   drape sim-robot --scene cloth --config cell.toml --seconds 60
+#[derive(Debug, Parser)]
+#[command(name = "drape", version, verbatim_doc_comment)]
+pub struct Cli {
+    /// The subcommand.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// List the registered environment ids with their horizons and one-line descriptions.
+    Envs,
+    /// Run one episode with a simple agent and save episode.gif, frames.png and summary.json
+    /// (per-step IoU and shape distance, final IoU).
+    Rollout(commands::rollout::RolloutArgs),
+    /// The scripted keypoint oracle: demonstrations (sub-goal sequences) of the tracking tasks.
+    #[command(subcommand)]
+    Oracle(commands::oracle::OracleCommand),
+    /// Performance benchmarks.
+    #[command(subcommand)]
+    Perf(PerfCommand),
+    /// Collect a random-policy dataset (sharded .npy files with a manifest; resumable).
+    Collect(commands::collect::CollectArgs),
+    /// Train a contrastive forward model on a collected dataset (checkpointed; resumable).
+    Train(commands::train::TrainArgs),
+    /// Print trained models' held-out metrics on a dataset, and their planning diagnostics
+    /// (do they rank simulated candidate pulls like the simulator?).
+    EvalModel(commands::eval_model::EvalModelArgs),
+    /// Run a benchmark suite: agents × tasks × trials on worker threads, one JSON record per
+    /// trial in OUT/results.jsonl (resumable, shardable), rollout GIFs in OUT/rollouts/.
+    Bench(commands::bench::BenchArgs),
+    /// Merge `drape bench` results (runs and shards), rank the agents per task and write
+    /// Markdown, CSV and an HTML page with plots and rollout GIFs.
+    Leaderboard(commands::leaderboard::LeaderboardArgs),
+    /// A simulated robot cell (cloth or rope, RGB-D camera with an AprilTag, pick-and-place
+    /// arm) on the real robot's ROS 2 topics over 127.0.0.1, for RealEnv without hardware.
+    SimRobot(commands::sim_robot::SimRobotArgs),
+}
+
+/// The `drape perf` subcommands.
+#[derive(Debug, Subcommand)]
+pub enum PerfCommand {
+    /// Pick-pulls/s, physics steps/s, env overhead over raw mj_step and 64x64 render time, for
+    /// rope and cloth on one core.
+    Env(commands::perf::PerfEnvArgs),
+    /// Training samples/s and single-image encode latency of the contrastive forward model on
+    /// random inputs.
+    Model(commands::perf_model::PerfModelArgs),
+    /// Latency of one latent-MPC planning step (1000 candidates as one batch) and of encoding
+    /// the observation, for latent sizes 8 to 64.
+    Planner(commands::perf_planner::PerfPlannerArgs),
+    /// Vector-env scaling: pick-pulls/s with 1 env and with one env per core on threads.
+    Vector(commands::perf_vector::PerfVectorArgs),
+}
+
+/// Runs the parsed command line.
+pub fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Envs => commands::envs::run(),
+        Command::Rollout(a) => commands::rollout::run(&a)?,
+        Command::Oracle(c) => commands::oracle::run(&c)?,
+        Command::Perf(PerfCommand::Env(a)) => commands::perf::run(&a)?,
+        Command::Perf(PerfCommand::Model(a)) => commands::perf_model::run(&a)?,
+        Command::Perf(PerfCommand::Planner(a)) => commands::perf_planner::run(&a)?,
+        Command::Perf(PerfCommand::Vector(a)) => commands::perf_vector::run(&a)?,
+        Command::Collect(a) => commands::collect::run(&a)?,
+        Command::Train(a) => commands::train::run(&a)?,
+        Command::EvalModel(a) => commands::eval_model::run(&a)?,
+        Command::Bench(a) => commands::bench::run(&a)?,
+        Command::Leaderboard(a) => commands::leaderboard::run(&a)?,
+        Command::SimRobot(a) => commands::sim_robot::run(&a)?,
+    }
+    Ok(())
+}

@@ -1,0 +1,8 @@
+//! The `drape` command line as a library: [`cli`] (the parser and dispatch, so tests can parse
+//! every documented command line without running it) and [`pictures`] (PNG strips and GIFs of
+//! observations, shared with the examples). The commands themselves are in `src/commands/`,
+//! one file each.
+
+pub mod cli;
+mod commands;
+pub mod pictures;
