@@ -303,16 +303,11 @@ fn run_unit(
     })
 }
 
-/// The seeds of trial `t`: the env's start is shared by every agent (paired comparison).
+/// The seeds of trial `t` ([`drape_envs::protocol::trial_seeds`]): the env's start is shared
+/// by every agent (paired comparison).
 pub fn seeds_of(seed: u64, trial: usize) -> EpisodeSeeds {
-    let t = trial as u64;
-    EpisodeSeeds {
-        env: seed.wrapping_add(t),
-        agent: seed
-            .wrapping_mul(0x9E37_79B9_7F4A_7C15)
-            .wrapping_add(t)
-            .rotate_left(17),
-    }
+    let (env, agent) = drape_envs::protocol::trial_seeds(seed, trial as u64);
+    EpisodeSeeds { env, agent }
 }
 
 fn to_record(

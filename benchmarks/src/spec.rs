@@ -13,7 +13,7 @@
 //!   `relative`, e.g. `mpc:8/zero=model`.
 //!
 //! Adding an agent: write it in `drape-agents` (one file implementing
-//! [`Agent`](drape_agents::control::Agent)), then add its row to [`AGENTS`] with a build
+//! [`Agent`]), then add its row to [`AGENTS`] with a build
 //! function. Models are found in the models folder as `<scene>-k<k>-c<channels>` (RGB-D
 //! preferred, then RGB, then depth).
 

@@ -15,17 +15,9 @@ pub struct Suite {
     pub entries: Vec<(String, AgentSpec)>,
 }
 
-const SHORT: [&str; 4] = ["FlattenRope", "RandomRope", "SmoothCloth", "RandomCloth"];
-const TRACKING: [&str; 5] = [
-    "RopeUnloop",
-    "ClothUnfoldI",
-    "ClothUnfoldII",
-    "ClothFold",
-    "ClothCover",
-];
-
-fn id(name: &str) -> String {
-    format!("drape/{name}-v0")
+/// The env ids of a built-in suite ([`drape_envs::protocol::suite_tasks`]).
+fn tasks(name: &str) -> Vec<String> {
+    drape_envs::protocol::suite_tasks(name).expect("a built-in suite")
 }
 
 fn specs(texts: &[&str]) -> Vec<AgentSpec> {
@@ -35,16 +27,16 @@ fn specs(texts: &[&str]) -> Vec<AgentSpec> {
         .collect()
 }
 
-fn cross(tasks: &[&str], agents: &[AgentSpec]) -> Vec<(String, AgentSpec)> {
+fn cross(tasks: &[String], agents: &[AgentSpec]) -> Vec<(String, AgentSpec)> {
     tasks
         .iter()
-        .flat_map(|t| agents.iter().map(move |a| (id(t), a.clone())))
+        .flat_map(|t| agents.iter().map(move |a| (t.clone(), a.clone())))
         .collect()
 }
 
 impl Suite {
     /// The names of the built-in suites.
-    pub const NAMES: [&'static str; 4] = ["quick", "short", "tracking", "thesis"];
+    pub const NAMES: [&'static str; 4] = drape_envs::protocol::SUITE_NAMES;
 
     /// A built-in suite, with `agents` replacing its default agents if given.
     pub fn named(name: &str, agents: Option<&[AgentSpec]>) -> Result<Self> {
@@ -53,14 +45,14 @@ impl Suite {
             "quick" => (
                 "a few minutes on two cores: random vs latent MPC vs the hybrid on one rope and one cloth task",
                 cross(
-                    &["FlattenRope", "SmoothCloth"],
+                    &tasks("quick"),
                     &pick(&["random", "mpc:8", "hybrid-prox:8,32"]),
                 ),
             ),
             "short" => (
                 "the short-horizon tasks (rope 20 actions, cloth 40)",
                 cross(
-                    &SHORT,
+                    &tasks("short"),
                     &pick(&[
                         "random",
                         "mpc:8",
@@ -73,26 +65,23 @@ impl Suite {
             "tracking" => (
                 "the multi-stage tracking tasks along the oracle's sub-goals",
                 cross(
-                    &TRACKING,
+                    &tasks("tracking"),
                     &pick(&["random", "mpc:8", "mpc:32", "hybrid-prox:8,32", "oracle"]),
                 ),
             ),
             "thesis" => (
                 "the controller/model configurations of the thesis's Tables 4.1, 4.3 and 4.4, with its thresholds ε",
                 match agents {
-                    Some(a) => cross(
-                        &[
-                            "FlattenRope",
-                            "SmoothCloth",
-                            "RopeUnloop",
-                            "ClothUnfoldI",
-                            "ClothUnfoldII",
-                        ],
-                        a,
-                    ),
+                    Some(a) => cross(&tasks("thesis"), a),
                     None => {
+                        // the short tasks (Table 4.1) and the tracking tasks (4.3, 4.4) differ
+                        let (short, tracking): (Vec<String>, Vec<String>) =
+                            tasks("thesis").into_iter().partition(|t| {
+                                drape_envs::registry::spec(t)
+                                    .is_ok_and(|s| s.task.tracking.is_none())
+                            });
                         let mut e = cross(
-                            &["FlattenRope", "SmoothCloth"],
+                            &short,
                             &specs(&[
                                 "mpc:8",
                                 "mpc:16",
@@ -107,7 +96,7 @@ impl Suite {
                             ]),
                         );
                         e.extend(cross(
-                            &["RopeUnloop", "ClothUnfoldI", "ClothUnfoldII"],
+                            &tracking,
                             &specs(&[
                                 "mpc:8",
                                 "mpc:32",

@@ -10,9 +10,9 @@
 //! # Ok::<(), drape_envs::EnvError>(())
 //! ```
 //!
-//! Layout (one concept per module): [`env`] (the traits), [`pickpull_env`] (the pick-pull
-//! bundles agents run on), [`env_spec`], [`space`], [`registry`] (`make`), [`wrappers`],
-//! [`vector`], [`checker`]; the simulation: [`scenes`], [`physics`], [`pickpull`],
+//! Layout (one concept per module): [`env`](mod@env) (the traits), [`pickpull_env`] (the pick-pull
+//! bundles agents run on), [`env_spec`], [`space`], [`registry`](mod@registry) (`make`), [`wrappers`],
+//! [`vector`], [`checker`], [`protocol`] (the benchmark's suites and trial seeds); the simulation: [`scenes`], [`physics`], [`pickpull`],
 //! [`mujoco_log`], [`randomisation`] (domain randomisation), [`tasks`], [`manipulation`] (the
 //! environment itself); the camera and pictures: [`camera`], [`render`], [`obs`]; scores:
 //! [`metrics`].
@@ -30,6 +30,7 @@ pub mod obs;
 pub mod physics;
 pub mod pickpull;
 pub mod pickpull_env;
+pub mod protocol;
 #[cfg(feature = "python")]
 pub mod python;
 pub mod randomisation;

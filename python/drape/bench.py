@@ -29,28 +29,24 @@ import gymnasium as gym
 import numpy as np
 
 import drape  # noqa: F401  (registers the ids)
+from drape import _drape
 
 FORMAT_VERSION = 1
 
-#: The tasks of each suite (the Rust runner's suites; a Rust test checks they agree).
+
+def _short_name(task_id: str) -> str:
+    return task_id.removeprefix("drape/").removesuffix("-v0")
+
+
+#: The tasks of each suite, as short names: read from the Rust side (``drape_envs::protocol``),
+#: the one definition the Rust runner uses too.
 SUITES: dict[str, list[str]] = {
-    "quick": ["FlattenRope", "SmoothCloth"],
-    "short": ["FlattenRope", "RandomRope", "SmoothCloth", "RandomCloth"],
-    "tracking": ["RopeUnloop", "ClothUnfoldI", "ClothUnfoldII", "ClothFold", "ClothCover"],
-    "thesis": ["FlattenRope", "SmoothCloth", "RopeUnloop", "ClothUnfoldI", "ClothUnfoldII"],
+    name: [_short_name(t) for t in _drape.suite_tasks(name)] for name in _drape.suite_names()
 }
 
 
 def _task_id(name: str) -> str:
     return f"drape/{name}-v0"
-
-
-def _agent_seed(seed: int, trial: int) -> int:
-    """The Rust runner's agent seed of trial ``trial`` (``runner::seeds_of``)."""
-    mask = (1 << 64) - 1
-    x = ((seed * 0x9E3779B97F4A7C15) & mask) + trial
-    x &= mask
-    return ((x << 17) | (x >> 47)) & mask
 
 
 def _version() -> str:
@@ -175,7 +171,7 @@ def run(
 
 def _trial(env, agent, suite, task, spec, config, trial, seed, max_actions, provenance) -> dict[str, Any]:
     started = time.perf_counter()
-    env_seed, agent_seed = seed + trial, _agent_seed(seed, trial)
+    env_seed, agent_seed = _drape.trial_seeds(seed, trial)
     obs, info = env.reset(seed=env_seed)
     base = env.unwrapped
     budget = base.stage_budget or env.spec.max_episode_steps

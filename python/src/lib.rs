@@ -43,6 +43,31 @@ fn registry() -> Vec<(String, String, usize, Option<usize>, Option<usize>)> {
         .collect()
 }
 
+/// The env ids of a benchmark suite (`drape_envs::protocol::suite_tasks`), for
+/// `drape.bench`; a `ValueError` names the suites for an unknown name.
+#[pyfunction]
+fn suite_tasks(name: &str) -> PyResult<Vec<String>> {
+    drape_envs::protocol::suite_tasks(name).ok_or_else(|| {
+        pyo3::exceptions::PyValueError::new_err(format!(
+            "unknown suite {name:?}; use one of {}",
+            drape_envs::protocol::SUITE_NAMES.join(", ")
+        ))
+    })
+}
+
+/// The names of the benchmark suites.
+#[pyfunction]
+fn suite_names() -> Vec<&'static str> {
+    drape_envs::protocol::SUITE_NAMES.to_vec()
+}
+
+/// The `(env, agent)` seeds of trial `trial` of a run with base seed `seed`, as the Rust
+/// runner draws them (`drape_envs::protocol::trial_seeds`).
+#[pyfunction]
+fn trial_seeds(seed: u64, trial: u64) -> (u64, u64) {
+    drape_envs::protocol::trial_seeds(seed, trial)
+}
+
 /// The Python module `drape._drape`.
 #[pymodule]
 fn _drape(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -50,6 +75,9 @@ fn _drape(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<env::RustEnv>()?;
     m.add_class::<vector::RustVectorEnv>()?;
     m.add_function(wrap_pyfunction!(registry, m)?)?;
+    m.add_function(wrap_pyfunction!(suite_tasks, m)?)?;
+    m.add_function(wrap_pyfunction!(suite_names, m)?)?;
+    m.add_function(wrap_pyfunction!(trial_seeds, m)?)?;
     m.add_function(wrap_pyfunction!(bench::rust_step_loop, m)?)?;
     Ok(())
 }

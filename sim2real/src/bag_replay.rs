@@ -29,7 +29,13 @@ use crate::recorder::EPISODE_TOPIC;
 /// Largest difference per action component between a replayed and the recorded action.
 pub const ACTION_TOLERANCE: f32 = 1e-6;
 
-/// A recorded episode as an [`Env`].
+/// A recorded episode as an [`Env`] and a [`GoalEnv`] (no
+/// [`StatefulEnv`](drape_envs::StatefulEnv): a recording has no saved states).
+///
+/// ```compile_fail
+/// fn needs_saved_states<E: drape_envs::StatefulEnv>() {}
+/// needs_saved_states::<drape_sim2real::bag_replay::BagReplayEnv>();
+/// ```
 #[derive(Debug, Clone)]
 pub struct BagReplayEnv {
     observations: Vec<Observation>,

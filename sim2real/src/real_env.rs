@@ -78,7 +78,20 @@ struct Seen {
     stamp: Time,
 }
 
-/// The real cell as an [`Env`].
+/// The real cell as an [`Env`] and a [`GoalEnv`]. It cannot be put into a saved state, so it is
+/// no [`StatefulEnv`](drape_envs::StatefulEnv): code that needs one does not compile with it.
+///
+/// ```compile_fail
+/// fn needs_saved_states<E: drape_envs::StatefulEnv>() {}
+/// needs_saved_states::<drape_sim2real::real_env::RealEnv>();
+/// ```
+///
+/// It runs every unprivileged agent:
+///
+/// ```
+/// fn runs_agents<E: drape_envs::PickPullEnv>() {}
+/// runs_agents::<drape_sim2real::real_env::RealEnv>();
+/// ```
 pub struct RealEnv {
     config: RealConfig,
     options: RealEnvOptions,

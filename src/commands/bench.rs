@@ -133,10 +133,10 @@ pub fn run(args: &BenchArgs) -> Result<()> {
             "{:<24} {:<22} trial {:>3}: IoU {:.3} → {:.3} ({:.0} s)",
             rec.task, rec.agent, rec.trial, rec.start_iou, rec.final_iou, rec.timing.trial_s
         ));
-        if !r.frames.is_empty() {
-            if let Err(e) = save_rollout(&args.out, r) {
-                bar.println(format!("could not write the rollout GIF: {e:#}"));
-            }
+        if !r.frames.is_empty()
+            && let Err(e) = save_rollout(&args.out, r)
+        {
+            bar.println(format!("could not write the rollout GIF: {e:#}"));
         }
     })?;
     bar.finish();

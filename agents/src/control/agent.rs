@@ -31,7 +31,7 @@ impl EpisodeContext {
 
     /// The sub-goal active after `step` actions (the last one once the budget runs out).
     pub fn stage(&self, step: usize) -> usize {
-        (step / self.stage_budget.max(1)).min(self.subgoals.len().saturating_sub(1))
+        drape_envs::tasks::tracking::stage_of(step, self.stage_budget, self.subgoals.len())
     }
 }
 

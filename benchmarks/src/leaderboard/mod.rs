@@ -97,10 +97,11 @@ pub fn load(dirs: &[PathBuf]) -> Result<(Vec<TrialRecord>, usize)> {
     let mut duplicates = 0;
     for f in &files {
         for r in read_records(f)? {
-            if seen.contains_key(&r.key()) {
-                duplicates += 1;
-            } else {
-                seen.insert(r.key(), r);
+            match seen.entry(r.key()) {
+                std::collections::btree_map::Entry::Occupied(_) => duplicates += 1,
+                std::collections::btree_map::Entry::Vacant(slot) => {
+                    slot.insert(r);
+                }
             }
         }
     }

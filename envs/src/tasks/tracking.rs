@@ -49,6 +49,25 @@ pub enum Direction {
     Forward,
 }
 
+/// What defines a tracking task: its row of [`TrackingTask::DEFINITIONS`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrackingDefinition {
+    /// The task.
+    pub task: TrackingTask,
+    /// Its name as in its env id (`drape/<name>-v0`).
+    pub name: &'static str,
+    /// The object.
+    pub scene: SceneKind,
+    /// Number of sub-goals `M`.
+    pub stages: usize,
+    /// How the oracle's recorded stages become sub-goals.
+    pub direction: Direction,
+    /// The rigid object the task adds to the scene, if any.
+    pub obstacle: Option<Obstacle>,
+    /// One line saying what the task is.
+    pub description: &'static str,
+}
+
 impl TrackingTask {
     /// Every tracking task, in a stable order.
     pub const ALL: [TrackingTask; 5] = [
@@ -59,15 +78,73 @@ impl TrackingTask {
         TrackingTask::ClothCover,
     ];
 
+    /// The definition of every tracking task, in the order of [`TrackingTask::ALL`]: the one
+    /// place a task's facts are written (its oracle plan and success check live in
+    /// `drape-oracle`). Budgets follow the scene (rope 20, cloth 40 actions per sub-goal).
+    pub const DEFINITIONS: [TrackingDefinition; 5] = [
+        TrackingDefinition {
+            task: TrackingTask::RopeUnloop,
+            name: "RopeUnloop",
+            scene: SceneKind::Rope,
+            stages: 4,
+            direction: Direction::Reverse,
+            obstacle: None,
+            description: "undo a loop in the rope through 4 oracle sub-goals (4×20 actions)",
+        },
+        TrackingDefinition {
+            task: TrackingTask::ClothUnfoldI,
+            name: "ClothUnfoldI",
+            scene: SceneKind::Cloth,
+            stages: 3,
+            direction: Direction::Reverse,
+            obstacle: None,
+            description: "unfold a cloth folded three times, through 3 oracle sub-goals (3×40 actions)",
+        },
+        TrackingDefinition {
+            task: TrackingTask::ClothUnfoldII,
+            name: "ClothUnfoldII",
+            scene: SceneKind::Cloth,
+            stages: 4,
+            direction: Direction::Reverse,
+            obstacle: None,
+            description: "unfold a cloth with its corners folded to the centre, 4 sub-goals (4×40 actions)",
+        },
+        TrackingDefinition {
+            task: TrackingTask::ClothFold,
+            name: "ClothFold",
+            scene: SceneKind::Cloth,
+            stages: 2,
+            // a fold cannot be undone into a flat cloth by the same moves in reverse
+            direction: Direction::Forward,
+            obstacle: None,
+            description: "fold a flat cloth corner to corner, 2 sub-goals (2×40 actions)",
+        },
+        TrackingDefinition {
+            task: TrackingTask::ClothCover,
+            name: "ClothCover",
+            scene: SceneKind::Cloth,
+            stages: 2,
+            direction: Direction::Reverse,
+            // a 5 × 5 × 2 cm box under the cloth's lower-right quadrant
+            obstacle: Some(Obstacle {
+                center: [0.06, -0.06, 0.01],
+                half: [0.025, 0.025, 0.01],
+            }),
+            description: "spread a folded-back cloth over a box on the table, 2 sub-goals (2×40 actions)",
+        },
+    ];
+
+    /// The task's row of [`TrackingTask::DEFINITIONS`].
+    pub fn definition(self) -> &'static TrackingDefinition {
+        Self::DEFINITIONS
+            .iter()
+            .find(|d| d.task == self)
+            .expect("every task has a definition (a test checks it)")
+    }
+
     /// The task's name as in its env id (`drape/<name>-v0`).
     pub fn name(self) -> &'static str {
-        match self {
-            TrackingTask::RopeUnloop => "RopeUnloop",
-            TrackingTask::ClothUnfoldI => "ClothUnfoldI",
-            TrackingTask::ClothUnfoldII => "ClothUnfoldII",
-            TrackingTask::ClothFold => "ClothFold",
-            TrackingTask::ClothCover => "ClothCover",
-        }
+        self.definition().name
     }
 
     /// Parses a task name (`RopeUnloop`) or env id (`drape/RopeUnloop-v0`).
@@ -88,19 +165,12 @@ impl TrackingTask {
 
     /// The object.
     pub fn scene(self) -> SceneKind {
-        match self {
-            TrackingTask::RopeUnloop => SceneKind::Rope,
-            _ => SceneKind::Cloth,
-        }
+        self.definition().scene
     }
 
     /// Number of sub-goals `M`.
     pub fn stages(self) -> usize {
-        match self {
-            TrackingTask::RopeUnloop | TrackingTask::ClothUnfoldII => 4,
-            TrackingTask::ClothUnfoldI => 3,
-            TrackingTask::ClothFold | TrackingTask::ClothCover => 2,
-        }
+        self.definition().stages
     }
 
     /// Actions per sub-goal (rope 20, cloth 40).
@@ -110,43 +180,17 @@ impl TrackingTask {
 
     /// How the oracle's stages become sub-goals.
     pub fn direction(self) -> Direction {
-        match self {
-            TrackingTask::ClothFold => Direction::Forward,
-            _ => Direction::Reverse,
-        }
+        self.definition().direction
     }
 
     /// The rigid object the task adds to the scene, if any.
     pub fn obstacle(self) -> Option<Obstacle> {
-        match self {
-            // a 5 × 5 × 2 cm box under the cloth's lower-right quadrant
-            TrackingTask::ClothCover => Some(Obstacle {
-                center: [0.06, -0.06, 0.01],
-                half: [0.025, 0.025, 0.01],
-            }),
-            _ => None,
-        }
+        self.definition().obstacle
     }
 
     /// One line saying what the task is.
     pub fn description(self) -> &'static str {
-        match self {
-            TrackingTask::RopeUnloop => {
-                "undo a loop in the rope through 4 oracle sub-goals (4×20 actions)"
-            }
-            TrackingTask::ClothUnfoldI => {
-                "unfold a cloth folded three times, through 3 oracle sub-goals (3×40 actions)"
-            }
-            TrackingTask::ClothUnfoldII => {
-                "unfold a cloth with its corners folded to the centre, 4 sub-goals (4×40 actions)"
-            }
-            TrackingTask::ClothFold => {
-                "fold a flat cloth corner to corner, 2 sub-goals (2×40 actions)"
-            }
-            TrackingTask::ClothCover => {
-                "spread a folded-back cloth over a box on the table, 2 sub-goals (2×40 actions)"
-            }
-        }
+        self.definition().description
     }
 }
 
@@ -164,6 +208,27 @@ pub struct Tracking {
 impl Tracking {
     /// The sub-goal active after `elapsed` actions (the last one once the budget is spent).
     pub fn stage(&self, elapsed: usize) -> usize {
-        (elapsed / self.budget.max(1)).min(self.subgoals.len().saturating_sub(1))
+        stage_of(elapsed, self.budget, self.subgoals.len())
+    }
+}
+
+/// The stage rule of every tracking episode: after `elapsed` actions with `budget` actions per
+/// sub-goal, sub-goal `elapsed / budget` is active, and the last of `stages` stays active once
+/// the budget is spent. The env scores by it and the agents plan by it.
+pub fn stage_of(elapsed: usize, budget: usize, stages: usize) -> usize {
+    (elapsed / budget.max(1)).min(stages.saturating_sub(1))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_task_has_one_definition_in_order() {
+        let tasks: Vec<TrackingTask> = TrackingTask::DEFINITIONS.iter().map(|d| d.task).collect();
+        assert_eq!(tasks, TrackingTask::ALL);
+        for t in TrackingTask::ALL {
+            assert_eq!(TrackingTask::parse(&t.id()), Some(t));
+        }
     }
 }

@@ -1,0 +1,99 @@
+//! The benchmark protocol: which tasks each benchmark suite runs and which seeds a trial uses.
+//! The Rust runner (`drape-bench`) and the Python harness (`drape.bench`, through the
+//! `drape._drape` module) both read it from here, so the two cannot drift apart.
+
+use crate::registry::registry;
+use crate::tasks::{Start, TrackingTask};
+
+/// The names of the benchmark suites, in the order help lists them.
+pub const SUITE_NAMES: [&str; 4] = ["quick", "short", "tracking", "thesis"];
+
+/// The env ids a suite runs, in a stable order; `None` for an unknown suite name.
+///
+/// - `quick`: FlattenRope and SmoothCloth (the main job);
+/// - `short`: every short-horizon task with a random start (FlattenRope, RandomRope,
+///   SmoothCloth, RandomCloth);
+/// - `tracking`: every tracking task;
+/// - `thesis`: the tasks of the thesis's Tables 4.1, 4.3 and 4.4 (FlattenRope, SmoothCloth,
+///   RopeUnloop, ClothUnfoldI, ClothUnfoldII).
+pub fn suite_tasks(name: &str) -> Option<Vec<String>> {
+    let id = |task: &str| format!("drape/{task}-v0");
+    let tracking = |tasks: &[TrackingTask]| tasks.iter().map(|t| t.id()).collect::<Vec<_>>();
+    Some(match name {
+        "quick" => vec![id("FlattenRope"), id("SmoothCloth")],
+        "short" => registry()
+            .into_iter()
+            .filter(|s| s.task.tracking.is_none() && s.task.start == Start::Random)
+            .map(|s| s.id)
+            .collect(),
+        "tracking" => tracking(&TrackingTask::ALL),
+        "thesis" => {
+            let mut ids = vec![id("FlattenRope"), id("SmoothCloth")];
+            ids.extend(tracking(&[
+                TrackingTask::RopeUnloop,
+                TrackingTask::ClothUnfoldI,
+                TrackingTask::ClothUnfoldII,
+            ]));
+            ids
+        }
+        _ => return None,
+    })
+}
+
+/// The seeds of trial `trial` of a run with base seed `seed`: `(env, agent)`. The env's start
+/// (`seed + trial`) is shared by every agent, so results are paired; the agent's seed is mixed
+/// so that neighbouring trials draw unrelated streams.
+pub fn trial_seeds(seed: u64, trial: u64) -> (u64, u64) {
+    let env = seed.wrapping_add(trial);
+    let agent = seed
+        .wrapping_mul(0x9E37_79B9_7F4A_7C15)
+        .wrapping_add(trial)
+        .rotate_left(17);
+    (env, agent)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_suite_names_registered_tasks_and_short_is_the_random_start_short_tasks() {
+        let ids: Vec<String> = registry().into_iter().map(|s| s.id).collect();
+        for name in SUITE_NAMES {
+            let tasks = suite_tasks(name).unwrap();
+            assert!(
+                !tasks.is_empty() && tasks.iter().all(|t| ids.contains(t)),
+                "{name}"
+            );
+        }
+        assert_eq!(
+            suite_tasks("short").unwrap(),
+            [
+                "drape/FlattenRope-v0",
+                "drape/RandomRope-v0",
+                "drape/SmoothCloth-v0",
+                "drape/RandomCloth-v0"
+            ]
+        );
+        assert_eq!(
+            suite_tasks("tracking").unwrap().len(),
+            TrackingTask::ALL.len()
+        );
+        assert!(suite_tasks("long").is_none());
+    }
+
+    #[test]
+    fn trial_seeds_are_the_published_ones() {
+        // the records in docs/records were made with these: changing them breaks pairing
+        assert_eq!(trial_seeds(0, 0), (0, 0));
+        assert_eq!(trial_seeds(0, 3), (3, 3 << 17));
+        let (env, agent) = trial_seeds(7, 2);
+        assert_eq!(env, 9);
+        assert_eq!(
+            agent,
+            7u64.wrapping_mul(0x9E37_79B9_7F4A_7C15)
+                .wrapping_add(2)
+                .rotate_left(17)
+        );
+    }
+}
