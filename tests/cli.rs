@@ -477,3 +477,67 @@ fn the_kept_records_rebuild_the_published_tables() {
         std::fs::remove_dir_all(&out).unwrap();
     }
 }
+
+#[test]
+fn a_rerun_reproduces_the_kept_records_bit_for_bit() {
+    // the kept SmoothCloth records (docs/records) were made before the Env trait split and the
+    // table of agents; the same seeds must give the same actions, IoUs and traces today
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let kept = drape_bench::runner::read_records(
+        &root.join("docs/records/2026-12-15-smoothcloth/zero.jsonl.gz"),
+    )
+    .unwrap();
+    let out = std::env::temp_dir().join(format!("drape-rerun-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let run = drape()
+        .args(["bench", "--suite", "short", "--tasks", "SmoothCloth"])
+        .args(["--agents", "mpc:8,mpc:8/zero=relative", "--trials", "2"])
+        .args(["--workers", "2", "--gifs", "0", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let fresh = drape_bench::runner::read_records(&out.join("results.jsonl")).unwrap();
+    assert_eq!(fresh.len(), 4);
+    for r in &fresh {
+        let old = kept
+            .iter()
+            .find(|k| k.agent == r.agent && k.trial == r.trial)
+            .unwrap_or_else(|| panic!("no kept record of {} trial {}", r.agent, r.trial));
+        let what = format!("{} trial {}", r.agent, r.trial);
+        assert_eq!(
+            (r.env_seed, r.agent_seed),
+            (old.env_seed, old.agent_seed),
+            "{what}"
+        );
+        assert_eq!(
+            (r.start_iou, r.final_iou),
+            (old.start_iou, old.final_iou),
+            "{what}"
+        );
+        assert_eq!(r.agent_config, old.agent_config, "{what}");
+        assert_eq!(r.steps.len(), old.steps.len(), "{what}");
+        for (t, (now, then)) in r.steps.iter().zip(&old.steps).enumerate() {
+            let (now, then) = (
+                serde_json::to_value(now).unwrap(),
+                serde_json::to_value(then).unwrap(),
+            );
+            let (now, then) = (now.as_object().unwrap(), then.as_object().unwrap());
+            for (key, value) in then {
+                assert_eq!(now.get(key), Some(value), "{what}, step {t}: {key} differs");
+            }
+            // the trace fields added after these records were made (the zero action's costs)
+            for key in now.keys().filter(|k| !then.contains_key(*k)) {
+                assert!(
+                    ["hold_cost", "best_cost"].contains(&key.as_str()),
+                    "{what}, step {t}: a new field {key}"
+                );
+            }
+        }
+    }
+    std::fs::remove_dir_all(&out).unwrap();
+}
