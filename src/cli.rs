@@ -49,6 +49,7 @@ pub enum Command {
     /// Merge `drape bench` results (runs and shards), rank the agents per task and write
     /// Markdown, CSV and an HTML page with plots and rollout GIFs.
     Leaderboard(commands::leaderboard::LeaderboardArgs),
+    #[cfg(feature = "robot")]
     /// A simulated robot cell (cloth or rope, RGB-D camera with an AprilTag, pick-and-place
     /// arm) on the real robot's ROS 2 topics over 127.0.0.1, for RealEnv without hardware.
     SimRobot(commands::sim_robot::SimRobotArgs),
@@ -85,6 +86,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::EvalModel(a) => commands::eval_model::run(&a)?,
         Command::Bench(a) => commands::bench::run(&a)?,
         Command::Leaderboard(a) => commands::leaderboard::run(&a)?,
+        #[cfg(feature = "robot")]
         Command::SimRobot(a) => commands::sim_robot::run(&a)?,
     }
     Ok(())

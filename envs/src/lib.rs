@@ -13,7 +13,7 @@
 //! Layout (one concept per module): [`env`](mod@env) (the traits), [`pickpull_env`] (the pick-pull
 //! bundles agents run on), [`env_spec`], [`space`], [`registry`](mod@registry) (`make`), [`wrappers`],
 //! [`vector`], [`checker`], [`protocol`] (the benchmark's suites and trial seeds); the simulation: [`scenes`], [`physics`], [`pickpull`],
-//! [`mujoco_log`], [`randomisation`] (domain randomisation), [`tasks`], [`manipulation`] (the
+//! [`profile`], [`mujoco_log`], [`randomisation`] (domain randomisation), [`tasks`], [`manipulation`] (the
 //! environment itself); the camera and pictures: [`camera`], [`render`], [`obs`]; scores:
 //! [`metrics`].
 #![deny(missing_docs)]
@@ -30,6 +30,7 @@ pub mod obs;
 pub mod physics;
 pub mod pickpull;
 pub mod pickpull_env;
+pub mod profile;
 pub mod protocol;
 #[cfg(feature = "python")]
 pub mod python;

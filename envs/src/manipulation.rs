@@ -237,6 +237,36 @@ impl ManipulationEnv {
         self.seeded = true;
     }
 
+    /// Draws and places the start of a new episode (and its goal).
+    fn place_start(&mut self) -> Result<()> {
+        if self.task.start == Start::Reference {
+            if self.references.is_empty() {
+                let name = self
+                    .task
+                    .tracking
+                    .map_or("this tracking task", |t| t.name());
+                return Err(EnvError::Config(format!(
+                    "{name} starts from oracle demonstrations and this env has none: build it with drape_oracle::make, or start it with reset_from and the start state of a demonstration (drape oracle generate)"
+                )));
+            }
+            let pick = self.rng.random_range(0..self.references.len());
+            let state = self.references[pick].clone();
+            self.set_state(&state)?;
+        } else {
+            self.draw_domain();
+            match self.task.goal {
+                Goal::Flat => self.physics.reset_flat(),
+                Goal::Random => self.draw_configuration(Start::Random),
+            }
+            let goal_obs = self.render_with(None);
+            self.goal = Some((goal_obs, self.physics.vertices()));
+            self.tracking = None;
+            self.draw_configuration(self.task.start);
+            self.elapsed = 0;
+        }
+        Ok(())
+    }
+
     /// The first observation and info of an episode whose scene is in place.
     fn episode_start(&mut self) -> (Observation, Info) {
         self.needs_reset = false;
@@ -387,31 +417,11 @@ impl Env for ManipulationEnv {
 
     fn reset(&mut self, seed: Option<u64>) -> Result<(Observation, Info)> {
         self.reseed(seed);
-        if self.task.start == Start::Reference {
-            if self.references.is_empty() {
-                let name = self
-                    .task
-                    .tracking
-                    .map_or("this tracking task", |t| t.name());
-                return Err(EnvError::Config(format!(
-                    "{name} starts from oracle demonstrations and this env has none: build it with drape_oracle::make, or start it with reset_from and the start state of a demonstration (drape oracle generate)"
-                )));
-            }
-            let pick = self.rng.random_range(0..self.references.len());
-            let state = self.references[pick].clone();
-            self.set_state(&state)?;
-        } else {
-            self.draw_domain();
-            match self.task.goal {
-                Goal::Flat => self.physics.reset_flat(),
-                Goal::Random => self.draw_configuration(Start::Random),
-            }
-            let goal_obs = self.render_with(None);
-            self.goal = Some((goal_obs, self.physics.vertices()));
-            self.tracking = None;
-            self.draw_configuration(self.task.start);
-            self.elapsed = 0;
-        }
+        // everything a reset simulates counts as the reset phase of a profile
+        self.physics.begin_reset_phase();
+        let placed = self.place_start();
+        self.physics.end_reset_phase();
+        placed?;
         Ok(self.episode_start())
     }
 

@@ -10,6 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::camera::Vec3;
 use crate::error::{EnvError, Result};
+use crate::profile::{self, Phase, PhaseStats, StepProfile};
 use crate::scenes::SceneSpec;
 
 /// The MuJoCo state components that `get_state`/`set_state` save: everything MuJoCo integrates
@@ -80,6 +81,13 @@ pub struct Physics {
     warning_base: [i32; 3],
     /// What blew up since the last reset or restore, if anything.
     divergence: Option<String>,
+    /// Where the steps go, when profiling ([`Physics::start_profile`]).
+    profile: Option<Box<StepProfile>>,
+    /// The phase the next steps count for.
+    phase: Phase,
+    /// While set (during a reset), [`Physics::set_phase`] changes nothing: a reset's pulls
+    /// count as reset.
+    phase_locked: bool,
 }
 
 /// The MuJoCo version the simulator links (the `mujoco-rs` build pins it).
@@ -133,6 +141,9 @@ impl Physics {
             step_time: std::time::Duration::ZERO,
             warning_base: [0; 3],
             divergence: None,
+            profile: None,
+            phase: Phase::Reset,
+            phase_locked: false,
         })
     }
 
@@ -181,6 +192,9 @@ impl Physics {
     /// blown up ([`Physics::divergence`]) no further step is taken until the next reset or
     /// restore, since MuJoCo has already thrown the state away.
     pub fn step(&mut self, n: usize) {
+        if self.profile.is_some() {
+            return self.step_profiled(n);
+        }
         let t = std::time::Instant::now();
         for _ in 0..n {
             if self.divergence.is_some() {
@@ -191,6 +205,64 @@ impl Physics {
             self.watch_divergence();
         }
         self.step_time += t.elapsed();
+    }
+
+    /// [`Physics::step`] that also adds what each step did to the profile's current phase.
+    fn step_profiled(&mut self, n: usize) {
+        let timers_before = profile::timer_seconds(self.data.timer());
+        let t = std::time::Instant::now();
+        let mut phase = PhaseStats::default();
+        for _ in 0..n {
+            if self.divergence.is_some() {
+                break;
+            }
+            self.data.step();
+            self.steps += 1;
+            let d = self.data.ffi();
+            let islands = (d.nisland.max(1) as usize).min(d.solver_niter.len());
+            phase.add_step(d.ncon, d.nefc, d.solver_niter[..islands].iter().sum());
+            self.watch_divergence();
+        }
+        let elapsed = t.elapsed();
+        self.step_time += elapsed;
+        let timers = profile::timer_seconds(self.data.timer());
+        phase.step_seconds = elapsed.as_secs_f64();
+        phase.mj_step_seconds = timers[0] - timers_before[0];
+        phase.collision_seconds = timers[1] - timers_before[1];
+        phase.make_constraint_seconds = timers[2] - timers_before[2];
+        phase.solve_seconds = timers[3] - timers_before[3];
+        if let Some(p) = &mut self.profile {
+            p.get_mut(self.phase).merge(&phase);
+        }
+    }
+
+    /// Starts (or restarts) profiling where the steps go, per [`Phase`]; see [`crate::profile`].
+    pub fn start_profile(&mut self) {
+        self.profile = Some(Box::default());
+    }
+
+    /// The profile since [`Physics::start_profile`], if profiling.
+    pub fn profile(&self) -> Option<&StepProfile> {
+        self.profile.as_deref()
+    }
+
+    /// Says which phase the following steps belong to (ignored during a reset, whose steps all
+    /// count as [`Phase::Reset`]).
+    pub fn set_phase(&mut self, phase: Phase) {
+        if !self.phase_locked {
+            self.phase = phase;
+        }
+    }
+
+    /// Counts every step as [`Phase::Reset`] until [`Physics::end_reset_phase`].
+    pub fn begin_reset_phase(&mut self) {
+        self.phase = Phase::Reset;
+        self.phase_locked = true;
+    }
+
+    /// Ends [`Physics::begin_reset_phase`].
+    pub fn end_reset_phase(&mut self) {
+        self.phase_locked = false;
     }
 
     /// The current blow-up warning counts.

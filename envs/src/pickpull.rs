@@ -31,6 +31,7 @@ use crate::camera::{Camera, Vec3};
 use crate::error::{EnvError, Result};
 use crate::obs::Observation;
 use crate::physics::Physics;
+use crate::profile::Phase;
 use crate::scenes::PullParams;
 
 /// Names of the six action components, in order.
@@ -216,10 +217,16 @@ pub fn pull_vertex(physics: &mut Physics, i: usize, place: Vec3, lift: f64) {
     ];
     let down = [place[0], place[1], grasp_at[2]];
     let mut at = grasp_at;
-    for target in [up, mid, down] {
+    for (phase, target) in [
+        (Phase::Lift, up),
+        (Phase::Carry, mid),
+        (Phase::Descend, down),
+    ] {
+        physics.set_phase(phase);
         move_gripper(physics, &mut at, target, p.speed);
     }
     physics.release();
+    physics.set_phase(Phase::Settle);
     settle(physics, &p);
 }
 

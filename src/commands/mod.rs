@@ -9,8 +9,10 @@ pub mod oracle;
 pub mod perf;
 pub mod perf_model;
 pub mod perf_planner;
+pub mod perf_profile;
 pub mod perf_vector;
 pub mod progress_bar;
 pub mod rollout;
+#[cfg(feature = "robot")]
 pub mod sim_robot;
 pub mod train;

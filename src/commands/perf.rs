@@ -23,6 +23,14 @@ pub struct PerfEnvArgs {
     /// Raw `mj_step` calls timed per scene on the resting object.
     #[arg(long, default_value_t = 5000)]
     pub raw_steps: usize,
+    /// Also report where the physics time goes: per phase of a pull (lift, carry, descend,
+    /// settle) and for resets, the steps, MuJoCo's own timers (collision, building the
+    /// constraint rows, the solve), solver iterations, contacts and constraint rows per step.
+    #[arg(long)]
+    pub profile: bool,
+    /// Resets timed per scene for the profile's reset row.
+    #[arg(long, default_value_t = 10)]
+    pub resets: usize,
     /// Write the results as JSON to this file too.
     #[arg(long)]
     pub json: Option<std::path::PathBuf>,
@@ -56,10 +64,15 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
             },
         )?;
         let (mut obs, _) = env.reset(Some(0))?;
+        if args.profile {
+            drape_envs::profile::enable_mujoco_timers();
+            env.physics_mut().start_profile();
+        }
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
         let (steps0, mj0) = (env.physics().total_steps(), env.physics().step_time());
         let bar = indicatif::ProgressBar::new(args.actions as u64).with_message(scene.name());
         let mut env_time = Duration::ZERO;
+        let mut episode_resets = 0;
         for _ in 0..args.actions {
             let a = drape_envs::PickPullSpace.sample_on_mask(&obs, &mut rng);
             let t = Instant::now();
@@ -68,12 +81,27 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
             obs = step.obs;
             if step.terminated {
                 env.reset(None)?;
+                episode_resets += 1;
             }
             bar.inc(1);
         }
         bar.finish_and_clear();
         let steps = env.physics().total_steps() - steps0;
         let mj = env.physics().step_time() - mj0;
+        let profile = if args.profile {
+            for seed in 0..args.resets as u64 {
+                env.reset(Some(1000 + seed))?;
+            }
+            let p = env
+                .physics()
+                .profile()
+                .cloned()
+                .expect("profiling was started");
+            // the resets of episodes that ended during the pulls count too
+            Some((p, args.resets + episode_resets))
+        } else {
+            None
+        };
         let t = Instant::now();
         for _ in 0..args.renders {
             std::hint::black_box(env.render(64)?);
@@ -110,6 +138,10 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
             100.0 * render / pull_time
         );
         println!("       render 64x64: {:.3} ms", render * 1e3);
+        let mut row = row;
+        if let Some((p, resets)) = &profile {
+            row["profile"] = super::perf_profile::report(scene.name(), p, args.actions, *resets);
+        }
         println!(
             "       actions leaving the object unchanged (max vertex motion < 1 mm): uniform picks {:.1} %, picks on the mask {:.1} %",
             100.0 * unchanged.0,
