@@ -166,6 +166,14 @@ fn a_tiny_run_resumes_replays_and_shards_to_the_same_leaderboard() {
                 e.agent
             );
             assert!((0.0..=1.0).contains(&e.stay_fraction));
+            // the gain is the per-trial final − start, so its mean is the difference of means
+            assert!(
+                (e.gain.mean - (e.final_iou.mean - e.start_iou)).abs() < 1e-12,
+                "{}: {}",
+                t.task,
+                e.agent
+            );
+            assert_eq!(e.gain.n, e.final_iou.n);
             if e.agent == "random" {
                 assert_eq!(e.stay_fraction, 0.0);
             }
@@ -175,7 +183,9 @@ fn a_tiny_run_resumes_replays_and_shards_to_the_same_leaderboard() {
     let board_dir = full.0.join("board");
     let md = leaderboard::write(&b, std::slice::from_ref(&full.0), &board_dir).unwrap();
     assert!(
-        md.contains("## drape/FlattenRope-v0") && md.contains("| mpc:8 |"),
+        md.contains("## drape/FlattenRope-v0")
+            && md.contains("| mpc:8 |")
+            && md.contains("| gain (95 % CI) |"),
         "{md}"
     );
     for f in [
@@ -188,6 +198,7 @@ fn a_tiny_run_resumes_replays_and_shards_to_the_same_leaderboard() {
     }
     let csv = std::fs::read_to_string(board_dir.join("leaderboard.csv")).unwrap();
     assert_eq!(csv.lines().count(), 1 + 4);
+    assert!(csv.lines().next().unwrap().contains("gain_mean,gain_ci95"));
 }
 
 #[test]

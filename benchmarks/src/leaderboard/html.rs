@@ -68,7 +68,7 @@ pub fn page(board: &Leaderboard, plots: &[Plot], gifs: &[Gif]) -> String {
          td:nth-child(2),th:nth-child(2){{text-align:left}}figure{{display:inline-block;margin:0.5em}}\
          .sw{{display:inline-block;width:14px;height:10px;margin:0 4px 0 12px}}img.gif{{image-rendering:pixelated;width:384px}}\
          </style></head><body>\n<h1>drape leaderboard</h1>\n<p>{} trials. Score: IoU of the final object mask with the task's goal. \
-         CI: half-width of the 95&nbsp;% confidence interval of the mean. start IoU: the mean IoU of the same starts before any action. \
+         CI: half-width of the 95&nbsp;% confidence interval of the mean. start IoU: the mean IoU of the same starts before any action; gain: mean final − start IoU with its 95&nbsp;% CI. \
          left alone: share of the actions in which the agent chose not to touch the object. † = privileged (sees the simulator state).</p>\n",
         board.trials
     );

@@ -32,6 +32,9 @@ pub struct Entry {
     /// Mean IoU with the final goal at the start (the same starts for every agent of a task
     /// with the same trials): what the final IoU has to beat to count as progress.
     pub start_iou: f64,
+    /// Statistics of the per-trial gain, final IoU − start IoU (its 95 % CI says whether the
+    /// agent beat the start).
+    pub gain: Summary,
     /// Share of the actions in which the agent left the object alone (the zero action).
     pub stay_fraction: f64,
     /// Mean IoU with the final goal after each step (step 0 = start).
@@ -207,6 +210,11 @@ fn entry(agent: &str, rs: &[&TrialRecord]) -> Entry {
         final_iou: summarise(&finals),
         final_shape_distance: shapes.map(|s| summarise(&s)),
         start_iou: rs.iter().map(|r| r.start_iou).sum::<f64>() / rs.len().max(1) as f64,
+        gain: summarise(
+            &rs.iter()
+                .map(|r| r.final_iou - r.start_iou)
+                .collect::<Vec<_>>(),
+        ),
         stay_fraction: stays as f64 / actions.max(1) as f64,
         iou_curve,
         switching,

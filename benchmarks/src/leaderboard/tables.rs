@@ -5,18 +5,19 @@ use std::fmt::Write as _;
 use super::{Entry, Leaderboard};
 
 /// Column names of a task's table (after rank and agent).
-pub(super) const COLUMNS: [&str; 7] = [
+pub(super) const COLUMNS: [&str; 8] = [
     "final IoU",
     "std",
     "95 % CI",
     "start IoU",
+    "gain (95 % CI)",
     "left alone",
     "shape (cm)",
     "trials",
 ];
 
 /// The cells of `e` under [`COLUMNS`].
-pub(super) fn cells(e: &Entry) -> [String; 7] {
+pub(super) fn cells(e: &Entry) -> [String; 8] {
     let s = &e.final_iou;
     let ci = if s.ci95.is_finite() {
         format!("± {:.3}", s.ci95)
@@ -26,11 +27,17 @@ pub(super) fn cells(e: &Entry) -> [String; 7] {
     let shape = e
         .final_shape_distance
         .map_or("–".into(), |d| format!("{:.2}", d.mean * 100.0));
+    let gain = if e.gain.ci95.is_finite() {
+        format!("{:+.3} ± {:.3}", e.gain.mean, e.gain.ci95)
+    } else {
+        format!("{:+.3}", e.gain.mean)
+    };
     [
         format!("{:.3}", s.mean),
         format!("{:.3}", s.std),
         ci,
         format!("{:.3}", e.start_iou),
+        gain,
         format!("{:.0} %", e.stay_fraction * 100.0),
         shape,
         s.n.to_string(),
@@ -47,7 +54,7 @@ pub fn to_markdown(board: &Leaderboard) -> String {
         "{} trials{}. Score: IoU of the final object mask with the task's goal (higher is better); \
          shape: mean distance of the object's vertices to the goal's, allowing its symmetries (cm, lower is better). \
          CI: half-width of the 95 % confidence interval of the mean. start IoU: the mean IoU of the same starts before any action \
-         (a final IoU below it means the agent made things worse). left alone: share of the actions in which the agent chose not to touch the object. \
+         (a final IoU below it means the agent made things worse). gain: the mean of final − start IoU over the trials, with its 95 % CI          (a CI that stays above 0 means the agent improved on the start). left alone: share of the actions in which the agent chose not to touch the object. \
          Agents marked † see the simulator's state.\n",
         board.trials,
         if board.duplicates > 0 {
@@ -81,7 +88,7 @@ pub fn to_markdown(board: &Leaderboard) -> String {
 /// One row per (task, agent).
 pub fn to_csv(board: &Leaderboard) -> String {
     let mut csv = String::from(
-        "task,rank,agent,privileged,trials,final_iou_mean,final_iou_std,final_iou_ci95,shape_distance_mean,start_iou_mean,stay_fraction\n",
+        "task,rank,agent,privileged,trials,final_iou_mean,final_iou_std,final_iou_ci95,shape_distance_mean,start_iou_mean,gain_mean,gain_ci95,stay_fraction\n",
     );
     for t in &board.tasks {
         for (i, e) in t.entries.iter().enumerate() {
@@ -94,9 +101,14 @@ pub fn to_csv(board: &Leaderboard) -> String {
             } else {
                 String::new()
             };
+            let gain_ci = if e.gain.ci95.is_finite() {
+                format!("{:.6}", e.gain.ci95)
+            } else {
+                String::new()
+            };
             let _ = writeln!(
                 csv,
-                "{},{},\"{}\",{},{},{:.6},{:.6},{ci},{shape},{:.6},{:.6}",
+                "{},{},\"{}\",{},{},{:.6},{:.6},{ci},{shape},{:.6},{:.6},{gain_ci},{:.6}",
                 t.task,
                 i + 1,
                 e.agent,
@@ -105,6 +117,7 @@ pub fn to_csv(board: &Leaderboard) -> String {
                 s.mean,
                 s.std,
                 e.start_iou,
+                e.gain.mean,
                 e.stay_fraction
             );
         }
