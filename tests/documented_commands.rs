@@ -245,3 +245,30 @@ fn the_readme_env_table_is_the_registry() {
         "README.md's environment table must list the registry's ids, in order, with their horizons (`drape envs` prints them)"
     );
 }
+
+#[test]
+fn every_relative_link_in_the_docs_points_at_a_file() {
+    let mut files = markdown_files();
+    files.push(Path::new(env!("CARGO_MANIFEST_DIR")).join("models/README.md"));
+    let mut broken = Vec::new();
+    for file in &files {
+        let text = std::fs::read_to_string(file).unwrap();
+        let dir = file.parent().unwrap();
+        for (i, line) in text.lines().enumerate() {
+            let mut rest = line;
+            while let Some(start) = rest.find("](") {
+                let after = &rest[start + 2..];
+                let Some(end) = after.find(')') else {
+                    break;
+                };
+                let target = after[..end].split('#').next().unwrap_or_default();
+                let external = target.contains("://") || target.starts_with("mailto:");
+                if !target.is_empty() && !external && !dir.join(target).exists() {
+                    broken.push(format!("{}:{}: {target}", file.display(), i + 1));
+                }
+                rest = &after[end..];
+            }
+        }
+    }
+    assert!(broken.is_empty(), "broken links:\n{}", broken.join("\n"));
+}
