@@ -54,7 +54,7 @@ pub fn to_markdown(board: &Leaderboard) -> String {
         "{} trials{}. Score: IoU of the final object mask with the task's goal (higher is better); \
          shape: mean distance of the object's vertices to the goal's, allowing its symmetries (cm, lower is better). \
          CI: half-width of the 95 % confidence interval of the mean. start IoU: the mean IoU of the same starts before any action \
-         (a final IoU below it means the agent made things worse). gain: the mean of final − start IoU over the trials, with its 95 % CI          (a CI that stays above 0 means the agent improved on the start). left alone: share of the actions in which the agent chose not to touch the object. \
+         (a final IoU below it means the agent made things worse). gain: the mean of final − start IoU over the trials, with its 95 % CI (a CI that stays above 0 means the agent improved on the start). left alone: share of the actions in which the agent chose not to touch the object. \
          Agents marked † see the simulator's state.\n",
         board.trials,
         if board.duplicates > 0 {
