@@ -174,10 +174,12 @@ pub fn agent_spellings() -> String {
     let usages: Vec<&str> = AGENTS.iter().map(|a| a.usage).collect();
     let (last, rest) = usages.split_last().expect("AGENTS is not empty");
     let planners: Vec<&str> = AGENTS.iter().filter(|a| a.zero).map(|a| a.name).collect();
+    let modes: Vec<&str> = ZeroAction::ALL.iter().map(|z| z.name()).collect();
     format!(
-        "{} or {last} (the latent planners {} take /zero=exact|model|relative)",
+        "{} or {last} (the latent planners {} take /zero={})",
         rest.join(", "),
-        planners.join(", ")
+        planners.join(", "),
+        modes.join("|")
     )
 }
 

@@ -188,13 +188,16 @@ impl Physics {
     /// Advances the simulation by `n` physics steps. Positions read afterwards (vertices,
     /// pictures) need a [`Physics::sync`] first; velocities do not.
     ///
+    /// When profiling ([`Physics::start_profile`]), what the steps did goes to the current
+    /// [`Phase`].
+    ///
     /// After every `mj_step` the blow-up warning counters are read; once the simulation has
     /// blown up ([`Physics::divergence`]) no further step is taken until the next reset or
     /// restore, since MuJoCo has already thrown the state away.
     pub fn step(&mut self, n: usize) {
-        if self.profile.is_some() {
-            return self.step_profiled(n);
-        }
+        let profiling = self.profile.is_some();
+        let timers_before = profiling.then(|| profile::timer_seconds(self.data.timer()));
+        let mut counts = PhaseStats::default();
         let t = std::time::Instant::now();
         for _ in 0..n {
             if self.divergence.is_some() {
@@ -202,37 +205,23 @@ impl Physics {
             }
             self.data.step();
             self.steps += 1;
-            self.watch_divergence();
-        }
-        self.step_time += t.elapsed();
-    }
-
-    /// [`Physics::step`] that also adds what each step did to the profile's current phase.
-    fn step_profiled(&mut self, n: usize) {
-        let timers_before = profile::timer_seconds(self.data.timer());
-        let t = std::time::Instant::now();
-        let mut phase = PhaseStats::default();
-        for _ in 0..n {
-            if self.divergence.is_some() {
-                break;
+            if profiling {
+                let d = self.data.ffi();
+                let islands = (d.nisland.max(1) as usize).min(d.solver_niter.len());
+                counts.add_step(d.ncon, d.nefc, d.solver_niter[..islands].iter().sum());
             }
-            self.data.step();
-            self.steps += 1;
-            let d = self.data.ffi();
-            let islands = (d.nisland.max(1) as usize).min(d.solver_niter.len());
-            phase.add_step(d.ncon, d.nefc, d.solver_niter[..islands].iter().sum());
             self.watch_divergence();
         }
         let elapsed = t.elapsed();
         self.step_time += elapsed;
-        let timers = profile::timer_seconds(self.data.timer());
-        phase.step_seconds = elapsed.as_secs_f64();
-        phase.mj_step_seconds = timers[0] - timers_before[0];
-        phase.collision_seconds = timers[1] - timers_before[1];
-        phase.make_constraint_seconds = timers[2] - timers_before[2];
-        phase.solve_seconds = timers[3] - timers_before[3];
-        if let Some(p) = &mut self.profile {
-            p.get_mut(self.phase).merge(&phase);
+        if let (Some(before), Some(p)) = (timers_before, self.profile.as_mut()) {
+            let after = profile::timer_seconds(self.data.timer());
+            counts.step_seconds = elapsed.as_secs_f64();
+            counts.mj_step_seconds = after[0] - before[0];
+            counts.collision_seconds = after[1] - before[1];
+            counts.make_constraint_seconds = after[2] - before[2];
+            counts.solve_seconds = after[3] - before[3];
+            p.get_mut(self.phase).merge(&counts);
         }
     }
 
