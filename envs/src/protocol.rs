@@ -84,16 +84,10 @@ mod tests {
 
     #[test]
     fn trial_seeds_are_the_published_ones() {
-        // the records in docs/records were made with these: changing them breaks pairing
-        assert_eq!(trial_seeds(0, 0), (0, 0));
-        assert_eq!(trial_seeds(0, 3), (3, 3 << 17));
-        let (env, agent) = trial_seeds(7, 2);
-        assert_eq!(env, 9);
-        assert_eq!(
-            agent,
-            7u64.wrapping_mul(0x9E37_79B9_7F4A_7C15)
-                .wrapping_add(2)
-                .rotate_left(17)
-        );
+        // golden values: trials 5 and 29 of base seed 0 are those of the records kept in
+        // docs/records/2026-12-15-smoothcloth; changing the mixing breaks pairing with them
+        assert_eq!(trial_seeds(0, 5), (5, 655_360));
+        assert_eq!(trial_seeds(0, 29), (29, 3_801_088));
+        assert_eq!(trial_seeds(7, 2), (9, 12_116_079_458_078_336_776));
     }
 }
