@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up everything drape needs on a fresh Debian machine; safe to run again (idempotent).
 #   - Debian packages: python3-venv (only if Python cannot make a venv); OpenCV and clang for
-#     the real-robot crate's perception (libopencv-dev clang libclang-dev, only if missing)
+#     the real-robot crate's perception (libopencv-dev clang libclang-dev, only if missing);
+#     chromium, in which the tests load the leaderboard page (only if missing)
 #   - the project venv .venv with the MuJoCo 3.17.0 wheel (it carries libmujoco.so.3.17.0)
 #   - .venv/mujoco-lib/libmujoco.so for linking (.cargo/config.toml points mujoco-rs there)
 #   - the dynamic loader told about that folder (/etc/ld.so.conf.d/drape-mujoco.conf), so
@@ -28,6 +29,12 @@ if ! pkg-config --exists opencv4 2>/dev/null || ! command -v clang >/dev/null 2>
   say "installing OpenCV and clang (Debian: libopencv-dev clang libclang-dev)"
   $SUDO apt-get update -q
   $SUDO apt-get install -y -q --no-install-recommends libopencv-dev clang libclang-dev pkg-config
+fi
+# Chromium: the tests open the leaderboard page in a real headless browser
+if ! command -v chromium >/dev/null 2>&1; then
+  say "installing Chromium for the page tests (Debian: chromium)"
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends chromium
 fi
 PYTHON="${PYTHON:-python3}"
 if ! "$PYTHON" -m venv --help >/dev/null 2>&1 || ! "$PYTHON" -c "import ensurepip" >/dev/null 2>&1; then

@@ -1,5 +1,5 @@
 //! Dependency boundaries anyone can check with `cargo tree`: the environments carry no agents,
-//! burn or OpenCV, and the CLI without its default `robot` feature carries neither OpenCV nor
+//! burn or OpenCV, the figures crate nothing of drape or the simulator, and the CLI without its default `robot` feature carries neither OpenCV nor
 //! ROS 2.
 
 use std::process::Command;
@@ -45,6 +45,17 @@ fn the_environments_carry_no_agents_burn_or_opencv() {
         &envs,
         &["drape-agents", "burn", "opencv", "ros2-client"],
         "drape-envs",
+    );
+}
+
+#[test]
+fn the_figures_are_a_leaf_without_burn_or_mujoco() {
+    let figures = tree(&["-p", "drape-figures"]);
+    assert!(figures.iter().any(|p| p == "plotters"), "{figures:?}");
+    assert_none(
+        &figures,
+        &["drape-envs", "drape-agents", "burn", "mujoco-rs", "opencv"],
+        "drape-figures",
     );
 }
 

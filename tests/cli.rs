@@ -2,6 +2,8 @@
 
 use std::process::Command;
 
+mod browser;
+
 fn drape() -> Command {
     Command::new(env!("CARGO_BIN_EXE_drape"))
 }
@@ -277,6 +279,7 @@ fn bench_then_leaderboard_write_records_gifs_tables_and_the_page() {
         "leaderboard.csv",
         "index.html",
         "plots/FlattenRope-iou.png",
+        "plots/FlattenRope-iou.svg",
         "rollouts/FlattenRope/random-0.gif",
     ] {
         assert!(board.join(f).is_file(), "{f} missing");
@@ -286,6 +289,8 @@ fn bench_then_leaderboard_write_records_gifs_tables_and_the_page() {
         html.contains("rollouts/FlattenRope/random-0.gif")
             && html.contains("plots/FlattenRope-iou.png")
     );
+    // a real browser shows every plot with its text and decodes every GIF
+    browser::assert_page_renders(&board);
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -464,6 +469,8 @@ fn the_kept_records_rebuild_the_published_tables() {
             .filter(|l| l.starts_with("| ") && l.chars().nth(2).is_some_and(|c| c.is_ascii_digit()))
             .collect();
         assert!(!rows.is_empty(), "{board}");
+        // the page of the kept records (hybrids' switching plots among them) renders
+        browser::assert_page_renders(&out);
         for row in rows {
             // without the rank, which depends on which agents a table holds
             let cells = row.splitn(3, '|').nth(2).unwrap();

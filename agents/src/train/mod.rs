@@ -8,7 +8,6 @@ pub mod config;
 pub mod device;
 pub mod error;
 pub mod eval;
-pub mod glyphs;
 pub mod metrics;
 pub mod plot;
 pub mod scale;

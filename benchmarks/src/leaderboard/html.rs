@@ -1,5 +1,5 @@
-//! The static HTML page: one section per task with its ranked table, plots (legends in the
-//! page) and the rollout GIFs the runs wrote.
+//! The static HTML page: one section per task with its ranked table, its plots inlined as SVG
+//! (so the browser renders their text) and the rollout GIFs the runs wrote.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -66,7 +66,7 @@ pub fn page(board: &Leaderboard, plots: &[Plot], gifs: &[Gif]) -> String {
          body{{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}}\
          table{{border-collapse:collapse;margin:1em 0}}td,th{{border:1px solid #ccc;padding:4px 10px;text-align:right}}\
          td:nth-child(2),th:nth-child(2){{text-align:left}}figure{{display:inline-block;margin:0.5em}}\
-         .sw{{display:inline-block;width:14px;height:10px;margin:0 4px 0 12px}}img.gif{{image-rendering:pixelated;width:384px}}\
+         .plot svg{{max-width:100%;height:auto}}img.gif{{image-rendering:pixelated;width:384px}}\
          </style></head><body>\n<h1>drape leaderboard</h1>\n<p>{} trials. Score: IoU of the final object mask with the task's goal. \
          CI: half-width of the 95&nbsp;% confidence interval of the mean. start IoU: the mean IoU of the same starts before any action; gain: mean final − start IoU with its 95&nbsp;% CI. \
          left alone: share of the actions in which the agent chose not to touch the object. † = privileged (sees the simulator state).</p>\n",
@@ -91,21 +91,12 @@ pub fn page(board: &Leaderboard, plots: &[Plot], gifs: &[Gif]) -> String {
         }
         h.push_str("</table>\n");
         for p in plots.iter().filter(|p| p.task == t.task) {
-            let legend: String = p
-                .legend
-                .iter()
-                .map(|(label, c)| {
-                    format!(
-                        "<span class=\"sw\" style=\"background:{c}\"></span>{}",
-                        esc(label)
-                    )
-                })
-                .collect();
             let _ = writeln!(
                 h,
-                "<figure><img src=\"{}\" width=\"640\"><figcaption>{}<br>{legend}</figcaption></figure>",
-                p.file,
-                esc(&p.caption)
+                "<figure class=\"plot\">{}<figcaption>{} (<a href=\"{stem}.png\">PNG</a>, <a href=\"{stem}.svg\">SVG</a>)</figcaption></figure>",
+                p.svg.trim_end(),
+                esc(&p.caption),
+                stem = p.stem,
             );
         }
         let name = short(&t.task);

@@ -37,8 +37,9 @@ pub struct Entry {
     pub gain: Summary,
     /// Share of the actions in which the agent left the object alone (the zero action).
     pub stay_fraction: f64,
-    /// Mean IoU with the final goal after each step (step 0 = start).
-    pub iou_curve: Vec<f64>,
+    /// IoU with the final goal after each step (step 0 = start) over the trials: mean and
+    /// 95 % CI (a trial that ended early counts with its final IoU).
+    pub iou_curve: Vec<Summary>,
     /// Per model index: how many steps were planned with it, by tenth of the episode.
     pub switching: Vec<[usize; 10]>,
     /// Latent sizes of the models, by index.
@@ -183,7 +184,7 @@ fn entry(agent: &str, rs: &[&TrialRecord]) -> Entry {
                 0 => r.start_iou,
                 _ => r.steps.get(t - 1).map_or(r.final_iou, |s| s.iou),
             };
-            rs.iter().map(|r| at(r)).sum::<f64>() / rs.len() as f64
+            summarise(&rs.iter().map(|r| at(r)).collect::<Vec<_>>())
         })
         .collect();
     let models = rs
