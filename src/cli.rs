@@ -69,6 +69,11 @@ pub enum PerfCommand {
     Planner(commands::perf_planner::PerfPlannerArgs),
     /// Vector-env scaling: pick-pulls/s with 1 env and with one env per core on threads.
     Vector(commands::perf_vector::PerfVectorArgs),
+    /// Candidate changes to the cloth's (or rope's) dynamics against the unchanged scene, side
+    /// by side from the same saved states with the same pulls: pulls/s, physics steps per pull,
+    /// and how far the outcomes land from the unchanged scene's (vertex distance, mask IoU,
+    /// drift after the pull).
+    Dynamics(commands::perf_dynamics::PerfDynamicsArgs),
 }
 
 /// Runs the parsed command line.
@@ -81,6 +86,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Perf(PerfCommand::Model(a)) => commands::perf_model::run(&a)?,
         Command::Perf(PerfCommand::Planner(a)) => commands::perf_planner::run(&a)?,
         Command::Perf(PerfCommand::Vector(a)) => commands::perf_vector::run(&a)?,
+        Command::Perf(PerfCommand::Dynamics(a)) => commands::perf_dynamics::run(&a)?,
         Command::Collect(a) => commands::collect::run(&a)?,
         Command::Train(a) => commands::train::run(&a)?,
         Command::EvalModel(a) => commands::eval_model::run(&a)?,

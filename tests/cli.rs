@@ -548,3 +548,43 @@ fn a_rerun_reproduces_the_kept_records_bit_for_bit() {
     }
     std::fs::remove_dir_all(&out).unwrap();
 }
+
+#[test]
+fn perf_dynamics_compares_a_change_with_the_unchanged_cloth_from_the_same_states() {
+    let json = std::env::temp_dir().join(format!("drape-dynamics-{}.json", std::process::id()));
+    run_ok(
+        &[
+            "perf",
+            "dynamics",
+            "--states",
+            "2",
+            "--variants",
+            "tolerance-1e-6",
+            "--rest-steps",
+            "20",
+            "--json",
+        ],
+        &json,
+    );
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let variants = report["variants"].as_array().unwrap();
+    assert_eq!(variants.len(), 2, "{report}");
+    assert_eq!(variants[0]["speedup_vs_v0"], 1.0);
+    assert_eq!(variants[0]["mean_mask_iou_to_v0"], 1.0);
+    assert_eq!(variants[1]["variant"], "tolerance-1e-6");
+    let iou = variants[1]["mean_mask_iou_to_v0"].as_f64().unwrap();
+    assert!((0.0..=1.0).contains(&iou), "{report}");
+    assert!(variants[1]["physics_steps_per_pull"].as_f64().unwrap() > 20.0);
+    std::fs::remove_file(&json).unwrap();
+    let out = drape()
+        .args(["perf", "dynamics", "--variants", "tolerance-1e-6+faster"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("'faster'") && err.contains("timestep-4ms"),
+        "{err}"
+    );
+}

@@ -22,7 +22,7 @@
 //! grasped at, and releases; it moves in straight segments at
 //! [`PullParams::speed`], one position update per physics step. After the release the scene
 //! settles: physics steps run until every vertex is slower than [`PullParams::settle_speed`]
-//! (checked every 10 steps), at least [`PullParams::settle_min_steps`] and at most
+//! (checked every [`PullParams::settle_check_every`] steps), at least [`PullParams::settle_min_steps`] and at most
 //! [`PullParams::settle_max_steps`].
 
 use serde::{Deserialize, Serialize};
@@ -255,7 +255,7 @@ pub fn settle(physics: &mut Physics, p: &PullParams) {
     physics.step(p.settle_min_steps);
     let mut done = p.settle_min_steps;
     while done < p.settle_max_steps && physics.max_vertex_speed() > p.settle_speed {
-        let n = 10.min(p.settle_max_steps - done);
+        let n = p.settle_check_every.max(1).min(p.settle_max_steps - done);
         physics.step(n);
         done += n;
     }

@@ -7,6 +7,7 @@ pub mod eval_model;
 pub mod leaderboard;
 pub mod oracle;
 pub mod perf;
+pub mod perf_dynamics;
 pub mod perf_model;
 pub mod perf_planner;
 pub mod perf_profile;

@@ -8,7 +8,7 @@
 //! a fold along the other diagonal stands up as a tent about 5 cm high; with alternating
 //! diagonals both diagonal folds lie flat (measured: folded area 50.3 % of flat, both ways).
 
-use super::{PullParams, SceneKind, SceneSpec};
+use super::{PullParams, SceneKind, SceneSpec, SolverOptions};
 
 /// Vertices per side.
 pub const GRID: usize = 9;
@@ -80,7 +80,9 @@ pub fn spec() -> SceneSpec {
             settle_speed: 0.01,
             settle_min_steps: 20,
             settle_max_steps: 300,
+            settle_check_every: 10,
         },
+        solver: SolverOptions::default(),
         obstacle: None,
     }
 }

@@ -11,6 +11,7 @@
 //! fold (area and layer heights within 1 %) as the default Newton solver at 3× the speed
 //! (measured 1,180 vs 370 physics steps/s during a corner-to-corner fold).
 
+pub mod changes;
 pub mod cloth;
 mod obstacle;
 pub mod rope;
@@ -75,6 +76,71 @@ pub struct PullParams {
     pub settle_min_steps: usize,
     /// ... and at most this many.
     pub settle_max_steps: usize,
+    /// How often (physics steps) the settle rule checks the speed.
+    #[serde(default = "ten")]
+    pub settle_check_every: usize,
+}
+
+fn ten() -> usize {
+    10
+}
+
+/// MuJoCo's integrator (`<option integrator>`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Integrator {
+    /// `implicitfast`: implicit in the velocity-dependent forces (the edge damping).
+    ImplicitFast,
+    /// `Euler`: semi-implicit Euler; damping implicit only in the joints.
+    Euler,
+}
+
+/// MuJoCo's friction cone (`<option cone>`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Cone {
+    /// Pyramidal: 2 (condim − 1) rows per contact.
+    Pyramidal,
+    /// Elliptic: condim rows per contact.
+    Elliptic,
+}
+
+/// How the flex keeps its edges at rest length (`<edge equality>`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum EdgeEquality {
+    /// One equality row per edge (`equality="true"`).
+    PerEdge,
+    /// MuJoCo's vertex-based formulation (`equality="vert"`, fewer rows).
+    Vert,
+}
+
+/// How MuJoCo steps and solves a scene: the `<option>` element and the flex's contact and
+/// edge settings. [`SolverOptions::default`] is what the -v0 scenes use.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SolverOptions {
+    /// The integrator.
+    pub integrator: Integrator,
+    /// The friction cone.
+    pub cone: Cone,
+    /// CG's tolerance (MuJoCo's default 1e-8).
+    pub tolerance: f64,
+    /// CG's iteration cap.
+    pub iterations: usize,
+    /// Contact dimensionality of the flex (3: sliding friction; 1: frictionless).
+    pub contact_condim: u8,
+    /// The edge constraint.
+    pub edge_equality: EdgeEquality,
+}
+
+impl Default for SolverOptions {
+    fn default() -> Self {
+        SolverOptions {
+            integrator: Integrator::ImplicitFast,
+            cone: Cone::Pyramidal,
+            tolerance: 1e-8,
+            iterations: 30,
+            contact_condim: 3,
+            edge_equality: EdgeEquality::PerEdge,
+        }
+    }
 }
 
 /// Everything that defines a scene: geometry, physics and camera.
@@ -110,6 +176,9 @@ pub struct SceneSpec {
     pub object_color: [f32; 3],
     /// How actions are executed.
     pub pull: PullParams,
+    /// How MuJoCo steps and solves the scene.
+    #[serde(default)]
+    pub solver: SolverOptions,
     /// A rigid box on the table, if the task has one.
     #[serde(default)]
     pub obstacle: Option<Obstacle>,
@@ -216,14 +285,14 @@ impl SceneSpec {
         }
         format!(
             r#"<mujoco model="drape_{name}">
-  <option timestep="{ts}" integrator="implicitfast" solver="CG" iterations="30"/>
+  <option timestep="{ts}" integrator="{integrator}" cone="{cone}" solver="CG" iterations="{iterations}" tolerance="{tolerance:e}"/>
   <size memory="32M"/>
   <worldbody>
     <geom name="table" type="plane" size="{table} {table} 0.05" rgba=".18 .545 .341 1" friction="1 0.005 0.001"/>
 {walls}    <body name="gripper" mocap="true" pos="0 0 0.4"/>
     <flexcomp name="{name}" type="direct" dim="{dim}" point="{points}" element="{elements}" radius="{r}" mass="{mass}">
-      <edge equality="true" damping="{damp}"/>
-      <contact selfcollide="auto" condim="3" friction="{mu} 0.005 0.001"/>
+      <edge equality="{edge}" damping="{damp}"/>
+      <contact selfcollide="auto" condim="{condim}" friction="{mu} 0.005 0.001"/>
     </flexcomp>
   </worldbody>
   <equality>
@@ -231,6 +300,21 @@ impl SceneSpec {
 </mujoco>
 "#,
             ts = self.timestep,
+            integrator = match self.solver.integrator {
+                Integrator::ImplicitFast => "implicitfast",
+                Integrator::Euler => "Euler",
+            },
+            cone = match self.solver.cone {
+                Cone::Pyramidal => "pyramidal",
+                Cone::Elliptic => "elliptic",
+            },
+            iterations = self.solver.iterations,
+            tolerance = self.solver.tolerance,
+            edge = match self.solver.edge_equality {
+                EdgeEquality::PerEdge => "true",
+                EdgeEquality::Vert => "vert",
+            },
+            condim = self.solver.contact_condim,
             table = TABLE_HALF,
             dim = self.dim,
             elements = elements.join(" "),

@@ -1,0 +1,139 @@
+//! Candidate changes to a scene's dynamics that aim to make it cheaper to simulate without
+//! changing what it does: the one list that `drape perf dynamics` measures (speed, and
+//! agreement with the unchanged scene from the same states and actions) and from which a new
+//! env version takes the changes it keeps.
+
+use super::{Cone, EdgeEquality, Integrator, SceneSpec};
+
+/// One change to a [`SceneSpec`]'s dynamics.
+#[derive(Debug, Clone, Copy)]
+pub struct DynamicsChange {
+    /// Its name on the command line, e.g. `tolerance-1e-6`.
+    pub name: &'static str,
+    /// What it changes, in a sentence.
+    pub description: &'static str,
+    apply: fn(&mut SceneSpec),
+}
+
+impl DynamicsChange {
+    /// Applies the change to `spec`.
+    pub fn apply(&self, spec: &mut SceneSpec) {
+        (self.apply)(spec)
+    }
+}
+
+/// Every candidate change, in the order they are reported.
+pub const CHANGES: [DynamicsChange; 8] = [
+    DynamicsChange {
+        name: "tolerance-1e-6",
+        description: "CG tolerance 1e-6 instead of 1e-8 (as MuJoCo's own cloth models)",
+        apply: |s| s.solver.tolerance = 1e-6,
+    },
+    DynamicsChange {
+        name: "timestep-4ms",
+        description: "timestep 4 ms instead of 2 ms (solref time constants stay >= 2 x timestep); the settle rule keeps its durations in seconds",
+        apply: |s| {
+            let k = 0.004 / s.timestep;
+            s.timestep = 0.004;
+            let p = &mut s.pull;
+            p.settle_min_steps = ((p.settle_min_steps as f64 / k).round() as usize).max(1);
+            p.settle_max_steps = ((p.settle_max_steps as f64 / k).round() as usize).max(1);
+            p.settle_check_every = ((p.settle_check_every as f64 / k).round() as usize).max(1);
+        },
+    },
+    DynamicsChange {
+        name: "settle-check-every-step",
+        description: "the settle rule checks the speed after every step instead of every 10",
+        apply: |s| s.pull.settle_check_every = 1,
+    },
+    DynamicsChange {
+        name: "settle-2cm/s",
+        description: "the settle rule stops below 2 cm/s instead of 1 cm/s",
+        apply: |s| s.pull.settle_speed = 0.02,
+    },
+    DynamicsChange {
+        name: "euler",
+        description: "integrator Euler instead of implicitfast (no per-step factorisation for the edge damping)",
+        apply: |s| s.solver.integrator = Integrator::Euler,
+    },
+    DynamicsChange {
+        name: "elliptic",
+        description: "elliptic friction cones (3 rows per contact instead of 4)",
+        apply: |s| s.solver.cone = Cone::Elliptic,
+    },
+    DynamicsChange {
+        name: "condim-1",
+        description: "flex contact condim 1: frictionless contacts, one row each (also against the table)",
+        apply: |s| s.solver.contact_condim = 1,
+    },
+    DynamicsChange {
+        name: "edge-vert",
+        description: "edge equality=\"vert\" instead of one row per edge",
+        apply: |s| s.solver.edge_equality = EdgeEquality::Vert,
+    },
+];
+
+/// The change called `name`.
+pub fn change(name: &str) -> Option<&'static DynamicsChange> {
+    CHANGES.iter().find(|c| c.name == name)
+}
+
+/// The names of every change, for help texts and errors.
+pub fn change_names() -> Vec<&'static str> {
+    CHANGES.iter().map(|c| c.name).collect()
+}
+
+/// Parses a combination `a+b+c` of change names; an unknown name is an error naming the
+/// allowed ones.
+pub fn parse_combination(text: &str) -> Result<Vec<&'static DynamicsChange>, String> {
+    text.split('+')
+        .map(|name| {
+            change(name.trim()).ok_or_else(|| {
+                format!(
+                    "unknown dynamics change '{}'; the changes are {} (join several with '+')",
+                    name.trim(),
+                    change_names().join(", ")
+                )
+            })
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenes::SceneKind;
+
+    #[test]
+    fn every_change_changes_the_model_and_the_scene_still_compiles() {
+        let base = SceneKind::Cloth.spec();
+        for c in &CHANGES {
+            let mut s = base.clone();
+            c.apply(&mut s);
+            assert_ne!(s, base, "{} changes nothing", c.name);
+            crate::physics::Physics::new(s).unwrap_or_else(|e| panic!("{}: {e}", c.name));
+        }
+    }
+
+    #[test]
+    fn timestep_change_keeps_the_settle_durations() {
+        let mut s = SceneKind::Cloth.spec();
+        change("timestep-4ms").unwrap().apply(&mut s);
+        assert_eq!(s.timestep, 0.004);
+        assert_eq!(
+            (
+                s.pull.settle_min_steps,
+                s.pull.settle_max_steps,
+                s.pull.settle_check_every
+            ),
+            (10, 150, 5)
+        );
+    }
+
+    #[test]
+    fn an_unknown_change_names_the_allowed_ones() {
+        let e = parse_combination("tolerance-1e-6+faster").unwrap_err();
+        assert!(e.contains("'faster'") && e.contains("edge-vert"), "{e}");
+        assert_eq!(parse_combination("euler+elliptic").unwrap().len(), 2);
+    }
+}
