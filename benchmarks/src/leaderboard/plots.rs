@@ -138,12 +138,12 @@ fn switching(task: &str, e: &Entry) -> Chart {
                 (b as f64 + 0.1, b as f64 + 0.9, y0, y0 + counts[b] as f64)
             })
             .collect();
-        let k = e.latent_sizes.get(m).copied().unwrap_or(0);
-        chart = chart.with(Series::bars(
-            format!("model {m} (k = {k})"),
-            color(m),
-            rects,
-        ));
+        // a model that never planned left no latent size in the records
+        let label = match e.latent_sizes.get(m).copied().unwrap_or(0) {
+            0 => format!("model {m} (never chosen)"),
+            k => format!("model {m} (k = {k})"),
+        };
+        chart = chart.with(Series::bars(label, color(m), rects));
     }
     chart
 }
