@@ -569,13 +569,23 @@ fn perf_dynamics_compares_a_change_with_the_unchanged_cloth_from_the_same_states
     let report: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     let variants = report["variants"].as_array().unwrap();
-    assert_eq!(variants.len(), 2, "{report}");
+    // v0, the chaos floor (v0 from starts moved 0.1 mm), then the change
+    assert_eq!(variants.len(), 3, "{report}");
     assert_eq!(variants[0]["speedup_vs_v0"], 1.0);
     assert_eq!(variants[0]["mean_mask_iou_to_v0"], 1.0);
-    assert_eq!(variants[1]["variant"], "tolerance-1e-6");
-    let iou = variants[1]["mean_mask_iou_to_v0"].as_f64().unwrap();
-    assert!((0.0..=1.0).contains(&iou), "{report}");
-    assert!(variants[1]["physics_steps_per_pull"].as_f64().unwrap() > 20.0);
+    assert!(
+        variants[1]["variant"]
+            .as_str()
+            .unwrap()
+            .contains("chaos floor")
+    );
+    assert_eq!(variants[2]["variant"], "tolerance-1e-6");
+    for v in &variants[1..] {
+        let iou = v["mean_mask_iou_to_v0"].as_f64().unwrap();
+        assert!((0.0..=1.0).contains(&iou), "{report}");
+        assert_eq!(v["pulls"], 2);
+        assert!(v["physics_steps_per_pull"].as_f64().unwrap() > 20.0);
+    }
     std::fs::remove_file(&json).unwrap();
     let out = drape()
         .args(["perf", "dynamics", "--variants", "tolerance-1e-6+faster"])

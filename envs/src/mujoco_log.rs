@@ -6,7 +6,8 @@
 //! `info["divergence"]`, read from MuJoCo's warning counters, see
 //! [`Physics::divergence`](crate::physics::Physics::divergence)); this log only keeps MuJoCo's
 //! text for diagnostics. Set `DRAPE_MUJOCO_LOG=stderr` to also print each message to standard
-//! error as it happens.
+//! error as it happens. Errors always go to standard error too: MuJoCo ends the process right
+//! after one, and without the text the user would see only the exit status.
 
 use std::collections::VecDeque;
 use std::sync::{Mutex, Once};
@@ -39,7 +40,13 @@ fn handle(message: &MjLogMessage) {
         MjtLogLevel::mjLOG_ERROR => "error",
     };
     let text = format!("MuJoCo {level}: {}", message.subject());
-    if std::env::var_os("DRAPE_MUJOCO_LOG").is_some_and(|v| v == "stderr") {
+    // MuJoCo ends the process right after an error: say why before it does
+    let fatal = matches!(message.level(), MjtLogLevel::mjLOG_ERROR);
+    if fatal {
+        eprintln!(
+            "{text}\n(MuJoCo stops the process after an error; the simulation had most likely diverged just before: see info[\"divergence\"])"
+        );
+    } else if std::env::var_os("DRAPE_MUJOCO_LOG").is_some_and(|v| v == "stderr") {
         eprintln!("{text}");
     }
     if let Ok(mut kept) = MESSAGES.lock() {

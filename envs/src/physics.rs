@@ -353,6 +353,17 @@ impl Physics {
             .for_each(|f| *f = 0.0);
     }
 
+    /// Moves vertex `i` by `by` (metres) without changing any velocity: a perturbation of
+    /// the state, e.g. to measure how much an outcome depends on the last digits of its start.
+    pub fn displace_vertex(&mut self, i: usize, by: Vec3) {
+        let adr = self.vertex_qpos[i];
+        let qpos = self.data.qpos_mut();
+        for (k, d) in by.iter().enumerate() {
+            qpos[adr + k] += d;
+        }
+        self.data.forward();
+    }
+
     /// Moves the gripper point to `p` (it is massless: it goes exactly there).
     pub fn set_gripper(&mut self, p: Vec3) {
         self.data.mocap_pos_mut()[0] = p;

@@ -40,35 +40,30 @@ pub struct PerfDynamicsArgs {
     pub json: Option<std::path::PathBuf>,
 }
 
+/// The row of the unchanged scene from starts displaced by 0.1 mm: the chaos floor.
+const NUDGED: &str = "v0, start moved 0.1 mm (chaos floor)";
+
 /// One variant's physics and what it measured.
 struct Variant {
     name: String,
     physics: Physics,
     time: Duration,
+    pulls: usize,
     steps: u64,
     distance: Vec<f64>,
     mask_iou: Vec<f64>,
     drift: Vec<f64>,
+    /// Whether each start is displaced by 0.1 mm (the chaos floor).
+    nudge: bool,
+    /// 1 + the state at which it diverged (0: never); it is not run after that.
     diverged: usize,
 }
 
-fn max_distance(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(p, q)| {
-            ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
-        })
-        .fold(0.0, f64::max)
-}
-
-fn mean_distance(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(p, q)| {
-            ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
-        })
-        .sum::<f64>()
-        / a.len().max(1) as f64
+/// The distance of every vertex in `a` from its place in `b` (metres).
+fn gaps<'a>(a: &'a [[f64; 3]], b: &'a [[f64; 3]]) -> impl Iterator<Item = f64> + 'a {
+    a.iter().zip(b).map(|(p, q)| {
+        ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
+    })
 }
 
 fn mean(xs: &[f64]) -> f64 {
@@ -100,7 +95,15 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
         }
     };
     let base = scene.spec();
-    let mut variants = vec![variant("v0 (unchanged)".into(), base.clone())?];
+    let mut variants = vec![
+        variant("v0 (unchanged)".into(), base.clone())?,
+        // how far outcomes differ by chaos alone: the same dynamics from a start that differs
+        // by 0.1 mm in one vertex
+        Variant {
+            nudge: true,
+            ..variant(NUDGED.into(), base.clone())?
+        },
+    ];
     for combo in &combos {
         let mut spec = base.clone();
         for c in combo {
@@ -139,25 +142,36 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
         let lift = p.lift_min + (p.lift_max - p.lift_min) * rng.random_range(0.0..1.0);
         let mut reference: Option<(Vec<[f64; 3]>, drape_envs::Observation)> = None;
         for v in variants.iter_mut() {
+            if v.diverged > 0 {
+                // an unstable variant is not stepped again: MuJoCo may end the process on
+                // the NaNs of a second divergence
+                continue;
+            }
             v.physics.set_state(&state)?;
+            if v.nudge {
+                v.physics.displace_vertex(0, [1e-4, 0.0, 0.0]);
+            }
             let steps = v.physics.total_steps();
             let t = Instant::now();
             pull_vertex(&mut v.physics, vertex, place, lift);
             v.time += t.elapsed();
+            v.pulls += 1;
             v.steps += v.physics.total_steps() - steps;
             if v.physics.diverged() {
-                v.diverged += 1;
+                v.diverged = i + 1;
                 continue;
             }
             let after = v.physics.vertices();
             env.physics_mut().set_state(&v.physics.get_state())?;
             let seen = env.render(64)?;
             v.physics.step(args.rest_steps);
-            v.drift.push(max_distance(&v.physics.vertices(), &after));
+            v.drift
+                .push(gaps(&v.physics.vertices(), &after).fold(0.0, f64::max));
             match &reference {
                 None => reference = Some((after, seen)),
                 Some((ref_v, ref_seen)) => {
-                    v.distance.push(mean_distance(&after, ref_v));
+                    v.distance
+                        .push(gaps(&after, ref_v).sum::<f64>() / after.len() as f64);
                     v.mask_iou.push(iou(&seen.mask, &ref_seen.mask));
                 }
             }
@@ -165,9 +179,9 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
         bar.inc(1);
     }
     bar.finish_and_clear();
-    let v0_rate = args.states as f64 / variants[0].time.as_secs_f64();
+    let v0_rate = variants[0].pulls as f64 / variants[0].time.as_secs_f64();
     println!(
-        "{:<48} {:>8} {:>7} {:>10} {:>11} {:>9} {:>9} {:>10} {:>8}",
+        "{:<48} {:>8} {:>7} {:>10} {:>11} {:>9} {:>9} {:>10} {:>11}",
         "variant",
         "pulls/s",
         "× v0",
@@ -180,41 +194,49 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
     );
     let mut rows = Vec::new();
     for v in &variants {
-        let rate = args.states as f64 / v.time.as_secs_f64();
-        let min_iou = v.mask_iou.iter().copied().fold(f64::INFINITY, f64::min);
+        let rate = v.pulls as f64 / v.time.as_secs_f64();
         let max_drift = v.drift.iter().copied().fold(0.0, f64::max);
-        let (dist, iou_mean) = if v.mask_iou.is_empty() {
-            (0.0, 1.0)
+        // v0 is the reference; a variant that diverged on its first state compared nothing
+        let compared = !v.mask_iou.is_empty();
+        let (dist, iou_mean, min_iou) = if compared {
+            let min = v.mask_iou.iter().copied().fold(f64::INFINITY, f64::min);
+            (1e3 * mean(&v.distance), mean(&v.mask_iou), min)
+        } else if v.diverged == 0 {
+            (0.0, 1.0, 1.0)
         } else {
-            (1e3 * mean(&v.distance), mean(&v.mask_iou))
+            (f64::NAN, f64::NAN, f64::NAN)
         };
         println!(
-            "{:<48} {:>8.2} {:>6.2}× {:>10.0} {:>11.2} {:>9.3} {:>9.3} {:>10.2} {:>8}",
+            "{:<48} {:>8.2} {:>6.2}× {:>10.0} {:>11.2} {:>9.3} {:>9.3} {:>10.2} {:>11}",
             v.name,
             rate,
             rate / v0_rate,
-            v.steps as f64 / args.states as f64,
+            v.steps as f64 / v.pulls.max(1) as f64,
             dist,
             iou_mean,
-            if min_iou.is_finite() { min_iou } else { 1.0 },
+            min_iou,
             1e3 * max_drift,
-            v.diverged
+            match v.diverged {
+                0 => "-".to_string(),
+                d => format!("state {}", d - 1),
+            }
         );
         rows.push(json!({
             "variant": v.name,
             "pulls_per_s": rate,
             "speedup_vs_v0": rate / v0_rate,
-            "physics_steps_per_pull": v.steps as f64 / args.states as f64,
+            "pulls": v.pulls,
+            "physics_steps_per_pull": v.steps as f64 / v.pulls.max(1) as f64,
             "mean_vertex_distance_to_v0_m": dist / 1e3,
             "mean_mask_iou_to_v0": iou_mean,
-            "min_mask_iou_to_v0": if min_iou.is_finite() { min_iou } else { 1.0 },
+            "min_mask_iou_to_v0": min_iou,
             "max_rest_drift_m": max_drift,
             "mean_rest_drift_m": mean(&v.drift),
-            "diverged": v.diverged,
+            "diverged_at_state": v.diverged.checked_sub(1),
         }));
     }
     println!(
-        "dist: mean vertex distance to the unchanged scene's outcome; mask IoU: of the 64x64 masks; drift: largest vertex motion over {} more steps after the pull (at rest: < 2 mm)",
+        "dist: mean vertex distance to the unchanged scene's outcome; mask IoU: of the 64x64 masks; drift: largest vertex motion over {} more steps after the pull (at rest: < 2 mm); the chaos floor is how far outcomes part when only the start differs by 0.1 mm",
         args.rest_steps
     );
     if let Some(path) = &args.json {
@@ -235,7 +257,9 @@ fn variant(name: String, spec: SceneSpec) -> Result<Variant> {
     Ok(Variant {
         name,
         physics: Physics::new(spec)?,
+        nudge: false,
         time: Duration::ZERO,
+        pulls: 0,
         steps: 0,
         distance: Vec::new(),
         mask_iou: Vec::new(),

@@ -23,7 +23,7 @@ impl DynamicsChange {
 }
 
 /// Every candidate change, in the order they are reported.
-pub const CHANGES: [DynamicsChange; 8] = [
+pub const CHANGES: [DynamicsChange; 9] = [
     DynamicsChange {
         name: "tolerance-1e-6",
         description: "CG tolerance 1e-6 instead of 1e-8 (as MuJoCo's own cloth models)",
@@ -50,6 +50,14 @@ pub const CHANGES: [DynamicsChange; 8] = [
         name: "settle-2cm/s",
         description: "the settle rule stops below 2 cm/s instead of 1 cm/s",
         apply: |s| s.pull.settle_speed = 0.02,
+    },
+    DynamicsChange {
+        name: "settle-cap-0.2s",
+        description: "the settle rule stops after at most 0.2 s instead of 0.6 s",
+        apply: |s| {
+            s.pull.settle_max_steps =
+                ((0.2 / s.timestep).round() as usize).max(s.pull.settle_min_steps);
+        },
     },
     DynamicsChange {
         name: "euler",
