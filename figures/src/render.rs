@@ -35,7 +35,7 @@ enum Swatch {
 }
 
 /// What the legend says of a shaded band.
-pub const BAND_LABEL: &str = "shaded: 95 % CI";
+pub(crate) const BAND_LABEL: &str = "shaded: 95 % CI";
 
 impl Figure {
     /// One chart.

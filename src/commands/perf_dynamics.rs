@@ -119,9 +119,8 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
     )?;
     let p = base.pull.clone();
     println!(
-        "{} {}: {} states, one pull each, every variant from the same state with the same pull; one core",
+        "{} dynamics: {} states, one pull each, every variant from the same state with the same pull; one core",
         scene.name(),
-        "dynamics",
         args.states
     );
     let bar = indicatif::ProgressBar::new(args.states as u64);
