@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The performance suite in one run, every comparison measured side by side on this machine:
 #   env throughput vs raw MuJoCo stepping   (drape perf env)
+#   candidate cloth dynamics vs -v0         (drape perf dynamics: each change alone)
 #   vector-env scaling, 1 → N threads       (drape perf vector)
 #   latent-MPC planning latency, k = 8…64   (drape perf planner)
 #   training throughput vs PyTorch          (drape perf model + benchmarks/cfm_pytorch.py; only
@@ -18,6 +19,7 @@ mkdir -p "$OUT"
 cargo build --release --quiet --bin drape
 BIN="${CARGO_TARGET_DIR:-target}/release/drape"
 "$BIN" perf env --actions 40 --json "$OUT/env.json"
+"$BIN" perf dynamics --states 20 --json "$OUT/dynamics.json"
 "$BIN" perf vector --json "$OUT/vector.json"
 "$BIN" perf planner --json "$OUT/planner.json"
 .venv/bin/python python/benchmarks/step_loop.py --json "$OUT/python.json"
@@ -35,6 +37,10 @@ lines = [f"Machine: {cpu}, {os.cpu_count()} cores; load average at the end {os.g
          "| comparison | measured | ratio |", "|---|---|---|"]
 for r in load("env.json") or []:
     lines.append(f"| {r['scene']}: env pick-pull loop vs raw `mj_step` of the same steps | {r['pulls_per_s']:.1f} pulls/s, {r['env_physics_steps_per_s']:.0f} vs {r['mj_step_per_s_same_steps']:.0f} steps/s | overhead {r['env_overhead']:.3f}× |")
+d = load("dynamics.json")
+num = lambda x, f: "n/a (diverged)" if x is None else format(x, f)
+for r in (d or {}).get("variants", [])[1:]:
+    lines.append(f"| {d['scene']} dynamics `{r['variant']}` vs -v0, same states and pulls | {num(r['pulls_per_s'], '.2f')} pulls/s, mask IoU to -v0 {num(r['mean_mask_iou_to_v0'], '.3f')} | {num(r['speedup_vs_v0'], '.2f')}× |")
 v = load("vector.json")
 if v:
     lines.append(f"| vector env, {v['env']}: the same {v['threads']} trajectories one after another vs on {v['threads']} threads | {v['one_per_s']:.1f} vs {v['many_per_s']:.1f} pulls/s | scaling {v['scaling']:.2f}× (synchronous-step bound {v['sync_bound']:.2f}×) |")

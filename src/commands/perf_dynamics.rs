@@ -153,13 +153,15 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
             let steps = v.physics.total_steps();
             let t = Instant::now();
             pull_vertex(&mut v.physics, vertex, place, lift);
-            v.time += t.elapsed();
-            v.pulls += 1;
-            v.steps += v.physics.total_steps() - steps;
+            let took = t.elapsed();
             if v.physics.diverged() {
+                // a diverged pull stops stepping early: it counts in no rate
                 v.diverged = i + 1;
                 continue;
             }
+            v.time += took;
+            v.pulls += 1;
+            v.steps += v.physics.total_steps() - steps;
             let after = v.physics.vertices();
             env.physics_mut().set_state(&v.physics.get_state())?;
             let seen = env.render(64)?;
