@@ -129,7 +129,7 @@ impl Physics {
         };
         let mut data = MjData::new(Box::new(model));
         data.forward();
-        Ok(Self {
+        let mut physics = Self {
             data,
             spec,
             vertex_dof,
@@ -144,7 +144,10 @@ impl Physics {
             profile: None,
             phase: Phase::Reset,
             phase_locked: false,
-        })
+        };
+        // the scene's own vertex damping is part of the nominal parameters
+        physics.set_scales(PhysicsScales::default());
+        Ok(physics)
     }
 
     /// The scene this physics simulates.
@@ -404,9 +407,10 @@ impl Physics {
         }
         let damping = model.dof_damping_mut();
         damping.copy_from_slice(&self.nominal.dof_damping);
+        let extra = self.spec.vertex_damping + scales.damping;
         for &a in &self.vertex_dof {
             for d in &mut damping[a..a + 3] {
-                *d += scales.damping;
+                *d += extra;
             }
         }
         for (f, f0) in model

@@ -23,7 +23,7 @@ impl DynamicsChange {
 }
 
 /// Every candidate change, in the order they are reported.
-pub const CHANGES: [DynamicsChange; 9] = [
+pub const CHANGES: [DynamicsChange; 11] = [
     DynamicsChange {
         name: "tolerance-1e-6",
         description: "CG tolerance 1e-6 instead of 1e-8 (as MuJoCo's own cloth models)",
@@ -58,6 +58,16 @@ pub const CHANGES: [DynamicsChange; 9] = [
             s.pull.settle_max_steps =
                 ((0.2 / s.timestep).round() as usize).max(s.pull.settle_min_steps);
         },
+    },
+    DynamicsChange {
+        name: "vertex-damping-0.005",
+        description: "damping 0.005 N·s/m on every vertex (like air drag; time constant about 0.6 s for the cloth's 3 g vertices), so a pull's aftermath dies out sooner",
+        apply: |s| s.vertex_damping = 0.005,
+    },
+    DynamicsChange {
+        name: "vertex-damping-0.02",
+        description: "damping 0.02 N·s/m on every vertex (time constant about 0.15 s for the cloth's vertices)",
+        apply: |s| s.vertex_damping = 0.02,
     },
     DynamicsChange {
         name: "euler",
@@ -121,6 +131,20 @@ mod tests {
             assert_ne!(s, base, "{} changes nothing", c.name);
             crate::physics::Physics::new(s).unwrap_or_else(|e| panic!("{}: {e}", c.name));
         }
+    }
+
+    #[test]
+    fn vertex_damping_reaches_the_model_and_slows_a_falling_cloth() {
+        let fall = |spec: crate::scenes::SceneSpec| {
+            let mut p = crate::physics::Physics::new(spec).unwrap();
+            p.displace_vertex(40, [0.0, 0.0, 0.05]);
+            p.step(20);
+            p.max_vertex_speed()
+        };
+        let mut damped = SceneKind::Cloth.spec();
+        change("vertex-damping-0.02").unwrap().apply(&mut damped);
+        let (free, slowed) = (fall(SceneKind::Cloth.spec()), fall(damped));
+        assert!(slowed < free, "damped {slowed} m/s, free {free} m/s");
     }
 
     #[test]

@@ -83,6 +83,7 @@ pub fn spec() -> SceneSpec {
             settle_check_every: 10,
         },
         solver: SolverOptions::default(),
+        vertex_damping: 0.0,
         obstacle: None,
     }
 }

@@ -179,6 +179,10 @@ pub struct SceneSpec {
     /// How MuJoCo steps and solves the scene.
     #[serde(default)]
     pub solver: SolverOptions,
+    /// Damping of every vertex's motion (N·s/m, like air drag; 0 in the -v0 scenes), added
+    /// to the domain randomisation's extra damping.
+    #[serde(default)]
+    pub vertex_damping: f64,
     /// A rigid box on the table, if the task has one.
     #[serde(default)]
     pub obstacle: Option<Obstacle>,
