@@ -119,8 +119,14 @@ impl std::fmt::Debug for ManipulationEnv {
 impl ManipulationEnv {
     /// Builds the environment of `task` (compiles its MuJoCo scene).
     pub fn new(task: TaskSpec, config: EnvConfig) -> Result<Self> {
-        config.validate()?;
         let scene = task.scene_spec();
+        Self::with_scene(task, config, scene)
+    }
+
+    /// Builds the environment of `task` on `scene` instead of the task's own scene, e.g. the
+    /// scene with changed dynamics (`scenes::changes`) to check what a change does to a task.
+    pub fn with_scene(task: TaskSpec, config: EnvConfig, scene: SceneSpec) -> Result<Self> {
+        config.validate()?;
         let camera = scene.camera(config.image_size);
         let domain = DomainParams::nominal(&scene);
         let physics = Physics::new(scene)?;

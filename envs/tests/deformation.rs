@@ -3,13 +3,17 @@
 
 mod common;
 
-use common::{flat_env, pull_to};
+use common::{flat_env, flat_env_changed, pull_to};
 use drape_envs::Env;
 use drape_envs::scenes::{SceneKind, cloth};
 
 /// Lifts cloth corner `from` over the opposite corner `to` in one action and checks the fold.
 fn fold(from: (usize, usize), to: (usize, usize)) {
-    let mut env = flat_env(SceneKind::Cloth);
+    fold_in(flat_env(SceneKind::Cloth), from, to);
+}
+
+/// [`fold`] in `env`; returns the folded mask area as a share of the flat one.
+fn fold_in(mut env: drape_envs::ManipulationEnv, from: (usize, usize), to: (usize, usize)) -> f64 {
     let (flat, _) = env.reset(Some(0)).unwrap();
     let target = env.vertices()[cloth::vertex(to.0, to.1)];
     let a = pull_to(
@@ -28,6 +32,9 @@ fn fold(from: (usize, usize), to: (usize, usize)) {
     );
     // depth shows a second layer: most of the folded mask is nearer the camera than the flat cloth
     let share = drape_envs::metrics::upper_layer_share(&flat, &step.obs, 0.004);
+    eprintln!(
+        "fold {from:?} -> {to:?}: folded area {ratio:.3} of flat, second layer over {share:.2} of it"
+    );
     assert!(
         share > 0.6,
         "only {share:.2} of the folded cloth shows a second layer in depth"
@@ -76,6 +83,7 @@ fn fold(from: (usize, usize), to: (usize, usize)) {
             }
         }
     }
+    ratio
 }
 
 #[test]
@@ -86,6 +94,21 @@ fn cloth_folds_corner_over_opposite_corner() {
 #[test]
 fn cloth_folds_along_the_other_diagonal_too() {
     fold((0, 8), (8, 0));
+}
+
+/// The fastest measured candidate dynamics (docs/performance.md) keep the fold: a gate a -v1
+/// cloth must pass.
+const FAST_CLOTH: &str = "tolerance-1e-6+timestep-4ms+settle-cap-0.2s";
+
+#[test]
+fn the_fast_candidate_cloth_folds_along_both_diagonals() {
+    for (from, to) in [((0, 0), (8, 8)), ((0, 8), (8, 0))] {
+        let ratio = fold_in(flat_env_changed(SceneKind::Cloth, FAST_CLOTH), from, to);
+        assert!(
+            (ratio - 0.5).abs() <= 0.02,
+            "{FAST_CLOTH}: the fold covers {ratio:.3} of the flat area, not 0.50 ± 0.02"
+        );
+    }
 }
 
 /// Whether segments ab and cd cross in the plane.

@@ -11,6 +11,16 @@ pub fn flat_env(scene: SceneKind) -> ManipulationEnv {
     ManipulationEnv::new(task, EnvConfig::default()).expect("scene builds")
 }
 
+/// The same, on the scene with the dynamics `changes` (names joined by '+') applied.
+pub fn flat_env_changed(scene: SceneKind, changes: &str) -> ManipulationEnv {
+    let task = TaskSpec::short(scene, Start::Flat, Goal::Flat);
+    let mut spec = task.scene_spec();
+    for c in drape_envs::scenes::changes::parse_combination(changes).expect("known changes") {
+        c.apply(&mut spec);
+    }
+    ManipulationEnv::with_scene(task, EnvConfig::default(), spec).expect("scene builds")
+}
+
 /// The action that grasps vertex `i` at its pixel and pulls it to the world point `to` (x, y),
 /// with lift `dd`. The pick pixel is the object pixel nearest to the vertex's projection.
 pub fn pull_to(
