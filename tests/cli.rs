@@ -597,4 +597,14 @@ fn perf_dynamics_compares_a_change_with_the_unchanged_cloth_from_the_same_states
         err.contains("'faster'") && err.contains("timestep-4ms"),
         "{err}"
     );
+    let out = drape()
+        .args(["perf", "dynamics", "--scene", "ropes"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("'ropes'") && err.contains("rope or cloth"),
+        "{err}"
+    );
 }

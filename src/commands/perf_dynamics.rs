@@ -22,7 +22,7 @@ use serde_json::json;
 pub struct PerfDynamicsArgs {
     /// The scene: rope or cloth.
     #[arg(long, default_value = "cloth")]
-    pub scene: String,
+    pub scene: SceneKind,
     /// Saved states (random starts of the scene's short tasks, one pull each).
     #[arg(long, default_value_t = 100)]
     pub states: usize,
@@ -72,11 +72,7 @@ fn mean(xs: &[f64]) -> f64 {
 
 /// Runs the comparison and prints one row per variant.
 pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
-    let scene = match args.scene.as_str() {
-        "rope" => SceneKind::Rope,
-        "cloth" => SceneKind::Cloth,
-        other => bail!("unknown scene '{other}'; use rope or cloth"),
-    };
+    let scene = args.scene;
     if args.states == 0 {
         bail!("--states 0 measures nothing; give at least 1");
     }

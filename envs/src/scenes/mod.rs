@@ -43,12 +43,27 @@ impl SceneKind {
         }
     }
 
+    /// Every scene.
+    pub const ALL: [SceneKind; 2] = [SceneKind::Rope, SceneKind::Cloth];
+
     /// Lower-case name (`rope` or `cloth`).
     pub fn name(self) -> &'static str {
         match self {
             SceneKind::Rope => "rope",
             SceneKind::Cloth => "cloth",
         }
+    }
+}
+
+impl std::str::FromStr for SceneKind {
+    type Err = String;
+
+    /// Parses a [`SceneKind::name`]; anything else is an error naming the scenes.
+    fn from_str(s: &str) -> Result<Self, String> {
+        SceneKind::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| format!("unknown scene '{s}'; use rope or cloth"))
     }
 }
 
