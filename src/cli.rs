@@ -74,6 +74,10 @@ pub enum PerfCommand {
     /// and how far the outcomes land from the unchanged scene's (vertex distance, mask IoU,
     /// drift after the pull).
     Dynamics(commands::perf_dynamics::PerfDynamicsArgs),
+    /// The long fidelity run of a scene's dynamics: random episodes of a short task, checking
+    /// after every pick-pull for divergence and for cloth layers passing through each other;
+    /// resumes from its episodes file.
+    Stability(commands::perf_stability::PerfStabilityArgs),
 }
 
 /// Runs the parsed command line.
@@ -87,6 +91,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Perf(PerfCommand::Planner(a)) => commands::perf_planner::run(&a)?,
         Command::Perf(PerfCommand::Vector(a)) => commands::perf_vector::run(&a)?,
         Command::Perf(PerfCommand::Dynamics(a)) => commands::perf_dynamics::run(&a)?,
+        Command::Perf(PerfCommand::Stability(a)) => commands::perf_stability::run(&a)?,
         Command::Collect(a) => commands::collect::run(&a)?,
         Command::Train(a) => commands::train::run(&a)?,
         Command::EvalModel(a) => commands::eval_model::run(&a)?,

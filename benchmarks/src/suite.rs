@@ -123,6 +123,18 @@ impl Suite {
     }
 }
 
+impl Suite {
+    /// This suite with every task on its `dynamics` version where its scene has one (the cloth
+    /// tasks have v1; the rope tasks stay on v0).
+    pub fn on_dynamics(mut self, dynamics: drape_envs::scenes::Dynamics) -> Result<Self> {
+        for (task, _) in &mut self.entries {
+            *task = drape_envs::registry::on_dynamics(task, dynamics)
+                .map_err(|e| BenchError::Usage(e.to_string()))?;
+        }
+        Ok(self)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -14,3 +14,11 @@ pub struct EnvSpec {
     /// The task.
     pub task: TaskSpec,
 }
+
+impl EnvSpec {
+    /// The task's name: the id without `drape/` and the version (`SmoothCloth`).
+    pub fn name(&self) -> &str {
+        let id = self.id.strip_prefix("drape/").unwrap_or(&self.id);
+        id.rsplit_once("-v").map_or(id, |(name, _)| name)
+    }
+}

@@ -320,6 +320,19 @@ impl Physics {
             .fold(0.0, f64::max)
     }
 
+    /// Mean speed of the object's vertices (m/s).
+    pub fn mean_vertex_speed(&self) -> f64 {
+        let qvel = self.data.qvel();
+        let sum: f64 = self
+            .vertex_dof
+            .iter()
+            .map(|&a| {
+                (qvel[a] * qvel[a] + qvel[a + 1] * qvel[a + 1] + qvel[a + 2] * qvel[a + 2]).sqrt()
+            })
+            .sum();
+        sum / self.vertex_dof.len().max(1) as f64
+    }
+
     /// Whether the simulation has diverged since the last reset or restore: MuJoCo flagged a
     /// bad position, velocity or acceleration (and reset itself), or positions or velocities
     /// are non-finite or runaway.

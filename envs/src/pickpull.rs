@@ -32,7 +32,7 @@ use crate::error::{EnvError, Result};
 use crate::obs::Observation;
 use crate::physics::Physics;
 use crate::profile::Phase;
-use crate::scenes::PullParams;
+use crate::scenes::{PullParams, SettleMeasure};
 
 /// Names of the six action components, in order.
 pub const COMPONENTS: [&str; 6] = ["u", "v", "d", "dv", "du", "dd"];
@@ -254,7 +254,11 @@ fn move_gripper(physics: &mut Physics, at: &mut Vec3, target: Vec3, speed: f64) 
 pub fn settle(physics: &mut Physics, p: &PullParams) {
     physics.step(p.settle_min_steps);
     let mut done = p.settle_min_steps;
-    while done < p.settle_max_steps && physics.max_vertex_speed() > p.settle_speed {
+    let speed = |physics: &Physics| match p.settle_measure {
+        SettleMeasure::FastestVertex => physics.max_vertex_speed(),
+        SettleMeasure::MeanVertex => physics.mean_vertex_speed(),
+    };
+    while done < p.settle_max_steps && speed(physics) > p.settle_speed {
         let n = p.settle_check_every.max(1).min(p.settle_max_steps - done);
         physics.step(n);
         done += n;

@@ -2,7 +2,8 @@
 //! The Rust runner (`drape-bench`) and the Python harness (`drape.bench`, through the
 //! `drape._drape` module) both read it from here, so the two cannot drift apart.
 
-use crate::registry::registry;
+use crate::registry::{env_id, registry};
+use crate::scenes::Dynamics;
 use crate::tasks::{Start, TrackingTask};
 
 /// The names of the benchmark suites, in the order help lists them.
@@ -17,13 +18,17 @@ pub const SUITE_NAMES: [&str; 4] = ["quick", "short", "tracking", "thesis"];
 /// - `thesis`: the tasks of the thesis's Tables 4.1, 4.3 and 4.4 (FlattenRope, SmoothCloth,
 ///   RopeUnloop, ClothUnfoldI, ClothUnfoldII).
 pub fn suite_tasks(name: &str) -> Option<Vec<String>> {
-    let id = |task: &str| format!("drape/{task}-v0");
+    let id = |task: &str| env_id(task, Dynamics::V0);
     let tracking = |tasks: &[TrackingTask]| tasks.iter().map(|t| t.id()).collect::<Vec<_>>();
     Some(match name {
         "quick" => vec![id("FlattenRope"), id("SmoothCloth")],
         "short" => registry()
             .into_iter()
-            .filter(|s| s.task.tracking.is_none() && s.task.start == Start::Random)
+            .filter(|s| {
+                s.task.tracking.is_none()
+                    && s.task.start == Start::Random
+                    && s.task.dynamics == Dynamics::V0
+            })
             .map(|s| s.id)
             .collect(),
         "tracking" => tracking(&TrackingTask::ALL),

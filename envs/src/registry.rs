@@ -7,75 +7,121 @@ pub use crate::env_spec::EnvSpec;
 use crate::error::{EnvError, Result};
 use crate::manipulation::{EnvConfig, EnvState, ManipulationEnv};
 use crate::pickpull_env::SimEnv;
-use crate::scenes::SceneKind;
+use crate::scenes::{Dynamics, SceneKind};
 use crate::tasks::{Goal, Start, TaskSpec, TrackingTask};
 use crate::wrappers::{ActionChecker, TimeLimit};
 
 /// Seed of the fixed start of the "-X" variants.
 pub const FIXED_START_SEED: u64 = 2020;
 
-fn entry(name: &str, scene: SceneKind, start: Start, goal: Goal, description: &str) -> EnvSpec {
-    EnvSpec {
-        id: format!("drape/{name}-v0"),
-        description: description.into(),
-        task: TaskSpec::short(scene, start, goal),
-    }
+/// The env id of the task called `name` on `dynamics`: `drape/<name>-v<N>`.
+pub fn env_id(name: &str, dynamics: Dynamics) -> String {
+    format!("drape/{name}-{dynamics}")
 }
 
-/// Every registered environment, in a stable order: the short-horizon tasks, then the tracking
-/// tasks.
-pub fn registry() -> Vec<EnvSpec> {
+/// One short-horizon task, before it is paired with the dynamics versions of its scene.
+struct ShortTask {
+    name: &'static str,
+    scene: SceneKind,
+    start: Start,
+    goal: Goal,
+    description: &'static str,
+}
+
+/// The short-horizon tasks, in a stable order.
+const SHORT_TASKS: [ShortTask; 6] = {
     use SceneKind::{Cloth, Rope};
-    let mut all = vec![
-        entry(
+    const fn task(
+        name: &'static str,
+        scene: SceneKind,
+        start: Start,
+        goal: Goal,
+        description: &'static str,
+    ) -> ShortTask {
+        ShortTask {
+            name,
+            scene,
+            start,
+            goal,
+            description,
+        }
+    }
+    [
+        task(
             "FlattenRope",
             Rope,
             Start::Random,
             Goal::Flat,
             "straighten a randomly bent rope (20 actions)",
         ),
-        entry(
+        task(
             "RandomRope",
             Rope,
             Start::Random,
             Goal::Random,
             "bring a random rope into another random shape (20 actions)",
         ),
-        entry(
+        task(
             "FlattenRopeX",
             Rope,
             Start::Fixed(FIXED_START_SEED),
             Goal::Flat,
             "FlattenRope from one fixed start, for side-by-side comparisons (20 actions)",
         ),
-        entry(
+        task(
             "SmoothCloth",
             Cloth,
             Start::Random,
             Goal::Flat,
             "smooth a crumpled cloth flat (40 actions)",
         ),
-        entry(
+        task(
             "RandomCloth",
             Cloth,
             Start::Random,
             Goal::Random,
             "bring a crumpled cloth into another random configuration (40 actions)",
         ),
-        entry(
+        task(
             "SmoothClothX",
             Cloth,
             Start::Fixed(FIXED_START_SEED),
             Goal::Flat,
             "SmoothCloth from one fixed start, for side-by-side comparisons (40 actions)",
         ),
-    ];
-    all.extend(TrackingTask::ALL.into_iter().map(|t| EnvSpec {
-        id: t.id(),
-        description: t.description().into(),
-        task: TaskSpec::tracking(t),
-    }));
-    all
+    ]
+};
+
+/// `task` registered once per dynamics version of its scene, oldest first.
+fn versions(name: &str, task: TaskSpec, description: &str) -> Vec<EnvSpec> {
+    Dynamics::of_scene(task.scene)
+        .into_iter()
+        .map(|d| EnvSpec {
+            id: env_id(name, d),
+            description: match d {
+                Dynamics::V0 => description.to_string(),
+                _ => format!("{description}; {d}: {}", d.summary()),
+            },
+            task: task.clone().with_dynamics(d),
+        })
+        .collect()
+}
+
+/// Every registered environment, in a stable order: the short-horizon tasks, then the tracking
+/// tasks, each once per dynamics version of its scene (`-v0` for every task, `-v1` for the
+/// cloth tasks).
+pub fn registry() -> Vec<EnvSpec> {
+    let short = SHORT_TASKS.iter().flat_map(|t| {
+        versions(
+            t.name,
+            TaskSpec::short(t.scene, t.start, t.goal),
+            t.description,
+        )
+    });
+    let tracking = TrackingTask::ALL
+        .into_iter()
+        .flat_map(|t| versions(t.name(), TaskSpec::tracking(t), t.description()));
+    short.chain(tracking).collect()
 }
 
 /// Looks up an id.
@@ -92,6 +138,17 @@ pub fn spec(id: &str) -> Result<EnvSpec> {
                 .collect::<Vec<_>>()
                 .join(", "),
         })
+}
+
+/// The id of the task registered as `id` on `dynamics` where its scene has that version (the
+/// cloth tasks have v1, the rope tasks only v0); otherwise `id` itself.
+pub fn on_dynamics(id: &str, dynamics: Dynamics) -> Result<String> {
+    let spec = spec(id)?;
+    Ok(if dynamics.exists_for(spec.task.scene) {
+        env_id(spec.name(), dynamics)
+    } else {
+        spec.id
+    })
 }
 
 /// Builds the environment registered as `id` with `config`, wrapped in the standard stack.
@@ -152,9 +209,50 @@ mod tests {
         ids.sort();
         ids.dedup();
         assert_eq!(ids.len(), all.len());
-        assert!(
-            all.iter()
-                .all(|s| s.id.starts_with("drape/") && s.id.ends_with("-v0"))
+        for s in &all {
+            let d = s.task.dynamics;
+            assert!(
+                s.id.starts_with("drape/") && s.id.ends_with(&format!("-{d}")),
+                "{}",
+                s.id
+            );
+        }
+    }
+
+    #[test]
+    fn cloth_tasks_move_to_v1_and_rope_tasks_stay() {
+        assert_eq!(
+            on_dynamics("drape/ClothFold-v0", Dynamics::V1).unwrap(),
+            "drape/ClothFold-v1"
         );
+        assert_eq!(
+            on_dynamics("drape/SmoothCloth-v1", Dynamics::V0).unwrap(),
+            "drape/SmoothCloth-v0"
+        );
+        assert_eq!(
+            on_dynamics("drape/FlattenRope-v0", Dynamics::V1).unwrap(),
+            "drape/FlattenRope-v0"
+        );
+        assert_eq!(
+            spec("drape/ClothUnfoldII-v1").unwrap().name(),
+            "ClothUnfoldII"
+        );
+    }
+
+    #[test]
+    fn every_task_has_v0_and_every_cloth_task_also_v1() {
+        let all = registry();
+        let ids = |d: Dynamics| all.iter().filter(move |s| s.task.dynamics == d);
+        assert_eq!(
+            ids(Dynamics::V0).count(),
+            SHORT_TASKS.len() + TrackingTask::ALL.len()
+        );
+        let v1: Vec<_> = ids(Dynamics::V1).map(|s| s.id.as_str()).collect();
+        assert!(v1.contains(&"drape/SmoothCloth-v1") && v1.contains(&"drape/ClothUnfoldII-v1"));
+        assert!(ids(Dynamics::V1).all(|s| s.task.scene == SceneKind::Cloth));
+        let cloth_v0 = ids(Dynamics::V0)
+            .filter(|s| s.task.scene == SceneKind::Cloth)
+            .count();
+        assert_eq!(v1.len(), cloth_v0);
     }
 }

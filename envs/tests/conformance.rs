@@ -46,6 +46,19 @@ fn smooth_cloth_x_conforms() {
 }
 
 #[test]
+fn smooth_cloth_v1_conforms() {
+    conform("drape/SmoothCloth-v1");
+}
+#[test]
+fn random_cloth_v1_conforms() {
+    conform("drape/RandomCloth-v1");
+}
+#[test]
+fn smooth_cloth_x_v1_conforms() {
+    conform("drape/SmoothClothX-v1");
+}
+
+#[test]
 fn every_registered_id_has_a_conformance_test() {
     let src = include_str!("conformance.rs");
     // tracking ids start from oracle demonstrations; drape-oracle's tests check them

@@ -3,9 +3,9 @@
 
 mod common;
 
-use common::{flat_env, flat_env_changed, pull_to};
+use common::{flat_env, flat_env_at, pull_to};
 use drape_envs::Env;
-use drape_envs::scenes::{SceneKind, cloth};
+use drape_envs::scenes::{Dynamics, SceneKind, cloth};
 
 /// Lifts cloth corner `from` over the opposite corner `to` in one action and checks the fold.
 fn fold(from: (usize, usize), to: (usize, usize)) {
@@ -96,17 +96,15 @@ fn cloth_folds_along_the_other_diagonal_too() {
     fold((0, 8), (8, 0));
 }
 
-/// The fastest measured candidate dynamics (docs/performance.md) keep the fold: a gate a -v1
-/// cloth must pass.
-const FAST_CLOTH: &str = "tolerance-1e-6+timestep-4ms+settle-cap-0.2s";
-
+/// The fidelity gate of the faster cloth: its corner-to-corner folds cover 0.50 ± 0.02 of the
+/// flat area in two layers, like the v0 cloth's.
 #[test]
-fn the_fast_candidate_cloth_folds_along_both_diagonals() {
+fn the_v1_cloth_folds_along_both_diagonals() {
     for (from, to) in [((0, 0), (8, 8)), ((0, 8), (8, 0))] {
-        let ratio = fold_in(flat_env_changed(SceneKind::Cloth, FAST_CLOTH), from, to);
+        let ratio = fold_in(flat_env_at(SceneKind::Cloth, Dynamics::V1), from, to);
         assert!(
             (ratio - 0.5).abs() <= 0.02,
-            "{FAST_CLOTH}: the fold covers {ratio:.3} of the flat area, not 0.50 ± 0.02"
+            "v1: the fold covers {ratio:.3} of the flat area, not 0.50 ± 0.02"
         );
     }
 }

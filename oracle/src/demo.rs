@@ -12,6 +12,7 @@
 //! episode's domain.
 
 use drape_envs::camera::Vec3;
+use drape_envs::scenes::Dynamics;
 use drape_envs::tasks::{Direction, Goal, Start, TaskSpec, Tracking, TrackingTask};
 use drape_envs::{Env, EnvConfig, EnvState, ManipulationEnv, Observation};
 use rand::{Rng, SeedableRng};
@@ -100,19 +101,29 @@ pub fn detect(task: TrackingTask, obs: &Observation) -> Vec<Keypoint> {
     .unwrap_or_default()
 }
 
-/// The environment demonstrations of `task` are simulated in (the task's scene, plain resets).
-pub fn demo_env(task: TrackingTask, config: &EnvConfig) -> Result<ManipulationEnv> {
+/// The environment demonstrations of `task` are simulated in (the task's scene on `dynamics`,
+/// plain resets).
+pub fn demo_env(
+    task: TrackingTask,
+    dynamics: Dynamics,
+    config: &EnvConfig,
+) -> Result<ManipulationEnv> {
     let spec = TaskSpec {
         start: Start::Flat,
         goal: Goal::Flat,
-        ..TaskSpec::tracking(task)
+        ..TaskSpec::tracking(task).with_dynamics(dynamics)
     };
     Ok(ManipulationEnv::new(spec, config.clone())?)
 }
 
-/// Makes the demonstration of `task` for `seed`.
-pub fn generate(task: TrackingTask, seed: u64, config: &EnvConfig) -> Result<Demonstration> {
-    let mut env = demo_env(task, config)?;
+/// Makes the demonstration of `task` on `dynamics` for `seed`.
+pub fn generate(
+    task: TrackingTask,
+    dynamics: Dynamics,
+    seed: u64,
+    config: &EnvConfig,
+) -> Result<Demonstration> {
+    let mut env = demo_env(task, dynamics, config)?;
     generate_in(&mut env, task, seed, config)
 }
 
@@ -186,7 +197,7 @@ pub fn generate_in(
         meta: DemoMeta {
             format_version: FORMAT_VERSION,
             task,
-            env_id: task.id(),
+            env_id: task.id_at(env.task().dynamics),
             seed,
             config: config.clone(),
             direction: task.direction(),

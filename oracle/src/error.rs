@@ -34,6 +34,19 @@ pub enum OracleError {
     /// The id names no tracking task.
     #[error("'{0}' is not a tracking task; use one of {known}", known = known_tasks())]
     UnknownTask(String),
+    /// Demonstrations were made for another env id than the one being built.
+    #[error(
+        "{}: these demonstrations were made for {found}, not {id}; make them for {id} with `drape oracle generate --task {id} --out DIR`",
+        .dir.display()
+    )]
+    WrongDemonstrations {
+        /// The id being built.
+        id: String,
+        /// The demonstration folder.
+        dir: PathBuf,
+        /// The id one of its demonstrations was made for.
+        found: String,
+    },
     /// Reading or writing a file failed.
     #[error("{path}: {source}")]
     Io {

@@ -3,8 +3,8 @@
 //! whose recorded observations become the sub-goals of the tracking tasks.
 //!
 //! ```no_run
-//! use drape_envs::{EnvConfig, tasks::TrackingTask};
-//! let demo = drape_oracle::generate(TrackingTask::ClothUnfoldII, 7, &EnvConfig::default())?;
+//! use drape_envs::{EnvConfig, scenes::Dynamics, tasks::TrackingTask};
+//! let demo = drape_oracle::generate(TrackingTask::ClothUnfoldII, Dynamics::V0, 7, &EnvConfig::default())?;
 //! println!("{} sub-goals, {} oracle actions", demo.subgoals().len(), demo.actions.len());
 //! drape_oracle::store::save(&demo, std::path::Path::new("out/demo"))?;
 //! # Ok::<(), drape_oracle::OracleError>(())

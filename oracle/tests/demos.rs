@@ -2,6 +2,7 @@
 
 use std::path::Path;
 
+use drape_envs::scenes::Dynamics;
 use drape_envs::tasks::{TaskSpec, TrackingTask};
 use drape_envs::{Env, EnvConfig, GoalEnv, ManipulationEnv, StatefulEnv};
 use drape_oracle::store::{Manifest, ManifestEntry, load, save, save_manifest};
@@ -15,7 +16,13 @@ fn tmp(name: &str) -> std::path::PathBuf {
 
 #[test]
 fn save_load_round_trip_is_exact() {
-    let demo = generate(TrackingTask::RopeUnloop, 3, &EnvConfig::default()).unwrap();
+    let demo = generate(
+        TrackingTask::RopeUnloop,
+        Dynamics::V0,
+        3,
+        &EnvConfig::default(),
+    )
+    .unwrap();
     let dir = tmp("roundtrip");
     save(&demo, &dir).unwrap();
     let back = load(&dir).unwrap();
@@ -33,7 +40,13 @@ fn corrupt_error(dir: &Path) -> String {
 
 #[test]
 fn corrupt_files_are_named_in_the_error() {
-    let demo = generate(TrackingTask::RopeUnloop, 4, &EnvConfig::default()).unwrap();
+    let demo = generate(
+        TrackingTask::RopeUnloop,
+        Dynamics::V0,
+        4,
+        &EnvConfig::default(),
+    )
+    .unwrap();
     let dir = tmp("corrupt");
     save(&demo, &dir).unwrap();
     // one flipped byte in an array file
@@ -79,7 +92,7 @@ fn corrupt_files_are_named_in_the_error() {
 fn tracking_env_resets_exactly_from_a_stored_demonstration() {
     let config = EnvConfig::default();
     let task = TrackingTask::RopeUnloop;
-    let demo = generate(task, 5, &config).unwrap();
+    let demo = generate(task, Dynamics::V0, 5, &config).unwrap();
     let set = tmp("set");
     let dir = set.join("RopeUnloop-0005");
     save(&demo, &dir).unwrap();

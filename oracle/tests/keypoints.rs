@@ -1,8 +1,8 @@
 //! Keypoint detection on rendered frames: detected cloth corners and rope endpoints lie within
 //! 2 px of the projections of the true corner / end vertices on at least 95 % of the frames.
 
-use drape_envs::scenes::SceneKind;
 use drape_envs::scenes::cloth::{GRID, vertex};
+use drape_envs::scenes::{Dynamics, SceneKind};
 use drape_envs::tasks::{Goal, Start, TaskSpec};
 use drape_envs::{Env, EnvConfig, ManipulationEnv};
 use drape_oracle::keypoints::{FrameCorner, cloth_corners, rope_endpoints};
@@ -119,7 +119,7 @@ fn rope_endpoints_are_found_within_two_pixels() {
     // ends visible as ends; frames where the rope crosses itself are counted apart
     let config = EnvConfig::default();
     let task = drape_envs::tasks::TrackingTask::RopeUnloop;
-    let mut replay = drape_oracle::demo::demo_env(task, &config).unwrap();
+    let mut replay = drape_oracle::demo::demo_env(task, Dynamics::V0, &config).unwrap();
     let (mut plain, mut crossed, mut hidden) = (Tally::default(), Tally::default(), 0);
     let mut tally = |env: &ManipulationEnv, obs: &drape_envs::Observation| {
         if !ends_visible(env) {
@@ -131,7 +131,7 @@ fn rope_endpoints_are_found_within_two_pixels() {
         }
     };
     for seed in 0..20 {
-        let demo = drape_oracle::generate(task, seed, &config).unwrap();
+        let demo = drape_oracle::generate(task, Dynamics::V0, seed, &config).unwrap();
         let mut obs = replay
             .reset_placed(seed, demo.meta.shift, demo.meta.turn)
             .unwrap();

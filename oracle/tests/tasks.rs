@@ -2,6 +2,7 @@
 //! sub-goals differ from each other, and the last sub-goal is the task's target.
 
 use drape_envs::metrics::iou;
+use drape_envs::scenes::Dynamics;
 use drape_envs::tasks::{Direction, TrackingTask};
 use drape_envs::{EnvConfig, Observation};
 use drape_oracle::check::{DISTINCT_IOU, judge};
@@ -28,10 +29,10 @@ fn ideal_fold(
     m
 }
 
-fn check(task: TrackingTask, need: f64) {
+fn check(task: TrackingTask, dynamics: Dynamics, need: f64) {
     let config = EnvConfig::default();
-    let mut env = demo_env(task, &config).unwrap();
-    let mut target_env = demo_env(task, &config).unwrap();
+    let mut env = demo_env(task, dynamics, &config).unwrap();
+    let mut target_env = demo_env(task, dynamics, &config).unwrap();
     let mut reached = 0;
     let mut worst_target = 1.0f64;
     let mut lines = Vec::new();
@@ -75,7 +76,7 @@ fn check(task: TrackingTask, need: f64) {
     let rate = reached as f64 / SEEDS as f64;
     eprintln!(
         "{}: intended configuration reached in {reached}/{SEEDS} demonstrations; last sub-goal vs target IoU ≥ {worst_target:.3}\n{}",
-        task.name(),
+        task.id_at(dynamics),
         lines.join("\n")
     );
     assert!(rate >= need, "{task:?}: reached in only {reached}/{SEEDS}");
@@ -83,33 +84,47 @@ fn check(task: TrackingTask, need: f64) {
 
 #[test]
 fn rope_unloop() {
-    check(TrackingTask::RopeUnloop, 0.9);
+    check(TrackingTask::RopeUnloop, Dynamics::V0, 0.9);
 }
 
 #[test]
 fn cloth_unfold_two() {
-    check(TrackingTask::ClothUnfoldII, 0.9);
+    check(TrackingTask::ClothUnfoldII, Dynamics::V0, 0.9);
 }
 
 #[test]
 fn cloth_fold() {
-    check(TrackingTask::ClothFold, 0.9);
+    check(TrackingTask::ClothFold, Dynamics::V0, 0.9);
 }
 
 #[test]
 fn cloth_cover() {
-    check(TrackingTask::ClothCover, 0.9);
+    check(TrackingTask::ClothCover, Dynamics::V0, 0.9);
+}
+
+#[test]
+fn cloth_unfold_two_v1() {
+    check(TrackingTask::ClothUnfoldII, Dynamics::V1, 0.9);
+}
+
+#[test]
+fn cloth_fold_v1() {
+    check(TrackingTask::ClothFold, Dynamics::V1, 0.9);
+}
+
+#[test]
+fn cloth_cover_v1() {
+    check(TrackingTask::ClothCover, Dynamics::V1, 0.9);
 }
 
 /// Three folds: the second and third fold a doubled cloth, whose 8 mm stack cannot crease flat
 /// with inextensible edges; it bunches instead (area about 1/4–1/5 of flat rather than 1/8). The
 /// test holds the oracle to what the simulator allows: a bundle under 40 % of the
 /// flat area; the README reports the strict 1/8 criterion.
-#[test]
-fn cloth_unfold_one() {
+fn unfold_one(dynamics: Dynamics) {
     let config = EnvConfig::default();
     let task = TrackingTask::ClothUnfoldI;
-    let mut env = demo_env(task, &config).unwrap();
+    let mut env = demo_env(task, dynamics, &config).unwrap();
     for seed in 0..SEEDS {
         let demo = generate_in(&mut env, task, seed, &config).unwrap();
         let v = judge(&demo);
@@ -120,4 +135,14 @@ fn cloth_unfold_one() {
             "seed {seed}: sub-goals alike"
         );
     }
+}
+
+#[test]
+fn cloth_unfold_one() {
+    unfold_one(Dynamics::V0);
+}
+
+#[test]
+fn cloth_unfold_one_v1() {
+    unfold_one(Dynamics::V1);
 }

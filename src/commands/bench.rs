@@ -9,6 +9,7 @@ use drape_bench::runner::TrialResult;
 use drape_bench::spec::AgentContext;
 use drape_bench::{AgentSpec, RunOptions, Shard, Suite};
 use drape_envs::EnvConfig;
+use drape_envs::scenes::Dynamics;
 use image::Rgb;
 
 use drape_agents::Progress;
@@ -29,6 +30,10 @@ pub struct BenchArgs {
     /// Only these tasks of the suite (comma-separated short names, e.g. FlattenRope,SmoothCloth).
     #[arg(long, value_delimiter = ',')]
     pub tasks: Option<Vec<String>>,
+    /// Run the suite's cloth tasks on this version of the cloth dynamics (v0, the reference, or
+    /// v1, the faster cloth); the rope tasks have only v0. The shipped models were trained on v0.
+    #[arg(long, default_value = "v0")]
+    pub dynamics: Dynamics,
     /// Trials per task and agent; trial t starts from env seed SEED + t for every agent.
     #[arg(long, default_value_t = 3)]
     pub trials: usize,
@@ -92,11 +97,14 @@ pub fn parse_agents(text: &str) -> Result<Vec<AgentSpec>> {
 /// Runs the benchmark.
 pub fn run(args: &BenchArgs) -> Result<()> {
     let agents = args.agents.as_deref().map(parse_agents).transpose()?;
-    let mut suite = Suite::named(&args.suite, agents.as_deref())?;
+    let mut suite = Suite::named(&args.suite, agents.as_deref())?.on_dynamics(args.dynamics)?;
     if let Some(tasks) = &args.tasks {
         let ids: Vec<String> = tasks
             .iter()
-            .map(|t| format!("drape/{}-v0", t.trim()))
+            .map(|t| {
+                let v0 = drape_envs::registry::env_id(t.trim(), Dynamics::V0);
+                drape_envs::registry::on_dynamics(&v0, args.dynamics).unwrap_or(v0)
+            })
             .collect();
         let known: Vec<&str> = suite.entries.iter().map(|(t, _)| t.as_str()).collect();
         if let Some(bad) = ids.iter().find(|id| !known.contains(&id.as_str())) {

@@ -5,15 +5,20 @@ use std::path::PathBuf;
 use anyhow::Result;
 use clap::Args;
 use drape_agents::dataset::{CollectConfig, Scene, collect};
+use drape_envs::scenes::Dynamics;
 
 use super::progress_bar::Bar;
 
 /// Options of `drape collect`.
 #[derive(Debug, Args)]
 pub struct CollectArgs {
-    /// Which object: rope (drape/FlattenRope-v0 starts) or cloth (drape/SmoothCloth-v0 starts).
+    /// Which object: rope (drape/FlattenRope-v0 starts) or cloth (drape/SmoothCloth starts).
     #[arg(long)]
     pub scene: Scene,
+    /// The version of the scene's dynamics: v0 (the reference) or, for the cloth, v1 (the
+    /// faster cloth, about 3× the pulls per second).
+    #[arg(long, default_value = "v0")]
+    pub dynamics: Dynamics,
     /// Observations to collect (trajectories = ceil(samples / (traj-len + 1))).
     #[arg(long)]
     pub samples: usize,
@@ -51,6 +56,7 @@ pub fn run(args: &CollectArgs) -> Result<()> {
         picks_on_mask: !args.picks_anywhere,
         image_size: args.image_size,
         trajectories_per_shard: args.shard_size,
+        dynamics: args.dynamics,
         ..CollectConfig::new(args.scene, args.samples, args.seed)
     };
     let start = std::time::Instant::now();

@@ -11,6 +11,7 @@ pub mod perf_dynamics;
 pub mod perf_model;
 pub mod perf_planner;
 pub mod perf_profile;
+pub mod perf_stability;
 pub mod perf_vector;
 pub mod progress_bar;
 pub mod rollout;

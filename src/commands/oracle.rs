@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use anyhow::{Context, Result, bail};
 use clap::{Args, Subcommand};
 use drape_envs::EnvConfig;
+use drape_envs::scenes::Dynamics;
 use drape_envs::tasks::TrackingTask;
 use drape_oracle::check::{DISTINCT_IOU, judge};
 use drape_oracle::demo::{demo_env, generate_in};
@@ -35,10 +36,11 @@ pub enum OracleCommand {
 /// Options of `drape oracle generate`.
 #[derive(Debug, Args)]
 pub struct GenerateArgs {
-    /// Tracking task: RopeUnloop, ClothUnfoldI, ClothUnfoldII, ClothFold or ClothCover (or its
-    /// env id, drape/<Task>-v0).
+    /// Tracking task: RopeUnloop, ClothUnfoldI, ClothUnfoldII, ClothFold or ClothCover (on
+    /// the v0 dynamics), or its env id, which also picks the dynamics: drape/ClothFold-v1 makes
+    /// demonstrations on the faster v1 cloth.
     #[arg(long, value_parser = parse_task)]
-    pub task: TrackingTask,
+    pub task: TaskAt,
     /// Number of demonstrations.
     #[arg(long, default_value_t = 1)]
     pub n: u64,
@@ -75,13 +77,39 @@ pub fn run(cmd: &OracleCommand) -> Result<()> {
     }
 }
 
-fn parse_task(text: &str) -> Result<TrackingTask> {
-    TrackingTask::parse(text)
-        .ok_or_else(|| drape_oracle::OracleError::UnknownTask(text.into()).into())
+/// A tracking task on one version of its dynamics.
+#[derive(Debug, Clone, Copy)]
+pub struct TaskAt {
+    /// The task.
+    pub task: TrackingTask,
+    /// The dynamics version.
+    pub dynamics: Dynamics,
+}
+
+fn parse_task(text: &str) -> Result<TaskAt> {
+    if text.starts_with("drape/") || text.contains("-v") {
+        let id = format!("drape/{}", text.trim_start_matches("drape/"));
+        let spec = drape_envs::registry::spec(&id)?;
+        let task = spec
+            .task
+            .tracking
+            .ok_or_else(|| drape_oracle::OracleError::UnknownTask(text.into()))?;
+        return Ok(TaskAt {
+            task,
+            dynamics: spec.task.dynamics,
+        });
+    }
+    let task = TrackingTask::parse(text)
+        .filter(|t| t.name() == text)
+        .ok_or_else(|| drape_oracle::OracleError::UnknownTask(text.into()))?;
+    Ok(TaskAt {
+        task,
+        dynamics: Dynamics::V0,
+    })
 }
 
 fn generate(args: &GenerateArgs) -> Result<()> {
-    let task = args.task;
+    let TaskAt { task, dynamics } = args.task;
     if args.n == 0 {
         bail!("--n 0 makes nothing; ask for at least 1 demonstration");
     }
@@ -91,13 +119,13 @@ fn generate(args: &GenerateArgs) -> Result<()> {
     };
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
-    let mut env = demo_env(task, &config)?;
+    let mut env = demo_env(task, dynamics, &config)?;
     let bar = indicatif::ProgressBar::new(args.n);
     bar.set_style(
         indicatif::ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} ({eta} left)")
             .expect("a valid template"),
     );
-    bar.set_message(format!("{} demonstrations", task.name()));
+    bar.set_message(format!("{} demonstrations", task.id_at(dynamics)));
     let mut demos = Vec::new();
     let mut distinct = 0;
     for seed in args.seed..args.seed + args.n {
@@ -151,7 +179,9 @@ fn show(args: &ShowArgs) -> Result<()> {
     }
     let demo = load(&args.demo)?;
     let task = demo.meta.task;
-    let scene = drape_envs::tasks::TaskSpec::tracking(task).scene_spec();
+    let scene = drape_envs::registry::spec(&demo.meta.env_id)?
+        .task
+        .scene_spec();
     let view = View::new(&scene, demo.recorded[0].width());
     let k = f64::from(args.scale);
     let at = |(u, v): (f64, f64)| (u * k, v * k);

@@ -167,7 +167,7 @@ fn collect_shard(
 ) -> Result<ShardData, DatasetError> {
     let env_err = |source| DatasetError::Env { shard, source };
     if env.is_none() {
-        *env = Some(make(config.scene.env_id(), &env_config(config)).map_err(env_err)?);
+        *env = Some(make(&config.env_id(), &env_config(config)).map_err(env_err)?);
     }
     let env = env.as_mut().expect("made above");
     let seed = shard_seed(config.seed, shard);

@@ -16,6 +16,8 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
+use drape_envs::scenes::{Dynamics, SceneKind};
+
 use super::error::DatasetError;
 use super::npy::DType;
 
@@ -37,11 +39,19 @@ pub enum Scene {
 }
 
 impl Scene {
-    /// The registered environment whose random starts and dynamics the dataset samples.
-    pub fn env_id(self) -> &'static str {
+    /// The registered task whose random starts the dataset samples.
+    pub fn task_name(self) -> &'static str {
         match self {
-            Scene::Rope => "drape/FlattenRope-v0",
-            Scene::Cloth => "drape/SmoothCloth-v0",
+            Scene::Rope => "FlattenRope",
+            Scene::Cloth => "SmoothCloth",
+        }
+    }
+
+    /// The object, as the environments name it.
+    pub fn kind(self) -> SceneKind {
+        match self {
+            Scene::Rope => SceneKind::Rope,
+            Scene::Cloth => SceneKind::Cloth,
         }
     }
 }
@@ -81,6 +91,9 @@ pub struct CollectConfig {
     pub trajectories_per_shard: usize,
     /// Fraction of trajectories held out for testing.
     pub test_fraction: f64,
+    /// The version of the scene's dynamics (v0 in manifests written before versions existed).
+    #[serde(default)]
+    pub dynamics: Dynamics,
 }
 
 impl CollectConfig {
@@ -97,7 +110,14 @@ impl CollectConfig {
             image_size: 64,
             trajectories_per_shard: 32,
             test_fraction: 0.2,
+            dynamics: Dynamics::V0,
         }
+    }
+
+    /// The registered environment whose random starts and dynamics the dataset samples
+    /// (`drape/FlattenRope-v0`, `drape/SmoothCloth-v1`, …).
+    pub fn env_id(&self) -> String {
+        drape_envs::registry::env_id(self.scene.task_name(), self.dynamics)
     }
 
     /// Checks the values.
@@ -112,6 +132,18 @@ impl CollectConfig {
                 self.samples,
                 self.traj_len + 1,
                 2 * (self.traj_len + 1)
+            ));
+        }
+        if !self.dynamics.exists_for(self.scene.kind()) {
+            let have: Vec<String> = Dynamics::of_scene(self.scene.kind())
+                .iter()
+                .map(|d| d.to_string())
+                .collect();
+            return bad(format!(
+                "--dynamics {}: the {} scene has no such version; it has {}",
+                self.dynamics,
+                self.scene.kind().name(),
+                have.join(", ")
             ));
         }
         if self.trajectories_per_shard == 0 {
@@ -270,7 +302,7 @@ impl Manifest {
                 // The workspace gives all its crates one version.
                 drape_envs: env!("CARGO_PKG_VERSION").into(),
             },
-            env_id: config.scene.env_id().into(),
+            env_id: config.env_id(),
             config: config.clone(),
             trajectories: config.trajectories(),
             shards_total: config.shards(),

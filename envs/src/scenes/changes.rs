@@ -3,7 +3,7 @@
 //! agreement with the unchanged scene from the same states and actions) and from which a new
 //! env version takes the changes it keeps.
 
-use super::{Cone, EdgeEquality, Integrator, SceneSpec};
+use super::{Cone, EdgeEquality, Integrator, SceneSpec, SettleMeasure};
 
 /// One change to a [`SceneSpec`]'s dynamics.
 #[derive(Debug, Clone, Copy)]
@@ -23,7 +23,7 @@ impl DynamicsChange {
 }
 
 /// Every candidate change, in the order they are reported.
-pub const CHANGES: [DynamicsChange; 11] = [
+pub const CHANGES: [DynamicsChange; 15] = [
     DynamicsChange {
         name: "tolerance-1e-6",
         description: "CG tolerance 1e-6 instead of 1e-8 (as MuJoCo's own cloth models)",
@@ -54,9 +54,29 @@ pub const CHANGES: [DynamicsChange; 11] = [
     DynamicsChange {
         name: "settle-cap-0.2s",
         description: "the settle rule stops after at most 0.2 s instead of 0.6 s",
+        apply: |s| settle_cap(s, 0.2),
+    },
+    DynamicsChange {
+        name: "settle-cap-0.3s",
+        description: "the settle rule stops after at most 0.3 s instead of 0.6 s",
+        apply: |s| settle_cap(s, 0.3),
+    },
+    DynamicsChange {
+        name: "settle-cap-0.4s",
+        description: "the settle rule stops after at most 0.4 s instead of 0.6 s",
+        apply: |s| settle_cap(s, 0.4),
+    },
+    DynamicsChange {
+        name: "settle-mean-speed",
+        description: "the settle rule stops when the vertices' mean speed is below 1 cm/s instead of the fastest vertex's",
+        apply: |s| s.pull.settle_measure = SettleMeasure::MeanVertex,
+    },
+    DynamicsChange {
+        name: "settle-mean-2mm/s",
+        description: "the settle rule stops when the vertices' mean speed is below 2 mm/s",
         apply: |s| {
-            s.pull.settle_max_steps =
-                ((0.2 / s.timestep).round() as usize).max(s.pull.settle_min_steps);
+            s.pull.settle_measure = SettleMeasure::MeanVertex;
+            s.pull.settle_speed = 0.002;
         },
     },
     DynamicsChange {
@@ -90,6 +110,12 @@ pub const CHANGES: [DynamicsChange; 11] = [
         apply: |s| s.solver.edge_equality = EdgeEquality::Vert,
     },
 ];
+
+/// Caps the settle rule at `seconds` (at least its minimum).
+fn settle_cap(s: &mut SceneSpec, seconds: f64) {
+    s.pull.settle_max_steps =
+        ((seconds / s.timestep).round() as usize).max(s.pull.settle_min_steps);
+}
 
 /// The change called `name`.
 pub fn change(name: &str) -> Option<&'static DynamicsChange> {

@@ -8,7 +8,7 @@
 //! a fold along the other diagonal stands up as a tent about 5 cm high; with alternating
 //! diagonals both diagonal folds lie flat (measured: folded area 50.3 % of flat, both ways).
 
-use super::{PullParams, SceneKind, SceneSpec, SolverOptions};
+use super::{PullParams, SceneKind, SceneSpec, SettleMeasure, SolverOptions};
 
 /// Vertices per side.
 pub const GRID: usize = 9;
@@ -81,6 +81,7 @@ pub fn spec() -> SceneSpec {
             settle_min_steps: 20,
             settle_max_steps: 300,
             settle_check_every: 10,
+            settle_measure: SettleMeasure::FastestVertex,
         },
         solver: SolverOptions::default(),
         vertex_damping: 0.0,

@@ -13,9 +13,11 @@
 
 pub mod changes;
 pub mod cloth;
+mod dynamics;
 mod obstacle;
 pub mod rope;
 
+pub use dynamics::Dynamics;
 pub use obstacle::{OBSTACLE_COLOR, Obstacle};
 
 use std::fmt::Write as _;
@@ -94,6 +96,19 @@ pub struct PullParams {
     /// How often (physics steps) the settle rule checks the speed.
     #[serde(default = "ten")]
     pub settle_check_every: usize,
+    /// Which speed the settle rule compares with `settle_speed`.
+    #[serde(default)]
+    pub settle_measure: SettleMeasure,
+}
+
+/// The speed the settle rule watches.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum SettleMeasure {
+    /// The fastest vertex (the -v0 rule): one vertex that slips keeps the cloth settling.
+    #[default]
+    FastestVertex,
+    /// The mean speed of the vertices: settling ends when the cloth as a whole has stopped.
+    MeanVertex,
 }
 
 fn ten() -> usize {
@@ -228,6 +243,14 @@ impl SceneSpec {
     /// Number of vertices of the object.
     pub fn n_vertices(&self) -> usize {
         self.points.len()
+    }
+
+    /// The triangles of a 2-D object (the cloth); empty for the rope.
+    pub fn triangles(&self) -> Vec<[usize; 3]> {
+        if self.dim != 2 {
+            return Vec::new();
+        }
+        self.elements.iter().map(|e| [e[0], e[1], e[2]]).collect()
     }
 
     /// The top-down camera of this scene at `size`×`size` pixels.

@@ -8,7 +8,7 @@ pub mod tracking;
 
 use serde::{Deserialize, Serialize};
 
-use crate::scenes::{SceneKind, SceneSpec};
+use crate::scenes::{Dynamics, SceneKind, SceneSpec};
 pub use tracking::{Direction, Tracking, TrackingTask};
 
 /// Where the start configuration comes from.
@@ -48,6 +48,10 @@ pub struct TaskSpec {
     /// The tracking task, for multi-stage tasks with sub-goals.
     #[serde(default)]
     pub tracking: Option<TrackingTask>,
+    /// The version of the scene's dynamics (the `-vN` of the env id; v0 in records made
+    /// before versions existed).
+    #[serde(default)]
+    pub dynamics: Dynamics,
 }
 
 impl TaskSpec {
@@ -59,6 +63,7 @@ impl TaskSpec {
             goal,
             horizon: horizon(scene),
             tracking: None,
+            dynamics: Dynamics::V0,
         }
     }
 
@@ -70,16 +75,23 @@ impl TaskSpec {
             goal: Goal::Flat,
             horizon: task.stages() * task.budget(),
             tracking: Some(task),
+            dynamics: Dynamics::V0,
         }
     }
 
-    /// The scene of the task, with the task's obstacle if it has one.
+    /// This task on the dynamics `dynamics`.
+    pub fn with_dynamics(self, dynamics: Dynamics) -> Self {
+        Self { dynamics, ..self }
+    }
+
+    /// The scene of the task at its dynamics version, with the task's obstacle if it has one.
     pub fn scene_spec(&self) -> SceneSpec {
         let spec = self.scene.spec();
-        match self.tracking.and_then(TrackingTask::obstacle) {
+        let spec = match self.tracking.and_then(TrackingTask::obstacle) {
             Some(o) => spec.with_obstacle(o),
             None => spec,
-        }
+        };
+        self.dynamics.apply(spec)
     }
 }
 

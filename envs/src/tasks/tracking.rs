@@ -20,7 +20,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::camera::Vec3;
 use crate::obs::Observation;
-use crate::scenes::{Obstacle, SceneKind};
+use crate::scenes::{Dynamics, Obstacle, SceneKind};
 
 /// The tracking tasks of the thesis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -158,9 +158,14 @@ impl TrackingTask {
         Self::ALL.into_iter().find(|t| t.name() == name)
     }
 
-    /// The env id of the task.
+    /// The env id of the task on the v0 dynamics.
     pub fn id(self) -> String {
-        format!("drape/{}-v0", self.name())
+        self.id_at(Dynamics::V0)
+    }
+
+    /// The env id of the task on `dynamics` (registered where the scene has that version).
+    pub fn id_at(self, dynamics: Dynamics) -> String {
+        crate::registry::env_id(self.name(), dynamics)
     }
 
     /// The object.

@@ -1,7 +1,7 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
-use drape_envs::scenes::SceneKind;
+use drape_envs::scenes::{Dynamics, SceneKind};
 use drape_envs::tasks::{Goal, Start, TaskSpec};
 use drape_envs::{EnvConfig, ManipulationEnv, PickPull};
 
@@ -11,14 +11,10 @@ pub fn flat_env(scene: SceneKind) -> ManipulationEnv {
     ManipulationEnv::new(task, EnvConfig::default()).expect("scene builds")
 }
 
-/// The same, on the scene with the dynamics `changes` (names joined by '+') applied.
-pub fn flat_env_changed(scene: SceneKind, changes: &str) -> ManipulationEnv {
-    let task = TaskSpec::short(scene, Start::Flat, Goal::Flat);
-    let mut spec = task.scene_spec();
-    for c in drape_envs::scenes::changes::parse_combination(changes).expect("known changes") {
-        c.apply(&mut spec);
-    }
-    ManipulationEnv::with_scene(task, EnvConfig::default(), spec).expect("scene builds")
+/// The same, on the dynamics version `dynamics`.
+pub fn flat_env_at(scene: SceneKind, dynamics: Dynamics) -> ManipulationEnv {
+    let task = TaskSpec::short(scene, Start::Flat, Goal::Flat).with_dynamics(dynamics);
+    ManipulationEnv::new(task, EnvConfig::default()).expect("scene builds")
 }
 
 /// The action that grasps vertex `i` at its pixel and pulls it to the world point `to` (x, y),

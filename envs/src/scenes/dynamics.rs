@@ -1,0 +1,164 @@
+//! Versions of a scene's dynamics: the `-vN` of an env id.
+//!
+//! Every version is the reference scene ([`SceneKind::spec`], version 0) with a list of the
+//! measured [`changes`](super::changes) applied in order, so what a version changes is written
+//! in exactly one place and `drape perf dynamics` can measure any version against version 0.
+//! A version never changes once released: records, demonstrations and models made on it stay
+//! reproducible, and changed dynamics get the next number.
+
+use std::fmt;
+
+use serde::{Deserialize, Serialize};
+
+use super::changes::{DynamicsChange, change};
+use super::{SceneKind, SceneSpec};
+
+/// A version of the dynamics of the scenes.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Dynamics {
+    /// The reference: 2 ms steps, CG tolerance 1e-8, settling for up to 0.6 s (rope and cloth).
+    #[default]
+    V0,
+    /// Cloth only: CG tolerance 1e-6 and 4 ms steps (the settle rule keeps its durations in
+    /// seconds); about 2× the pick-pulls per second of v0 with the same folds
+    /// (docs/performance.md).
+    V1,
+}
+
+impl Dynamics {
+    /// Every version, oldest first.
+    pub const ALL: [Dynamics; 2] = [Dynamics::V0, Dynamics::V1];
+
+    /// The version number, as in `-v1`.
+    pub fn number(self) -> u32 {
+        match self {
+            Dynamics::V0 => 0,
+            Dynamics::V1 => 1,
+        }
+    }
+
+    /// What the version is, in a few words.
+    pub fn summary(self) -> &'static str {
+        match self {
+            Dynamics::V0 => "the reference dynamics (2 ms steps)",
+            Dynamics::V1 => "the faster cloth (CG tolerance 1e-6, 4 ms steps)",
+        }
+    }
+
+    /// The names of the [`changes`](super::changes::CHANGES) this version applies to `scene`'s
+    /// reference, in order; `None` where the version does not exist for the scene.
+    pub fn change_names(self, scene: SceneKind) -> Option<&'static [&'static str]> {
+        match (self, scene) {
+            (Dynamics::V0, _) => Some(&[]),
+            (Dynamics::V1, SceneKind::Cloth) => Some(&["tolerance-1e-6", "timestep-4ms"]),
+            (Dynamics::V1, SceneKind::Rope) => None,
+        }
+    }
+
+    /// The changes this version applies to `scene`, in order; `None` where the version does
+    /// not exist for the scene.
+    pub fn changes(self, scene: SceneKind) -> Option<Vec<&'static DynamicsChange>> {
+        self.change_names(scene).map(|names| {
+            names
+                .iter()
+                .map(|n| change(n).expect("a version names known changes (a test checks it)"))
+                .collect()
+        })
+    }
+
+    /// Whether `scene` has this version.
+    pub fn exists_for(self, scene: SceneKind) -> bool {
+        self.change_names(scene).is_some()
+    }
+
+    /// The versions `scene` has, oldest first.
+    pub fn of_scene(scene: SceneKind) -> Vec<Dynamics> {
+        Self::ALL
+            .into_iter()
+            .filter(|d| d.exists_for(scene))
+            .collect()
+    }
+
+    /// `spec` (a version-0 scene, possibly with an obstacle) moved to this version. Panics
+    /// where the version does not exist for the scene: the registry only pairs scenes with
+    /// their versions, and [`Dynamics::exists_for`] says which.
+    pub fn apply(self, mut spec: SceneSpec) -> SceneSpec {
+        let changes = self.changes(spec.kind).unwrap_or_else(|| {
+            panic!(
+                "the {} scene has no dynamics {self}; it has {:?}",
+                spec.kind.name(),
+                Self::of_scene(spec.kind)
+            )
+        });
+        for c in changes {
+            c.apply(&mut spec);
+        }
+        spec
+    }
+
+    /// The scene of `kind` at this version.
+    pub fn scene(self, kind: SceneKind) -> SceneSpec {
+        self.apply(kind.spec())
+    }
+}
+
+impl fmt::Display for Dynamics {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "v{}", self.number())
+    }
+}
+
+impl std::str::FromStr for Dynamics {
+    type Err = String;
+
+    /// Parses `v0`, `v1`, … (or the bare number).
+    fn from_str(text: &str) -> Result<Self, String> {
+        let digits = text.strip_prefix('v').unwrap_or(text);
+        Self::ALL
+            .into_iter()
+            .find(|d| d.number().to_string() == digits)
+            .ok_or_else(|| {
+                format!(
+                    "unknown dynamics version '{text}'; the versions are {}",
+                    Self::ALL.map(|d| d.to_string()).join(", ")
+                )
+            })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_version_names_known_changes_and_builds() {
+        for d in Dynamics::ALL {
+            for kind in SceneKind::ALL.into_iter().filter(|k| d.exists_for(*k)) {
+                crate::physics::Physics::new(d.scene(kind))
+                    .unwrap_or_else(|e| panic!("{d} {kind:?}: {e}"));
+            }
+        }
+    }
+
+    #[test]
+    fn v0_is_the_reference_and_v1_cloth_is_the_fast_candidate() {
+        assert_eq!(
+            Dynamics::V0.scene(SceneKind::Cloth),
+            SceneKind::Cloth.spec()
+        );
+        assert_eq!(Dynamics::V0.scene(SceneKind::Rope), SceneKind::Rope.spec());
+        let v1 = Dynamics::V1.scene(SceneKind::Cloth);
+        assert_eq!((v1.timestep, v1.solver.tolerance), (0.004, 1e-6));
+        assert_eq!(v1.pull.settle_max_steps, 150, "0.6 s of 4 ms steps");
+        assert!(!Dynamics::V1.exists_for(SceneKind::Rope));
+    }
+
+    #[test]
+    fn versions_parse_with_or_without_the_v() {
+        assert_eq!("v1".parse::<Dynamics>(), Ok(Dynamics::V1));
+        assert_eq!("0".parse::<Dynamics>(), Ok(Dynamics::V0));
+        let e = "v7".parse::<Dynamics>().unwrap_err();
+        assert!(e.contains("'v7'") && e.contains("v0, v1"), "{e}");
+    }
+}
