@@ -562,6 +562,8 @@ fn perf_dynamics_compares_a_change_with_the_unchanged_cloth_from_the_same_states
             "tolerance-1e-6",
             "--rest-steps",
             "20",
+            "--fold-seeds",
+            "1",
             "--json",
         ],
         &json,
@@ -580,6 +582,9 @@ fn perf_dynamics_compares_a_change_with_the_unchanged_cloth_from_the_same_states
             .contains("chaos floor")
     );
     assert_eq!(variants[2]["variant"], "tolerance-1e-6");
+    // the oracle's fold: v0 folds as itself, the chaos floor is not folded
+    assert_eq!(variants[0]["folds_as_v0"], 1);
+    assert!(variants[1]["folds_as_v0"].is_null());
     for v in &variants[1..] {
         let iou = v["mean_mask_iou_to_v0"].as_f64().unwrap();
         assert!((0.0..=1.0).contains(&iou), "{report}");
@@ -607,4 +612,72 @@ fn perf_dynamics_compares_a_change_with_the_unchanged_cloth_from_the_same_states
         err.contains("'ropes'") && err.contains("rope or cloth"),
         "{err}"
     );
+}
+
+#[test]
+fn perf_stability_checks_every_pull_and_resumes_from_its_episodes_file() {
+    let dir = std::env::temp_dir().join(format!("drape-stability-{}", std::process::id()));
+    let out = dir.join("v1.jsonl");
+    let args = |o: &std::path::Path| {
+        vec![
+            "perf".to_string(),
+            "stability".into(),
+            "--env".into(),
+            "drape/SmoothCloth-v1".into(),
+            "--actions".into(),
+            "40".into(),
+            "--out".into(),
+            o.display().to_string(),
+        ]
+    };
+    let first = drape().args(args(&out)).output().unwrap();
+    let text = String::from_utf8_lossy(&first.stdout);
+    assert!(
+        first.status.success(),
+        "{text}{}",
+        String::from_utf8_lossy(&first.stderr)
+    );
+    assert!(
+        text.contains("1 episodes, 40 pick-pulls; diverged in 0 episodes"),
+        "{text}"
+    );
+    assert!(
+        text.contains("one layer through another (parts >= 3 edges apart) after 0 pick-pulls"),
+        "{text}"
+    );
+    let lines = std::fs::read_to_string(&out).unwrap();
+    let episode: serde_json::Value = serde_json::from_str(lines.trim()).unwrap();
+    assert_eq!(
+        (episode["episode"].as_u64(), episode["actions"].as_u64()),
+        (Some(0), Some(40))
+    );
+    // a second run finds the episode done and plays nothing
+    let again = drape().args(args(&out)).output().unwrap();
+    let text = String::from_utf8_lossy(&again.stdout);
+    assert!(
+        text.contains("1 already in") && text.contains("0 to play"),
+        "{text}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(&out).unwrap(),
+        lines,
+        "nothing is appended"
+    );
+    // the file of another env is refused, and so is a tracking task
+    let mut other = args(&out);
+    other[3] = "drape/SmoothCloth-v0".into();
+    let refused = drape().args(&other).output().unwrap();
+    let err = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        !refused.status.success() && err.contains("holds episodes of drape/SmoothCloth-v1"),
+        "{err}"
+    );
+    other[3] = "drape/ClothFold-v1".into();
+    let refused = drape().args(&other).output().unwrap();
+    let err = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        !refused.status.success() && err.contains("tracking task"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
 }

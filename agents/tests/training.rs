@@ -35,7 +35,13 @@ fn contrastive_loss_decreases_on_a_tiny_dataset() {
     let dir = TempDir::new("loss");
     collect_into(&tiny_config(10, 3, 1), dir.path(), 2);
     let ds = Dataset::load(dir.path()).unwrap();
-    for transition in [TransitionKind::Mlp, TransitionKind::ReparamW] {
+    // the residual model starts at chance (an untrained encoder maps every image to nearly
+    // the same latent, and z' = z then scores every candidate alike), so it starts slower
+    for (transition, need) in [
+        (TransitionKind::Mlp, 0.5),
+        (TransitionKind::ReparamW, 0.5),
+        (TransitionKind::Residual, 0.75),
+    ] {
         let mut config = tiny_train_config(Channels::Rgbd, 40);
         config.model.transition = transition;
         fit_to_data(&mut config, &ds);
@@ -57,7 +63,7 @@ fn contrastive_loss_decreases_on_a_tiny_dataset() {
             "{transition:?}: {losses:?}"
         );
         assert!(
-            last < 0.5 * first,
+            last < need * first,
             "{transition:?}: loss {first:.3} -> {last:.3} ({losses:?})"
         );
     }

@@ -228,3 +228,39 @@ fn every_tracking_id_has_a_conformance_test() {
         );
     }
 }
+
+#[test]
+fn demonstrations_on_the_v1_cloth_build_the_v1_env_and_only_it() {
+    let config = EnvConfig::default();
+    let task = TrackingTask::ClothFold;
+    let demo = generate(task, Dynamics::V1, 0, &config).unwrap();
+    assert_eq!(demo.meta.env_id, "drape/ClothFold-v1");
+    let set = tmp("v1-set");
+    save(&demo, &set.join("ClothFold-0000")).unwrap();
+    save_manifest(
+        &Manifest {
+            format_version: 1,
+            demos: vec![ManifestEntry {
+                dir: "ClothFold-0000".into(),
+                task: task.name().into(),
+                seed: 0,
+                reached: true,
+            }],
+        },
+        &set,
+    )
+    .unwrap();
+    let mut env = make_from_demos(&task.id_at(Dynamics::V1), &config, &set).unwrap();
+    let (obs, _) = env.reset(Some(0)).unwrap();
+    assert_eq!(obs, demo.start_obs);
+    let err = make_from_demos(&task.id(), &config, &set)
+        .err()
+        .expect("v1 demonstrations do not build the v0 env")
+        .to_string();
+    assert!(
+        err.contains("made for drape/ClothFold-v1, not drape/ClothFold-v0")
+            && err.contains("drape oracle generate --task drape/ClothFold-v0"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&set).unwrap();
+}

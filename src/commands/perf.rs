@@ -5,7 +5,7 @@ use std::time::{Duration, Instant};
 use anyhow::Result;
 use clap::Args;
 use drape_envs::physics::Physics;
-use drape_envs::scenes::SceneKind;
+use drape_envs::scenes::{Dynamics, SceneKind};
 use drape_envs::tasks::{Goal, Start, TaskSpec};
 use drape_envs::{Env, EnvConfig, ManipulationEnv, Space};
 use rand::SeedableRng;
@@ -44,7 +44,7 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
         args.actions
     );
     println!(
-        "{:<6} {:>10} {:>12} {:>13} {:>12} {:>12} {:>11} {:>10}",
+        "{:<8} {:>10} {:>12} {:>13} {:>12} {:>12} {:>11} {:>10}",
         "scene",
         "pulls/s",
         "steps/pull",
@@ -54,8 +54,14 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
         "overhead",
         "render%"
     );
-    for scene in [SceneKind::Rope, SceneKind::Cloth] {
-        let task = TaskSpec::short(scene, Start::Random, Goal::Flat);
+    let versions = SceneKind::ALL.into_iter().flat_map(|scene| {
+        Dynamics::of_scene(scene)
+            .into_iter()
+            .map(move |d| (scene, d))
+    });
+    for (scene, dynamics) in versions {
+        let name = format!("{}-{dynamics}", scene.name());
+        let task = TaskSpec::short(scene, Start::Random, Goal::Flat).with_dynamics(dynamics);
         let mut env = ManipulationEnv::new(
             task,
             EnvConfig {
@@ -70,7 +76,7 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
         }
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
         let (steps0, mj0) = (env.physics().total_steps(), env.physics().step_time());
-        let bar = indicatif::ProgressBar::new(args.actions as u64).with_message(scene.name());
+        let bar = indicatif::ProgressBar::new(args.actions as u64).with_message(name.clone());
         let mut env_time = Duration::ZERO;
         let mut episode_resets = 0;
         for _ in 0..args.actions {
@@ -108,13 +114,14 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
         }
         let render = t.elapsed().as_secs_f64() / args.renders as f64;
         let unchanged = unchanged_fraction(&mut env, args.actions.min(200), &mut rng)?;
-        let mut raw = Physics::new(scene.spec())?;
+        let mut raw = Physics::new(dynamics.scene(scene))?;
         let t = Instant::now();
         raw.step(args.raw_steps);
         let raw_rate = args.raw_steps as f64 / t.elapsed().as_secs_f64();
         let pull_time = env_time.as_secs_f64() / args.actions as f64;
         let row = json!({
             "scene": scene.name(),
+            "dynamics": dynamics.to_string(),
             "pulls_per_s": 1.0 / pull_time,
             "physics_steps_per_pull": steps as f64 / args.actions as f64,
             "env_physics_steps_per_s": steps as f64 / env_time.as_secs_f64(),
@@ -127,8 +134,8 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
             "unchanged_fraction_mask_picks": unchanged.1,
         });
         println!(
-            "{:<6} {:>10.2} {:>12.0} {:>13.0} {:>12.0} {:>12.0} {:>10.3}x {:>9.2}%",
-            scene.name(),
+            "{:<8} {:>10.2} {:>12.0} {:>13.0} {:>12.0} {:>12.0} {:>10.3}x {:>9.2}%",
+            name,
             1.0 / pull_time,
             steps as f64 / args.actions as f64,
             steps as f64 / env_time.as_secs_f64(),
@@ -140,7 +147,7 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
         println!("       render 64x64: {:.3} ms", render * 1e3);
         let mut row = row;
         if let Some((p, resets)) = &profile {
-            row["profile"] = super::perf_profile::report(scene.name(), p, args.actions, *resets);
+            row["profile"] = super::perf_profile::report(&name, p, args.actions, *resets);
         }
         println!(
             "       actions leaving the object unchanged (max vertex motion < 1 mm): uniform picks {:.1} %, picks on the mask {:.1} %",

@@ -12,8 +12,10 @@ use drape_envs::physics::{Physics, PhysicsState};
 use drape_envs::pickpull::pull_vertex;
 use drape_envs::scenes::changes::{DynamicsChange, change_names, parse_combination};
 use drape_envs::scenes::{SceneKind, SceneSpec};
-use drape_envs::tasks::{Goal, Start, TaskSpec};
+use drape_envs::tasks::{Goal, Start, TaskSpec, TrackingTask};
 use drape_envs::{Env, EnvConfig, ManipulationEnv};
+use drape_oracle::check::judge;
+use drape_oracle::demo::generate_in;
 use rand::{Rng, SeedableRng};
 use serde_json::json;
 
@@ -35,9 +37,30 @@ pub struct PerfDynamicsArgs {
     /// drift over them is reported; not timed).
     #[arg(long, default_value_t = 300)]
     pub rest_steps: usize,
+    /// Cloth only: the oracle's two-pull ClothFold from this many seeds (0, 1, …) on every
+    /// variant; a variant folds "as v0" from a seed when the oracle needs as many pulls as on
+    /// v0 and the fold covers the flat area's share v0's does, ± 0.02. 0 skips it.
+    #[arg(long, default_value_t = 8)]
+    pub fold_seeds: u64,
     /// Write the results as JSON to this file too.
     #[arg(long)]
     pub json: Option<std::path::PathBuf>,
+}
+
+/// How far a fold's share of the flat area may land from v0's and still count as the same.
+const FOLD_AREA_TOLERANCE: f64 = 0.02;
+
+/// The oracle's ClothFold from `seed` on `scene`: (oracle pulls, folded area / flat area).
+fn oracle_fold(scene: &SceneSpec, seed: u64) -> Result<(usize, f64)> {
+    let task = TaskSpec {
+        start: Start::Flat,
+        goal: Goal::Flat,
+        ..TaskSpec::tracking(TrackingTask::ClothFold)
+    };
+    let config = EnvConfig::default();
+    let mut env = ManipulationEnv::with_scene(task, config.clone(), scene.clone())?;
+    let demo = generate_in(&mut env, TrackingTask::ClothFold, seed, &config)?;
+    Ok((demo.actions.len(), judge(&demo).area_ratio))
 }
 
 /// The row of the unchanged scene from starts displaced by 0.1 mm: the chaos floor.
@@ -46,6 +69,7 @@ const NUDGED: &str = "v0, start moved 0.1 mm (chaos floor)";
 /// One variant's physics and what it measured.
 struct Variant {
     name: String,
+    spec: SceneSpec,
     physics: Physics,
     time: Duration,
     pulls: usize,
@@ -176,9 +200,31 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
         bar.inc(1);
     }
     bar.finish_and_clear();
+    // the two-pull fold: v0's outcome per seed, then which variants fold the same way
+    let folds: Vec<Option<usize>> = if scene == SceneKind::Cloth && args.fold_seeds > 0 {
+        let v0: Vec<(usize, f64)> = (0..args.fold_seeds)
+            .map(|s| oracle_fold(&variants[0].spec, s))
+            .collect::<Result<_>>()?;
+        variants
+            .iter()
+            .map(|v| {
+                if v.nudge || v.diverged > 0 {
+                    return Ok(None);
+                }
+                let mut same = 0;
+                for (seed, (pulls, area)) in v0.iter().enumerate() {
+                    let (p, a) = oracle_fold(&v.spec, seed as u64)?;
+                    same += usize::from(p == *pulls && (a - area).abs() <= FOLD_AREA_TOLERANCE);
+                }
+                Ok(Some(same))
+            })
+            .collect::<Result<_>>()?
+    } else {
+        vec![None; variants.len()]
+    };
     let v0_rate = variants[0].pulls as f64 / variants[0].time.as_secs_f64();
     println!(
-        "{:<48} {:>8} {:>7} {:>10} {:>11} {:>9} {:>9} {:>10} {:>11}",
+        "{:<48} {:>8} {:>7} {:>10} {:>11} {:>9} {:>9} {:>10} {:>11} {:>9}",
         "variant",
         "pulls/s",
         "× v0",
@@ -187,10 +233,11 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
         "mask IoU",
         "min IoU",
         "drift mm",
-        "diverged"
+        "diverged",
+        "folds"
     );
     let mut rows = Vec::new();
-    for v in &variants {
+    for (v, fold) in variants.iter().zip(&folds) {
         let rate = v.pulls as f64 / v.time.as_secs_f64();
         let max_drift = v.drift.iter().copied().fold(0.0, f64::max);
         // v0 is the reference; a variant that diverged on its first state compared nothing
@@ -204,7 +251,7 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
             (f64::NAN, f64::NAN, f64::NAN)
         };
         println!(
-            "{:<48} {:>8.2} {:>6.2}× {:>10.0} {:>11.2} {:>9.3} {:>9.3} {:>10.2} {:>11}",
+            "{:<48} {:>8.2} {:>6.2}× {:>10.0} {:>11.2} {:>9.3} {:>9.3} {:>10.2} {:>11} {:>9}",
             v.name,
             rate,
             rate / v0_rate,
@@ -216,7 +263,8 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
             match v.diverged {
                 0 => "-".to_string(),
                 d => format!("state {}", d - 1),
-            }
+            },
+            fold.map_or("-".to_string(), |n| format!("{n}/{}", args.fold_seeds))
         );
         rows.push(json!({
             "variant": v.name,
@@ -230,10 +278,11 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
             "max_rest_drift_m": max_drift,
             "mean_rest_drift_m": mean(&v.drift),
             "diverged_at_state": v.diverged.checked_sub(1),
+            "folds_as_v0": fold,
         }));
     }
     println!(
-        "dist: mean vertex distance to the unchanged scene's outcome; mask IoU: of the 64x64 masks; drift: largest vertex motion over {} more steps after the pull (at rest: < 2 mm); the chaos floor is how far outcomes part when only the start differs by 0.1 mm",
+        "dist: mean vertex distance to the unchanged scene's outcome; mask IoU: of the 64x64 masks; drift: largest vertex motion over {} more steps after the pull (at rest: < 2 mm); the chaos floor is how far outcomes part when only the start differs by 0.1 mm; folds: seeds of the oracle's two-pull ClothFold that fold as on v0 (as many pulls, area share within {FOLD_AREA_TOLERANCE})",
         args.rest_steps
     );
     if let Some(path) = &args.json {
@@ -243,6 +292,7 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
                 "scene": scene.name(),
                 "states": args.states,
                 "rest_steps": args.rest_steps,
+                "fold_seeds": args.fold_seeds,
                 "variants": rows,
             }))?,
         )?;
@@ -253,7 +303,8 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
 fn variant(name: String, spec: SceneSpec) -> Result<Variant> {
     Ok(Variant {
         name,
-        physics: Physics::new(spec)?,
+        physics: Physics::new(spec.clone())?,
+        spec,
         nudge: false,
         time: Duration::ZERO,
         pulls: 0,

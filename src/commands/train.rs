@@ -16,6 +16,8 @@ pub enum TransitionArg {
     Mlp,
     /// z' = W(z, u)·z (the CFM code's default).
     ReparamW,
+    /// z' = z + MLP(z, u), starting from "nothing moves" (last layer at zero).
+    Residual,
 }
 
 /// Similarities on the command line.
@@ -25,6 +27,35 @@ pub enum SimilarityArg {
     L2,
     /// μ = exp(z·z').
     Dot,
+}
+
+/// The forward model's hidden width on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Hidden {
+    /// This many units.
+    Width(usize),
+    /// [`auto_hidden`] of the latent size.
+    Auto,
+}
+
+impl std::str::FromStr for Hidden {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        if s == "auto" {
+            return Ok(Hidden::Auto);
+        }
+        match s.parse::<usize>() {
+            Ok(h) if h > 0 => Ok(Hidden::Width(h)),
+            _ => Err(format!(
+                "--hidden '{s}': give a width of at least 1, or auto (max(64, 4·k))"
+            )),
+        }
+    }
+}
+
+/// The hidden width `--hidden auto` gives latent size `k`: max(64, 4·k).
+pub fn auto_hidden(k: usize) -> usize {
+    (4 * k).max(64)
 }
 
 /// Options of `drape train`.
@@ -57,6 +88,10 @@ pub struct TrainArgs {
     /// Forward model.
     #[arg(long, value_enum, default_value_t = TransitionArg::Mlp)]
     pub transition: TransitionArg,
+    /// Hidden width of the forward model: a number, or `auto` for max(64, 4·k), a width that
+    /// grows with the latent (k = 64 gets 256). The shipped models use 64.
+    #[arg(long, default_value = "64")]
+    pub hidden: Hidden,
     /// InfoNCE similarity.
     #[arg(long, value_enum, default_value_t = SimilarityArg::L2)]
     pub similarity: SimilarityArg,
@@ -80,6 +115,11 @@ pub fn config(args: &TrainArgs) -> Result<TrainConfig> {
     model.transition = match args.transition {
         TransitionArg::Mlp => TransitionKind::Mlp,
         TransitionArg::ReparamW => TransitionKind::ReparamW,
+        TransitionArg::Residual => TransitionKind::Residual,
+    };
+    model.hidden = match args.hidden {
+        Hidden::Width(h) => h,
+        Hidden::Auto => auto_hidden(args.k),
     };
     model.similarity = match args.similarity {
         SimilarityArg::L2 => Similarity::NegSquaredL2,
@@ -118,4 +158,21 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     );
     super::eval_model::print_metrics(&report.test, report.config.batch_size);
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hidden_takes_a_width_or_auto_which_grows_with_k() {
+        assert_eq!("128".parse::<Hidden>(), Ok(Hidden::Width(128)));
+        assert_eq!("auto".parse::<Hidden>(), Ok(Hidden::Auto));
+        assert_eq!(
+            (auto_hidden(8), auto_hidden(32), auto_hidden(64)),
+            (64, 128, 256)
+        );
+        let e = "0".parse::<Hidden>().unwrap_err();
+        assert!(e.contains("'0'") && e.contains("auto"), "{e}");
+    }
 }

@@ -48,6 +48,9 @@ pub enum TransitionKind {
     Mlp,
     /// z' = W(z, u)·z with W = tanh(MLP(z, u)) / √k (the CFM code's `reparam_w_tanh`).
     ReparamW,
+    /// z' = z + MLP(z, u), the MLP's last layer initialised at zero: an untrained model
+    /// predicts "nothing moves" exactly, and training learns the change a pull makes.
+    Residual,
 }
 
 /// The similarity μ of the InfoNCE loss (as a log-score: the logits are log μ).
