@@ -162,3 +162,71 @@ print(rgb.shape, depth.shape, actions.shape, int(rgb[2, 1].sum()), repr(float(de
     );
     assert_eq!(String::from_utf8_lossy(&out.stdout).trim(), expected);
 }
+
+#[test]
+fn flat_starts_and_small_pulls_come_in_the_shares_asked_for() {
+    // 64 px: at 16 or 32 px the straight rope falls between two rows of pixel centres and
+    // shows no mask at all
+    let base = drape_agents::dataset::CollectConfig {
+        image_size: 64,
+        ..tiny_config(12, 3, 21)
+    };
+    let all = drape_agents::dataset::CollectConfig {
+        flat_start_share: 1.0,
+        small_pull_share: 1.0,
+        ..base.clone()
+    };
+    let dir = TempDir::new("coverage-all");
+    collect_into(&all, dir.path(), 2);
+    let ds = Dataset::load(dir.path()).unwrap();
+    for t in 0..ds.trajectories() {
+        assert_eq!(
+            ds.rgb(t, 0),
+            ds.rgb(0, 0),
+            "trajectory {t} starts from the flat rope"
+        );
+        for s in 0..ds.traj_len() {
+            let a = ds.action(t, s);
+            assert!(
+                a[3].abs() <= 0.1 && a[4].abs() <= 0.1,
+                "{a:?} is not a small pull"
+            );
+        }
+    }
+    // half of each: some trajectories start flat, some do not; some pulls are small, some not
+    let half = drape_agents::dataset::CollectConfig {
+        flat_start_share: 0.5,
+        small_pull_share: 0.5,
+        ..base
+    };
+    let dir = TempDir::new("coverage-half");
+    collect_into(&half, dir.path(), 2);
+    let ds = Dataset::load(dir.path()).unwrap();
+    let starts: Vec<&[u8]> = (0..ds.trajectories()).map(|t| ds.rgb(t, 0)).collect();
+    let repeated = starts
+        .iter()
+        .filter(|s| starts.iter().filter(|o| o == s).count() > 1)
+        .count();
+    assert!(
+        (2..ds.trajectories()).contains(&repeated),
+        "{repeated} of {} trajectories share their start (the flat ones)",
+        ds.trajectories()
+    );
+    let small = (0..ds.trajectories())
+        .flat_map(|t| (0..ds.traj_len()).map(move |s| (t, s)))
+        .filter(|&(t, s)| ds.action(t, s)[3].abs() <= 0.1 && ds.action(t, s)[4].abs() <= 0.1)
+        .count();
+    let n = ds.trajectories() * ds.traj_len();
+    assert!(small > n / 4 && small < n, "{small} of {n} pulls are small");
+    let err = drape_agents::dataset::CollectConfig {
+        small_pull_share: 1.5,
+        ..tiny_config(12, 3, 21)
+    }
+    .validate()
+    .unwrap_err()
+    .to_string();
+    assert!(
+        err.contains("--small-pulls 1.5") && err.contains("between 0 and 1"),
+        "{err}"
+    );
+}

@@ -184,9 +184,21 @@ pub fn make_with_references(
     let base = ManipulationEnv::new(spec.task.clone(), config.clone())?
         .with_spec(spec)
         .with_references(references)?;
-    Ok(Box::new(ActionChecker::new(TimeLimit::new(
-        base, max_steps,
-    ))))
+    Ok(standard_stack(base, max_steps))
+}
+
+/// The standard stack of [`make`] around a task that has no id, e.g. a registered task with
+/// another start (data collection's flat starts).
+pub fn make_task(task: TaskSpec, config: &EnvConfig) -> Result<SimEnv> {
+    let max_steps = config.max_episode_steps.unwrap_or(task.horizon);
+    Ok(standard_stack(
+        ManipulationEnv::new(task, config.clone())?,
+        max_steps,
+    ))
+}
+
+fn standard_stack(base: ManipulationEnv, max_steps: usize) -> SimEnv {
+    Box::new(ActionChecker::new(TimeLimit::new(base, max_steps)))
 }
 
 #[cfg(test)]

@@ -31,6 +31,14 @@ pub struct CollectArgs {
     /// Draw pick pixels anywhere in the image instead of on the object mask.
     #[arg(long)]
     pub picks_anywhere: bool,
+    /// Share of trajectories that start from the flat object at rest instead of a random start
+    /// (SmoothCloth's goal, which random starts never show), e.g. 0.2.
+    #[arg(long, default_value_t = 0.0)]
+    pub flat_starts: f64,
+    /// Share of actions whose pull is shrunk to a tenth (at most 2.4 cm for the cloth), so
+    /// fine corrections are in the data, e.g. 0.3.
+    #[arg(long, default_value_t = 0.0)]
+    pub small_pulls: f64,
     /// Worker threads (each runs its own environment).
     #[arg(long, default_value_t = 2)]
     pub workers: usize,
@@ -57,6 +65,8 @@ pub fn run(args: &CollectArgs) -> Result<()> {
         image_size: args.image_size,
         trajectories_per_shard: args.shard_size,
         dynamics: args.dynamics,
+        flat_start_share: args.flat_starts,
+        small_pull_share: args.small_pulls,
         ..CollectConfig::new(args.scene, args.samples, args.seed)
     };
     let start = std::time::Instant::now();

@@ -6,6 +6,11 @@
 //! (a random start, with fresh domain randomisation if enabled) and applies `traj_len` random
 //! pick-pulls; an episode that terminates early (the object left the view, or the simulation
 //! diverged) is thrown away and replaced by the next episode seed, and the count is recorded.
+//!
+//! Coverage options, each a share drawn per trajectory or action from the episode's seed:
+//! `flat_start_share` of the trajectories start from the flat object instead of a random start,
+//! and `small_pull_share` of the actions pull a tenth as far. With both at 0 (the default) a
+//! dataset is bit-identical to one collected before the options existed.
 
 use std::collections::BTreeMap;
 use std::fs;
@@ -15,7 +20,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc;
 
 use drape_envs::{Env, EnvConfig, Observation, PickPull, PickPullSpace, Space, make};
-use rand::SeedableRng;
+use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::error::DatasetError;
@@ -97,11 +102,11 @@ pub fn collect(
             let tx = tx.clone();
             let (next, pending) = (&next, &pending);
             scope.spawn(move || {
-                let mut env = None;
+                let mut envs = None;
                 loop {
                     let k = next.fetch_add(1, Ordering::Relaxed);
                     let Some(&shard) = pending.get(k) else { break };
-                    let result = collect_shard(config, shard, &mut env, progress)
+                    let result = collect_shard(config, shard, &mut envs, progress)
                         .and_then(|data| write_shard(config, out, shard, data));
                     let failed = result.is_err();
                     if tx.send(result).is_err() || failed {
@@ -158,18 +163,62 @@ fn push_obs(data: &mut ShardData, obs: &Observation) {
     data.mask.extend(obs.mask.iter());
 }
 
-/// Runs the episodes of shard `shard`. `env` is the worker's environment, made on first use.
+/// A worker's environments: the dataset's task (random starts) and the same scene starting
+/// flat (made only when flat starts are asked for).
+struct WorkerEnvs {
+    random: drape_envs::SimEnv,
+    flat: Option<drape_envs::SimEnv>,
+}
+
+impl WorkerEnvs {
+    fn new(config: &CollectConfig) -> Result<Self, drape_envs::EnvError> {
+        let random = make(&config.env_id(), &env_config(config))?;
+        let flat = if config.flat_start_share > 0.0 {
+            let task = drape_envs::registry::spec(&config.env_id())?.task;
+            let task = drape_envs::tasks::TaskSpec {
+                start: drape_envs::tasks::Start::Flat,
+                ..task
+            };
+            Some(drape_envs::registry::make_task(task, &env_config(config))?)
+        } else {
+            None
+        };
+        Ok(Self { random, flat })
+    }
+
+    /// The env of the trajectory with `episode_seed`: flat with probability
+    /// `flat_start_share`, decided by the seed alone.
+    fn for_episode(
+        &mut self,
+        config: &CollectConfig,
+        episode_seed: u64,
+    ) -> &mut drape_envs::SimEnv {
+        let draw = splitmix(episode_seed ^ FLAT_START_STREAM) as f64 / u64::MAX as f64;
+        match &mut self.flat {
+            Some(flat) if draw < config.flat_start_share => flat,
+            _ => &mut self.random,
+        }
+    }
+}
+
+/// Mixed into an episode's seed to draw whether it starts flat.
+const FLAT_START_STREAM: u64 = 0xF1A7_57A2_7000_0001;
+
+/// A pull shrunk to this fraction is a "small pull".
+pub const SMALL_PULL_SCALE: f32 = 0.1;
+
+/// Runs the episodes of shard `shard`. `envs` are the worker's environments, made on first use.
 fn collect_shard(
     config: &CollectConfig,
     shard: usize,
-    env: &mut Option<drape_envs::SimEnv>,
+    envs: &mut Option<WorkerEnvs>,
     progress: &dyn Progress,
 ) -> Result<ShardData, DatasetError> {
     let env_err = |source| DatasetError::Env { shard, source };
-    if env.is_none() {
-        *env = Some(make(&config.env_id(), &env_config(config)).map_err(env_err)?);
+    if envs.is_none() {
+        *envs = Some(WorkerEnvs::new(config).map_err(env_err)?);
     }
-    let env = env.as_mut().expect("made above");
+    let envs = envs.as_mut().expect("made above");
     let seed = shard_seed(config.seed, shard);
     let n = config.shard_len(shard);
     let frame = config.image_size * config.image_size;
@@ -187,6 +236,7 @@ fn collect_shard(
         loop {
             let episode_seed = splitmix(seed ^ splitmix(episode));
             episode += 1;
+            let env = envs.for_episode(config, episode_seed);
             if let Some((frames, actions)) = run_episode(config, env, episode_seed, env_err)? {
                 for obs in &frames {
                     push_obs(&mut data, obs);
@@ -221,11 +271,16 @@ fn run_episode(
     let mut frames = vec![obs.clone()];
     let mut actions = Vec::with_capacity(config.traj_len);
     for _ in 0..config.traj_len {
-        let action = if config.picks_on_mask {
+        let mut action = if config.picks_on_mask {
             PickPullSpace.sample_on_mask(&obs, &mut rng)
         } else {
             PickPullSpace.sample(&mut rng)
         };
+        // drawn only when asked for, so datasets without small pulls keep their streams
+        if config.small_pull_share > 0.0 && rng.random::<f64>() < config.small_pull_share {
+            action.0[3] *= SMALL_PULL_SCALE;
+            action.0[4] *= SMALL_PULL_SCALE;
+        }
         let step = env.step(&action).map_err(&env_err)?;
         if step.terminated {
             return Ok(None);

@@ -94,6 +94,14 @@ pub struct CollectConfig {
     /// The version of the scene's dynamics (v0 in manifests written before versions existed).
     #[serde(default)]
     pub dynamics: Dynamics,
+    /// Share of trajectories that start from the flat object at rest instead of a random
+    /// start (the goal of SmoothCloth and FlattenRope, which random starts never show).
+    #[serde(default)]
+    pub flat_start_share: f64,
+    /// Share of actions whose pull is shrunk to a tenth (at most 0.1·γ per axis: 2.4 cm for
+    /// the cloth), so fine corrections are in the data.
+    #[serde(default)]
+    pub small_pull_share: f64,
 }
 
 impl CollectConfig {
@@ -111,6 +119,8 @@ impl CollectConfig {
             trajectories_per_shard: 32,
             test_fraction: 0.2,
             dynamics: Dynamics::V0,
+            flat_start_share: 0.0,
+            small_pull_share: 0.0,
         }
     }
 
@@ -145,6 +155,14 @@ impl CollectConfig {
                 self.scene.kind().name(),
                 have.join(", ")
             ));
+        }
+        for (flag, share) in [
+            ("--flat-starts", self.flat_start_share),
+            ("--small-pulls", self.small_pull_share),
+        ] {
+            if !(0.0..=1.0).contains(&share) {
+                return bad(format!("{flag} {share} must be a share between 0 and 1"));
+            }
         }
         if self.trajectories_per_shard == 0 {
             return bad("trajectories per shard must be at least 1".into());
