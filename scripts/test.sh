@@ -3,7 +3,8 @@
 # examples (compiled), a type-check of the CUDA feature, the long random-action stability runs,
 # the Python adapter of drape-envs (feature `python`) and the Python package's pytest suite.
 #   DRAPE_ROPE_ACTIONS (default 10000) and DRAPE_CLOTH_ACTIONS (default 300) size the
-#   stability runs; the cloth runs at about 2 actions/s on one core, so its default is short.
+#   stability runs (each cloth version gets DRAPE_CLOTH_ACTIONS); the cloth runs at about 2-5
+#   actions/s on one core, so its default is short (`drape perf stability` is the long cloth run).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh

@@ -60,3 +60,9 @@ fn rope_survives_a_long_random_run() {
 fn cloth_survives_a_long_random_run() {
     long_run("drape/RandomCloth-v0", "DRAPE_CLOTH_ACTIONS");
 }
+
+#[test]
+#[ignore = "slow: run with --ignored"]
+fn v1_cloth_survives_a_long_random_run() {
+    long_run("drape/RandomCloth-v1", "DRAPE_CLOTH_ACTIONS");
+}

@@ -23,11 +23,21 @@ impl DynamicsChange {
 }
 
 /// Every candidate change, in the order they are reported.
-pub const CHANGES: [DynamicsChange; 15] = [
+pub const CHANGES: [DynamicsChange; 17] = [
     DynamicsChange {
         name: "tolerance-1e-6",
         description: "CG tolerance 1e-6 instead of 1e-8 (as MuJoCo's own cloth models)",
         apply: |s| s.solver.tolerance = 1e-6,
+    },
+    DynamicsChange {
+        name: "iterations-20",
+        description: "at most 20 CG iterations per step instead of 30",
+        apply: |s| s.solver.iterations = 20,
+    },
+    DynamicsChange {
+        name: "iterations-15",
+        description: "at most 15 CG iterations per step instead of 30",
+        apply: |s| s.solver.iterations = 15,
     },
     DynamicsChange {
         name: "timestep-4ms",
