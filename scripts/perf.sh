@@ -2,6 +2,8 @@
 # The performance suite in one run, every comparison measured side by side on this machine:
 #   env throughput vs raw MuJoCo stepping   (drape perf env)
 #   candidate cloth dynamics vs -v0         (drape perf dynamics: each change alone)
+#   the v1 cloth's fidelity, short          (drape perf stability, 400 pick-pulls; the gate
+#                                            run is 10,000: see docs/performance.md)
 #   vector-env scaling, 1 → N threads       (drape perf vector)
 #   latent-MPC planning latency, k = 8…64   (drape perf planner)
 #   training throughput vs PyTorch          (drape perf model + benchmarks/cfm_pytorch.py; only
@@ -19,7 +21,9 @@ mkdir -p "$OUT"
 cargo build --release --quiet --bin drape
 BIN="${CARGO_TARGET_DIR:-target}/release/drape"
 "$BIN" perf env --actions 40 --json "$OUT/env.json"
-"$BIN" perf dynamics --states 20 --json "$OUT/dynamics.json"
+"$BIN" perf dynamics --states 20 --fold-seeds 2 --json "$OUT/dynamics.json"
+rm -f "$OUT/stability-v1-short.jsonl"
+"$BIN" perf stability --env drape/SmoothCloth-v1 --actions 400 --out "$OUT/stability-v1-short.jsonl" | tee "$OUT/stability-v1-short.txt"
 "$BIN" perf vector --json "$OUT/vector.json"
 "$BIN" perf planner --json "$OUT/planner.json"
 .venv/bin/python python/benchmarks/step_loop.py --json "$OUT/python.json"
@@ -36,11 +40,16 @@ cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.start
 lines = [f"Machine: {cpu}, {os.cpu_count()} cores; load average at the end {os.getloadavg()[0]:.1f}.", "",
          "| comparison | measured | ratio |", "|---|---|---|"]
 for r in load("env.json") or []:
-    lines.append(f"| {r['scene']}: env pick-pull loop vs raw `mj_step` of the same steps | {r['pulls_per_s']:.1f} pulls/s, {r['env_physics_steps_per_s']:.0f} vs {r['mj_step_per_s_same_steps']:.0f} steps/s | overhead {r['env_overhead']:.3f}× |")
+    lines.append(f"| {r['scene']}-{r.get('dynamics', 'v0')}: env pick-pull loop vs raw `mj_step` of the same steps | {r['pulls_per_s']:.1f} pulls/s, {r['env_physics_steps_per_s']:.0f} vs {r['mj_step_per_s_same_steps']:.0f} steps/s | overhead {r['env_overhead']:.3f}× |")
 d = load("dynamics.json")
 num = lambda x, f: "n/a (diverged)" if x is None else format(x, f)
 for r in (d or {}).get("variants", [])[1:]:
     lines.append(f"| {d['scene']} dynamics `{r['variant']}` vs -v0, same states and pulls | {num(r['pulls_per_s'], '.2f')} pulls/s, mask IoU to -v0 {num(r['mean_mask_iou_to_v0'], '.3f')} | {num(r['speedup_vs_v0'], '.2f')}× |")
+st = os.path.join(out, "stability-v1-short.jsonl")
+if os.path.exists(st):
+    eps = [json.loads(l) for l in open(st) if l.strip()]
+    n = sum(e["actions"] for e in eps)
+    lines.append(f"| v1 cloth, random pick-pulls: divergences, pulls after which a layer passed through another | {n} pulls: {sum(e['diverged'] for e in eps)} divergences, {sum(e['actions_with_layer_crossings'] for e in eps)} layer crossings | – |")
 v = load("vector.json")
 if v:
     lines.append(f"| vector env, {v['env']}: the same {v['threads']} trajectories one after another vs on {v['threads']} threads | {v['one_per_s']:.1f} vs {v['many_per_s']:.1f} pulls/s | scaling {v['scaling']:.2f}× (synchronous-step bound {v['sync_bound']:.2f}×) |")
