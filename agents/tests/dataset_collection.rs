@@ -230,3 +230,57 @@ fn flat_starts_and_small_pulls_come_in_the_shares_asked_for() {
         "{err}"
     );
 }
+
+#[test]
+fn hard_negatives_leave_the_recorded_trajectories_as_they_are() {
+    let plain = tiny_config(4, 3, 33);
+    let with = drape_agents::dataset::CollectConfig {
+        hard_negatives: 2,
+        ..plain.clone()
+    };
+    let (a, b) = (TempDir::new("hard-a"), TempDir::new("hard-b"));
+    collect_into(&plain, a.path(), 1);
+    collect_into(&with, b.path(), 2);
+    let (da, db) = (
+        Dataset::load(a.path()).unwrap(),
+        Dataset::load(b.path()).unwrap(),
+    );
+    assert_eq!(db.hard_negatives(), 2);
+    for tr in 0..4 {
+        for t in 0..=3 {
+            assert_eq!(da.rgb(tr, t), db.rgb(tr, t), "trajectory {tr}, frame {t}");
+            assert_eq!(da.depth(tr, t), db.depth(tr, t));
+        }
+        for t in 0..3 {
+            assert_eq!(da.action(tr, t), db.action(tr, t));
+            for j in 0..2 {
+                assert_ne!(db.negative_action(tr, t, j), db.action(tr, t));
+                assert_eq!(db.negative_rgb(tr, t, j).len(), 16 * 16 * 3);
+            }
+        }
+    }
+    // the other pulls usually leave the rope elsewhere than the recorded one
+    let differ = (0..4)
+        .flat_map(|tr| (0..3).map(move |t| (tr, t)))
+        .filter(|&(tr, t)| db.negative_depth(tr, t, 0) != db.depth(tr, t + 1))
+        .count();
+    assert!(
+        differ >= 6,
+        "only {differ} of 12 hard negatives differ from the outcome"
+    );
+    let m = Manifest::read(b.path()).unwrap();
+    assert!(
+        m.shards[0].files.contains_key("neg_rgb") && m.shards[0].files.contains_key("neg_actions")
+    );
+    let err = drape_agents::dataset::CollectConfig {
+        hard_negatives: 4,
+        ..plain
+    }
+    .validate()
+    .unwrap_err()
+    .to_string();
+    assert!(
+        err.contains("--hard-negatives 4") && err.contains("0 to 3"),
+        "{err}"
+    );
+}

@@ -70,6 +70,42 @@ fn contrastive_loss_decreases_on_a_tiny_dataset() {
 }
 
 #[test]
+fn training_uses_hard_negatives_when_the_dataset_has_them() {
+    let dir = TempDir::new("hard");
+    let data = drape_agents::dataset::CollectConfig {
+        hard_negatives: 2,
+        ..tiny_config(10, 3, 1)
+    };
+    collect_into(&data, dir.path(), 2);
+    let ds = Dataset::load(dir.path()).unwrap();
+    let mut config = tiny_train_config(Channels::Rgbd, 40);
+    fit_to_data(&mut config, &ds);
+    let ad = Device::flex().autodiff();
+    ad.seed(0);
+    let picks: Vec<Pick> = draw(&ds.manifest.split.train, 3, 8, &mut stream_rng(0, 0));
+    let batch = drape_agents::train::batch::Batch::new(&ds, &picks, &config.model, &ad);
+    assert_eq!(
+        batch.hard.as_ref().map(|h| h.dims()[0]),
+        Some(16),
+        "2 per transition"
+    );
+    let mut cfm = Cfm::new(&config.model, &ad);
+    let mut optim = burn::optim::AdamConfig::new().init();
+    let mut losses = Vec::new();
+    for _ in 0..40 {
+        let (loss, next) = contrastive_step(cfm, &mut optim, &ds, &picks, &config, &ad);
+        cfm = next;
+        losses.push(loss);
+    }
+    // 7 other transitions, 2 hard negatives and the positive: chance is ln(10), not ln(8)
+    assert!((losses[0] - 10f64.ln()).abs() < 0.1, "{losses:?}");
+    assert!(
+        losses[37..].iter().sum::<f64>() / 3.0 < 0.6 * losses[0],
+        "{losses:?}"
+    );
+}
+
+#[test]
 fn saved_weights_reload_to_bit_identical_outputs() {
     let dir = TempDir::new("roundtrip");
     let device = Device::flex();

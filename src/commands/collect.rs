@@ -39,6 +39,11 @@ pub struct CollectArgs {
     /// fine corrections are in the data, e.g. 0.3.
     #[arg(long, default_value_t = 0.0)]
     pub small_pulls: f64,
+    /// Hard negatives per action (0 to 3): from the state before each recorded action, this
+    /// many other random actions are simulated and their outcomes stored, so training learns
+    /// to tell pulls from one state apart. Each costs one more simulated pull per action.
+    #[arg(long, default_value_t = 0)]
+    pub hard_negatives: usize,
     /// Worker threads (each runs its own environment).
     #[arg(long, default_value_t = 2)]
     pub workers: usize,
@@ -67,6 +72,7 @@ pub fn run(args: &CollectArgs) -> Result<()> {
         dynamics: args.dynamics,
         flat_start_share: args.flat_starts,
         small_pull_share: args.small_pulls,
+        hard_negatives: args.hard_negatives,
         ..CollectConfig::new(args.scene, args.samples, args.seed)
     };
     let start = std::time::Instant::now();

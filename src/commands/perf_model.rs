@@ -59,6 +59,7 @@ pub fn run(args: &PerfModelArgs) -> Result<()> {
         next: Tensor::random([b, c, s, s], Distribution::Uniform(-1.0, 1.0), &ad),
         actions: Tensor::random([b, 6], Distribution::Uniform(-1.0, 1.0), &ad),
         mask: negatives_mask(&(0..b).collect::<Vec<_>>(), &ad),
+        hard: None,
     };
     let mut cfm = Cfm::new(&config.model, &ad);
     let mut optim = adam(&config);

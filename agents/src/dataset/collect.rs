@@ -40,8 +40,39 @@ struct ShardData {
     depth: Vec<f32>,
     mask: Vec<u8>,
     actions: Vec<f32>,
+    /// The hard negatives' outcomes and actions, `hard_negatives` per recorded action.
+    negatives: Frames,
     discarded: usize,
 }
+
+/// Observations and actions of hard negatives, flattened in order.
+#[derive(Default)]
+struct Frames {
+    rgb: Vec<u8>,
+    depth: Vec<f32>,
+    mask: Vec<u8>,
+    actions: Vec<f32>,
+}
+
+impl Frames {
+    fn push(&mut self, obs: &Observation, action: &PickPull) {
+        self.rgb.extend(obs.rgb.iter());
+        self.depth.extend(obs.depth.iter());
+        self.mask.extend(obs.mask.iter());
+        self.actions.extend(action.0);
+    }
+}
+
+/// One recorded trajectory: its frames, its actions, and the hard negatives of each action.
+struct Trajectory {
+    frames: Vec<Observation>,
+    actions: Vec<PickPull>,
+    negatives: Frames,
+}
+
+/// Mixed into an episode's seed for the stream of its hard negatives' actions, so that asking
+/// for hard negatives leaves the recorded trajectory as it is.
+const HARD_NEGATIVE_STREAM: u64 = 0x4E67_A71F_E5E0_0002;
 
 /// What [`collect`] did.
 #[derive(Debug, Clone)]
@@ -228,6 +259,7 @@ fn collect_shard(
         depth: Vec::with_capacity(frames * frame),
         mask: Vec::with_capacity(frames * frame),
         actions: Vec::with_capacity(n * config.traj_len * 6),
+        negatives: Frames::default(),
         discarded: 0,
     };
     let mut episode = 0u64;
@@ -237,11 +269,16 @@ fn collect_shard(
             let episode_seed = splitmix(seed ^ splitmix(episode));
             episode += 1;
             let env = envs.for_episode(config, episode_seed);
-            if let Some((frames, actions)) = run_episode(config, env, episode_seed, env_err)? {
-                for obs in &frames {
+            if let Some(tr) = run_episode(config, env, episode_seed, env_err)? {
+                for obs in &tr.frames {
                     push_obs(&mut data, obs);
                 }
-                data.actions.extend(actions.iter().flat_map(|a| a.0));
+                data.actions.extend(tr.actions.iter().flat_map(|a| a.0));
+                let n = &mut data.negatives;
+                n.rgb.extend(tr.negatives.rgb);
+                n.depth.extend(tr.negatives.depth);
+                n.mask.extend(tr.negatives.mask);
+                n.actions.extend(tr.negatives.actions);
                 break;
             }
             data.discarded += 1;
@@ -258,28 +295,45 @@ fn collect_shard(
     Ok(data)
 }
 
+/// A random action on `obs` as the collection settings draw it.
+fn random_action(config: &CollectConfig, obs: &Observation, rng: &mut ChaCha8Rng) -> PickPull {
+    let mut action = if config.picks_on_mask {
+        PickPullSpace.sample_on_mask(obs, rng)
+    } else {
+        PickPullSpace.sample(rng)
+    };
+    // drawn only when asked for, so datasets without small pulls keep their streams
+    if config.small_pull_share > 0.0 && rng.random::<f64>() < config.small_pull_share {
+        action.0[3] *= SMALL_PULL_SCALE;
+        action.0[4] *= SMALL_PULL_SCALE;
+    }
+    action
+}
+
 /// One episode of `traj_len` random actions, or `None` if it terminated early.
-#[allow(clippy::type_complexity)]
 fn run_episode(
     config: &CollectConfig,
     env: &mut drape_envs::SimEnv,
     seed: u64,
     env_err: impl Fn(drape_envs::EnvError) -> DatasetError,
-) -> Result<Option<(Vec<Observation>, Vec<PickPull>)>, DatasetError> {
+) -> Result<Option<Trajectory>, DatasetError> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut negative_rng = ChaCha8Rng::seed_from_u64(splitmix(seed ^ HARD_NEGATIVE_STREAM));
     let (mut obs, _) = env.reset(Some(seed)).map_err(&env_err)?;
     let mut frames = vec![obs.clone()];
     let mut actions = Vec::with_capacity(config.traj_len);
+    let mut negatives = Frames::default();
     for _ in 0..config.traj_len {
-        let mut action = if config.picks_on_mask {
-            PickPullSpace.sample_on_mask(&obs, &mut rng)
-        } else {
-            PickPullSpace.sample(&mut rng)
-        };
-        // drawn only when asked for, so datasets without small pulls keep their streams
-        if config.small_pull_share > 0.0 && rng.random::<f64>() < config.small_pull_share {
-            action.0[3] *= SMALL_PULL_SCALE;
-            action.0[4] *= SMALL_PULL_SCALE;
+        let action = random_action(config, &obs, &mut rng);
+        if config.hard_negatives > 0 {
+            // other pulls from the same state, then back to it exactly
+            let state = env.get_state().map_err(&env_err)?;
+            for _ in 0..config.hard_negatives {
+                let other = random_action(config, &obs, &mut negative_rng);
+                let outcome = env.step(&other).map_err(&env_err)?;
+                negatives.push(&outcome.obs, &other);
+                env.set_state(&state).map_err(&env_err)?;
+            }
         }
         let step = env.step(&action).map_err(&env_err)?;
         if step.terminated {
@@ -289,7 +343,11 @@ fn run_episode(
         frames.push(obs.clone());
         actions.push(action);
     }
-    Ok(Some((frames, actions)))
+    Ok(Some(Trajectory {
+        frames,
+        actions,
+        negatives,
+    }))
 }
 
 /// Writes the four arrays of a shard (through temporary names, renamed when all are written)
@@ -302,20 +360,34 @@ fn write_shard(
 ) -> Result<ShardRecord, DatasetError> {
     let n = config.shard_len(shard);
     let (t, s) = (config.traj_len, config.image_size);
-    let arrays: [(&str, DType, Vec<usize>); 4] = [
+    let m = config.hard_negatives;
+    let mut arrays: Vec<(&str, DType, Vec<usize>)> = vec![
         ("rgb", DType::Uint8, vec![n, t + 1, s, s, 3]),
         ("depth", DType::Float32, vec![n, t + 1, s, s]),
         ("mask", DType::Uint8, vec![n, t + 1, s, s]),
         ("actions", DType::Float32, vec![n, t, 6]),
     ];
+    if m > 0 {
+        arrays.extend([
+            ("neg_rgb", DType::Uint8, vec![n, t, m, s, s, 3]),
+            ("neg_depth", DType::Float32, vec![n, t, m, s, s]),
+            ("neg_mask", DType::Uint8, vec![n, t, m, s, s]),
+            ("neg_actions", DType::Float32, vec![n, t, m, 6]),
+        ]);
+    }
     let mut files = BTreeMap::new();
     for (name, dtype, shape) in arrays {
         let tmp = out.join(format!("{}.tmp", shard_file(shard, name)));
+        let neg = &data.negatives;
         match name {
             "rgb" => npy::write_u8(&tmp, &shape, &data.rgb)?,
             "depth" => npy::write_f32(&tmp, &shape, &data.depth)?,
             "mask" => npy::write_u8(&tmp, &shape, &data.mask)?,
-            _ => npy::write_f32(&tmp, &shape, &data.actions)?,
+            "actions" => npy::write_f32(&tmp, &shape, &data.actions)?,
+            "neg_rgb" => npy::write_u8(&tmp, &shape, &neg.rgb)?,
+            "neg_depth" => npy::write_f32(&tmp, &shape, &neg.depth)?,
+            "neg_mask" => npy::write_u8(&tmp, &shape, &neg.mask)?,
+            _ => npy::write_f32(&tmp, &shape, &neg.actions)?,
         }
         let sha256 = sha256_file(&tmp)?;
         files.insert(

@@ -102,7 +102,15 @@ pub struct CollectConfig {
     /// the cloth), so fine corrections are in the data.
     #[serde(default)]
     pub small_pull_share: f64,
+    /// Hard negatives per recorded action (0 to 3): from the state before each action, this
+    /// many other random actions are simulated and their outcomes stored (the `neg_*` arrays),
+    /// so training can ask the model to tell pulls from the same state apart.
+    #[serde(default)]
+    pub hard_negatives: usize,
 }
+
+/// Most hard negatives per action.
+pub const MAX_HARD_NEGATIVES: usize = 3;
 
 impl CollectConfig {
     /// The thesis's settings for `scene`: 64 px, picks on the mask, 10 actions per trajectory,
@@ -121,6 +129,7 @@ impl CollectConfig {
             dynamics: Dynamics::V0,
             flat_start_share: 0.0,
             small_pull_share: 0.0,
+            hard_negatives: 0,
         }
     }
 
@@ -163,6 +172,12 @@ impl CollectConfig {
             if !(0.0..=1.0).contains(&share) {
                 return bad(format!("{flag} {share} must be a share between 0 and 1"));
             }
+        }
+        if self.hard_negatives > MAX_HARD_NEGATIVES {
+            return bad(format!(
+                "--hard-negatives {} is too many; use 0 to {MAX_HARD_NEGATIVES} (each one costs a simulated pull per action)",
+                self.hard_negatives
+            ));
         }
         if self.trajectories_per_shard == 0 {
             return bad("trajectories per shard must be at least 1".into());

@@ -22,6 +22,11 @@ pub struct Dataset {
     mask: Vec<u8>,
     /// `[trajectories, traj_len, 6]` pick-pull actions.
     actions: Vec<f32>,
+    /// `[trajectories, traj_len, hard_negatives, size, size, 3]` colour frames of the hard
+    /// negatives (empty without them); depth and actions alike.
+    neg_rgb: Vec<u8>,
+    neg_depth: Vec<f32>,
+    neg_actions: Vec<f32>,
 }
 
 impl Dataset {
@@ -47,6 +52,9 @@ impl Dataset {
             depth: Vec::with_capacity(frames * frame),
             mask: Vec::with_capacity(frames * frame),
             actions: Vec::with_capacity(manifest.trajectories * c.traj_len * 6),
+            neg_rgb: Vec::new(),
+            neg_depth: Vec::new(),
+            neg_actions: Vec::new(),
             manifest: manifest.clone(),
         };
         for (i, shard) in manifest.shards.iter().enumerate() {
@@ -79,6 +87,23 @@ impl Dataset {
                     .to_f32()
                     .unwrap_or_default(),
             );
+            if c.hard_negatives > 0 {
+                ds.neg_rgb.extend_from_slice(
+                    read_checked(dir, shard, "neg_rgb", c, 3)?
+                        .as_u8()
+                        .unwrap_or(&[]),
+                );
+                ds.neg_depth.extend(
+                    read_checked(dir, shard, "neg_depth", c, 0)?
+                        .to_f32()
+                        .unwrap_or_default(),
+                );
+                ds.neg_actions.extend(
+                    read_checked(dir, shard, "neg_actions", c, 0)?
+                        .to_f32()
+                        .unwrap_or_default(),
+                );
+            }
         }
         Ok(ds)
     }
@@ -129,6 +154,36 @@ impl Dataset {
         &self.actions[i..i + 6]
     }
 
+    /// Hard negatives per action (0 when the dataset has none).
+    pub fn hard_negatives(&self) -> usize {
+        self.manifest.config.hard_negatives
+    }
+
+    fn negative_index(&self, traj: usize, t: usize, j: usize) -> usize {
+        (traj * self.traj_len() + t) * self.hard_negatives() + j
+    }
+
+    /// Colour frame of hard negative `j` of action `t` of trajectory `traj`: where another
+    /// random action from frame `t` left the object.
+    pub fn negative_rgb(&self, traj: usize, t: usize, j: usize) -> &[u8] {
+        let n = self.image_size() * self.image_size() * 3;
+        let i = self.negative_index(traj, t, j) * n;
+        &self.neg_rgb[i..i + n]
+    }
+
+    /// Depth frame of hard negative `j` of action `t` of trajectory `traj`, in metres.
+    pub fn negative_depth(&self, traj: usize, t: usize, j: usize) -> &[f32] {
+        let n = self.image_size() * self.image_size();
+        let i = self.negative_index(traj, t, j) * n;
+        &self.neg_depth[i..i + n]
+    }
+
+    /// The action of hard negative `j` of action `t` of trajectory `traj`.
+    pub fn negative_action(&self, traj: usize, t: usize, j: usize) -> &[f32] {
+        let i = self.negative_index(traj, t, j) * 6;
+        &self.neg_actions[i..i + 6]
+    }
+
     /// Smallest and largest depth over the given trajectories (for normalisation).
     pub fn depth_range(&self, trajectories: &[usize]) -> (f32, f32) {
         let mut lo = f32::INFINITY;
@@ -162,8 +217,11 @@ fn read_checked(
     let path = dir.join(&rec.file);
     let a = npy::read(&path)?;
     let (n, t, s) = (shard.trajectories, c.traj_len, c.image_size);
+    let m = c.hard_negatives;
     let mut expected = match name {
         "actions" => vec![n, t, 6],
+        "neg_actions" => vec![n, t, m, 6],
+        _ if name.starts_with("neg_") => vec![n, t, m, s, s],
         _ => vec![n, t + 1, s, s],
     };
     if channels > 0 {

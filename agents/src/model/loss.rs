@@ -65,6 +65,35 @@ pub fn info_nce(
     log_softmax(logits, 1).slice(s![.., b..b + 1]).mean().neg()
 }
 
+/// The InfoNCE loss with hard negatives: as [`info_nce`], and row i also scores its own
+/// `m` hard negatives `hard[i·m .. (i+1)·m]` (`[B·m, k]`, the latents of where other actions
+/// from the same state left the object), so picking the positive means telling the recorded
+/// pull from the others made from o_i.
+pub fn info_nce_with_hard(
+    pred: Tensor<2>,
+    z: Tensor<2>,
+    z_next: Tensor<2>,
+    hard: Tensor<2>,
+    mask: Tensor<2, Bool>,
+    sim: Similarity,
+) -> Tensor<1> {
+    let [b, k] = pred.dims();
+    let m = hard.dims()[0] / b.max(1);
+    let negatives = similarity_matrix(pred.clone(), z, sim).mask_fill(mask, MASKED);
+    let repeated = pred
+        .clone()
+        .unsqueeze_dim::<3>(1)
+        .repeat_dim(1, m)
+        .reshape([b * m, k]);
+    let hard_scores = similarity_rows(repeated, hard, sim).reshape([b, m]);
+    let positive = similarity_rows(pred, z_next, sim);
+    let logits = Tensor::cat(vec![negatives, hard_scores, positive], 1);
+    log_softmax(logits, 1)
+        .slice(s![.., b + m..b + m + 1])
+        .mean()
+        .neg()
+}
+
 /// Fraction of rows i whose highest-scoring candidate among all `z_next_j` of the batch is
 /// `z_next_i` (top-1 next-state retrieval; chance is 1/B).
 pub fn top1_accuracy(pred: Tensor<2>, z_next: Tensor<2>, sim: Similarity) -> f64 {
@@ -90,4 +119,51 @@ pub fn top1_accuracy(pred: Tensor<2>, z_next: Tensor<2>, sim: Similarity) -> f64
         })
         .count();
     hits as f64 / b.max(1) as f64
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use burn::tensor::Device;
+
+    fn t(rows: &[[f32; 2]], device: &Device) -> Tensor<2> {
+        let flat: Vec<f32> = rows.iter().flatten().copied().collect();
+        Tensor::from_data(TensorData::new(flat, [rows.len(), 2]), device)
+    }
+
+    #[test]
+    fn a_hard_negative_like_the_positive_costs_and_a_far_one_does_not() {
+        let d = Device::flex();
+        // two transitions whose predictions hit their next states exactly
+        let pred = t(&[[0.0, 0.0], [3.0, 0.0]], &d);
+        let z = t(&[[0.0, 3.0], [3.0, 3.0]], &d);
+        let mask = negatives_mask(&[0, 1], &d);
+        let sim = Similarity::NegSquaredL2;
+        let loss = |hard: Option<[[f32; 2]; 2]>| -> f32 {
+            let l = match hard {
+                None => info_nce(pred.clone(), z.clone(), pred.clone(), mask.clone(), sim),
+                Some(h) => info_nce_with_hard(
+                    pred.clone(),
+                    z.clone(),
+                    pred.clone(),
+                    t(&h, &d),
+                    mask.clone(),
+                    sim,
+                ),
+            };
+            l.into_scalar::<f32>()
+        };
+        let plain = loss(None);
+        let far = loss(Some([[50.0, 50.0], [-50.0, 50.0]]));
+        let alike = loss(Some([[0.0, 0.0], [3.0, 0.0]]));
+        assert!(
+            (far - plain).abs() < 1e-5,
+            "a far hard negative changes nothing: {far} vs {plain}"
+        );
+        // a hard negative equal to the positive halves the positive's probability
+        assert!(
+            (alike - plain - std::f32::consts::LN_2).abs() < 0.05,
+            "{alike} vs {plain}"
+        );
+    }
 }

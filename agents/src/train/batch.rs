@@ -80,6 +80,9 @@ pub struct Batch {
     pub actions: Tensor<2>,
     /// `[B, B]` negatives mask (true = not a negative).
     pub mask: Tensor<2, Bool>,
+    /// `[B·m, c, S, S]` the hard negatives' outcomes, `m` per transition in order, when the
+    /// dataset has them.
+    pub hard: Option<Tensor<4>>,
 }
 
 impl Batch {
@@ -93,11 +96,24 @@ impl Batch {
         let next: Vec<Frame> = picks.iter().map(|p| frame(p.traj, p.t + 1)).collect();
         let actions: Vec<&[f32]> = picks.iter().map(|p| ds.action(p.traj, p.t)).collect();
         let trajs: Vec<usize> = picks.iter().map(|p| p.traj).collect();
+        let hard = (ds.hard_negatives() > 0).then(|| {
+            let frames: Vec<Frame> = picks
+                .iter()
+                .flat_map(|p| {
+                    (0..ds.hard_negatives()).map(move |j| Frame {
+                        rgb: ds.negative_rgb(p.traj, p.t, j),
+                        depth: ds.negative_depth(p.traj, p.t, j),
+                    })
+                })
+                .collect();
+            frames_to_tensor(&frames, config, device)
+        });
         Self {
             obs: frames_to_tensor(&obs, config, device),
             next: frames_to_tensor(&next, config, device),
             actions: actions_to_tensor(&actions, device),
             mask: negatives_mask(&trajs, device),
+            hard,
         }
     }
 }

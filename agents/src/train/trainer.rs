@@ -21,7 +21,7 @@ use super::metrics::{CSV_HEADER, Metrics, MetricsRow, evaluate, evaluate_with_st
 use super::plot::plot_curves;
 use super::scale::LatentScale;
 use crate::dataset::{CollectConfig, Dataset};
-use crate::model::loss::info_nce;
+use crate::model::loss::{info_nce, info_nce_with_hard};
 use crate::model::{Cfm, Decoder};
 use crate::progress::Progress;
 
@@ -224,13 +224,22 @@ pub fn contrastive_step_on(
     config: &TrainConfig,
 ) -> (f64, Cfm) {
     let n = b.obs.dims()[0];
-    // One encoder pass over o_t and o_{t+1} together.
-    let z_all = cfm.encoder.forward(Tensor::cat(vec![b.obs, b.next], 0));
+    // One encoder pass over o_t, o_{t+1} and the hard negatives together.
+    let mut frames = vec![b.obs, b.next];
+    let hard_rows = b.hard.as_ref().map_or(0, |h| h.dims()[0]);
+    frames.extend(b.hard);
+    let z_all = cfm.encoder.forward(Tensor::cat(frames, 0));
     let k = config.model.k;
     let z = z_all.clone().slice([0..n, 0..k]);
-    let z_next = z_all.slice([n..2 * n, 0..k]);
+    let z_next = z_all.clone().slice([n..2 * n, 0..k]);
     let pred = cfm.transition.forward(z.clone(), b.actions);
-    let loss = info_nce(pred, z, z_next, b.mask, config.model.similarity);
+    let sim = config.model.similarity;
+    let loss = if hard_rows > 0 {
+        let hard = z_all.slice([2 * n..2 * n + hard_rows, 0..k]);
+        info_nce_with_hard(pred, z, z_next, hard, b.mask, sim)
+    } else {
+        info_nce(pred, z, z_next, b.mask, sim)
+    };
     let value = loss.clone().into_scalar::<f32>() as f64;
     let grads = GradientsParams::from_grads(loss.backward(), &cfm);
     (value, optim.step(config.lr, cfm, grads))
