@@ -38,6 +38,9 @@ pub enum Command {
     Perf(PerfCommand),
     /// Collect a random-policy dataset (sharded .npy files with a manifest; resumable).
     Collect(commands::collect::CollectArgs),
+    /// Join the parts of a dataset collected on several machines (`drape collect --part i/n`)
+    /// into one folder with one manifest; every shard is verified.
+    CollectMerge(commands::collect::MergeArgs),
     /// Train a contrastive forward model on a collected dataset (checkpointed; resumable).
     Train(commands::train::TrainArgs),
     /// Print trained models' held-out metrics on a dataset, and their planning diagnostics
@@ -93,6 +96,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Perf(PerfCommand::Dynamics(a)) => commands::perf_dynamics::run(&a)?,
         Command::Perf(PerfCommand::Stability(a)) => commands::perf_stability::run(&a)?,
         Command::Collect(a) => commands::collect::run(&a)?,
+        Command::CollectMerge(a) => commands::collect::merge_parts(&a)?,
         Command::Train(a) => commands::train::run(&a)?,
         Command::EvalModel(a) => commands::eval_model::run(&a)?,
         Command::Bench(a) => commands::bench::run(&a)?,

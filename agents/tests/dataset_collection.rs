@@ -284,3 +284,74 @@ fn hard_negatives_leave_the_recorded_trajectories_as_they_are() {
         "{err}"
     );
 }
+
+#[test]
+fn parts_collected_apart_merge_into_the_one_machine_dataset() {
+    use drape_agents::dataset::{Part, collect_part, merge};
+    let config = tiny_config(7, 2, 5); // 4 shards of 2 trajectories
+    let whole = TempDir::new("parts-whole");
+    collect_into(&config, whole.path(), 2);
+    let (p0, p1, merged) = (
+        TempDir::new("parts-0"),
+        TempDir::new("parts-1"),
+        TempDir::new("parts-merged"),
+    );
+    for (dir, part) in [(&p0, "0/2"), (&p1, "1/2")] {
+        collect_part(
+            &config,
+            dir.path(),
+            part.parse::<Part>().unwrap(),
+            1,
+            &NoProgress,
+        )
+        .unwrap();
+    }
+    let part0 = Manifest::read(p0.path()).unwrap();
+    assert_eq!(
+        part0.shards.iter().map(|s| s.index).collect::<Vec<_>>(),
+        [0, 2]
+    );
+    let err = Dataset::load(p0.path()).unwrap_err().to_string();
+    assert!(
+        err.contains("part 0/2") && err.contains("drape collect-merge"),
+        "{err}"
+    );
+    // the first part alone: merged, with the rest reported missing
+    let first = merge(&[p0.path().to_path_buf()], merged.path()).unwrap();
+    assert_eq!((first.copied, first.missing.clone()), (2, vec![1, 3]));
+    // then both (the first again is recognised, not copied twice)
+    let both = merge(
+        &[p0.path().to_path_buf(), p1.path().to_path_buf()],
+        merged.path(),
+    )
+    .unwrap();
+    assert_eq!(
+        (both.copied, both.already_there, both.missing.len()),
+        (2, 2, 0)
+    );
+    let (m, w) = (
+        Manifest::read(merged.path()).unwrap(),
+        Manifest::read(whole.path()).unwrap(),
+    );
+    assert_eq!(
+        checksums(&m),
+        checksums(&w),
+        "the same files as one machine's run"
+    );
+    assert_eq!(m.split, w.split);
+    assert!(Dataset::load(merged.path()).is_ok());
+    // a part of another dataset is refused
+    let other = TempDir::new("parts-other");
+    collect_part(
+        &tiny_config(7, 2, 6),
+        other.path(),
+        "0/2".parse().unwrap(),
+        1,
+        &NoProgress,
+    )
+    .unwrap();
+    let err = merge(&[other.path().to_path_buf()], merged.path())
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("seed"), "{err}");
+}

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use anyhow::Result;
 use clap::Args;
-use drape_agents::dataset::{CollectConfig, Scene, collect};
+use drape_agents::dataset::{CollectConfig, Part, Scene, collect_part, merge};
 use drape_envs::scenes::Dynamics;
 
 use super::progress_bar::Bar;
@@ -44,6 +44,11 @@ pub struct CollectArgs {
     /// to tell pulls from one state apart. Each costs one more simulated pull per action.
     #[arg(long, default_value_t = 0)]
     pub hard_negatives: usize,
+    /// Collect only part i of n of the dataset (0-based, e.g. 0/4): the shards i, i+n, …, with
+    /// the seeds a one-machine run gives them. Run the n parts on n machines (a Slurm array,
+    /// a Kubernetes indexed job) and join them with `drape collect-merge`.
+    #[arg(long, default_value = "0/1")]
+    pub part: Part,
     /// Worker threads (each runs its own environment).
     #[arg(long, default_value_t = 2)]
     pub workers: usize,
@@ -76,7 +81,7 @@ pub fn run(args: &CollectArgs) -> Result<()> {
         ..CollectConfig::new(args.scene, args.samples, args.seed)
     };
     let start = std::time::Instant::now();
-    let report = collect(&config, &args.out, args.workers, &Bar::new())?;
+    let report = collect_part(&config, &args.out, args.part, args.workers, &Bar::new())?;
     let m = &report.manifest;
     let discarded: usize = m.shards.iter().map(|s| s.discarded_episodes).sum();
     println!(
@@ -92,5 +97,60 @@ pub fn run(args: &CollectArgs) -> Result<()> {
         m.split.test.len(),
         discarded
     );
+    if !args.part.is_whole() {
+        println!(
+            "part {} of the dataset: {} of its {} shards; join the parts with `drape collect-merge --out DIR PART_DIR...`",
+            args.part,
+            m.shards.len(),
+            m.shards_total
+        );
+    }
+    Ok(())
+}
+
+/// Options of `drape collect-merge`.
+#[derive(Debug, Args)]
+#[command(after_help = "Example (four machines, then one merge):
+  drape collect --scene cloth --dynamics v1 --samples 200000 --part 0/4 --out parts/0   # … 3/4
+  drape collect-merge --out data/cloth-v1 parts/0 parts/1 parts/2 parts/3")]
+pub struct MergeArgs {
+    /// The merged dataset's folder (created if missing; a folder with some of the same
+    /// dataset's shards is added to).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Part folders written by `drape collect --part i/n` with the same settings.
+    #[arg(required = true)]
+    pub parts: Vec<PathBuf>,
+}
+
+/// Merges the parts and says what is still missing.
+pub fn merge_parts(args: &MergeArgs) -> Result<()> {
+    let report = merge(&args.parts, &args.out)?;
+    let m = &report.manifest;
+    println!(
+        "{}: {} of {} shards ({} copied, {} already there); every shard verified (sha256)",
+        args.out.display(),
+        m.shards.len(),
+        m.shards_total,
+        report.copied,
+        report.already_there
+    );
+    if !report.missing.is_empty() {
+        let shown: Vec<String> = report
+            .missing
+            .iter()
+            .take(12)
+            .map(|i| i.to_string())
+            .collect();
+        println!(
+            "still missing shards {}{}: merge the other parts when they finish",
+            shown.join(", "),
+            if report.missing.len() > 12 {
+                ", …"
+            } else {
+                ""
+            }
+        );
+    }
     Ok(())
 }

@@ -29,6 +29,7 @@ use super::manifest::{
     shard_path, shard_seed, splitmix,
 };
 use super::npy::{self, DType};
+use super::part::Part;
 use crate::progress::Progress;
 
 /// Most episodes thrown away per trajectory before the collection gives up.
@@ -96,8 +97,22 @@ pub fn collect(
     workers: usize,
     progress: &dyn Progress,
 ) -> Result<CollectReport, DatasetError> {
+    collect_part(config, out, Part::WHOLE, workers, progress)
+}
+
+/// [`collect`] of part `part` of the dataset only: the shards whose index is `part.index`
+/// modulo `part.count`, with the seeds a whole run gives them. [`merge`](super::merge())
+/// joins the parts' folders into the dataset.
+pub fn collect_part(
+    config: &CollectConfig,
+    out: &Path,
+    part: Part,
+    workers: usize,
+    progress: &dyn Progress,
+) -> Result<CollectReport, DatasetError> {
     config.validate()?;
     fs::create_dir_all(out).map_err(|e| DatasetError::io(out, e))?;
+    let this_part = (!part.is_whole()).then_some(part);
     let manifest = if out.join(MANIFEST_FILE).exists() {
         let m = Manifest::read(out)?;
         if let Some(difference) = m.config.difference(config) {
@@ -106,19 +121,37 @@ pub fn collect(
                 difference,
             });
         }
+        if m.part != this_part {
+            let name = |p: Option<Part>| {
+                p.map_or("the whole dataset".to_string(), |p| format!("part {p}"))
+            };
+            return Err(DatasetError::ConfigMismatch {
+                path: out.join(MANIFEST_FILE),
+                difference: format!("{} in the folder vs {} now", name(m.part), name(this_part)),
+            });
+        }
         for shard in &m.shards {
             Manifest::verify_shard(out, shard)?;
         }
         m
     } else {
-        let m = Manifest::new(config);
+        let m = Manifest {
+            part: this_part,
+            ..Manifest::new(config)
+        };
         m.write(out)?;
         m
     };
     let done: Vec<usize> = manifest.shards.iter().map(|s| s.index).collect();
-    let pending: Vec<usize> = (0..config.shards()).filter(|i| !done.contains(i)).collect();
+    let pending: Vec<usize> = (0..config.shards())
+        .filter(|i| part.contains(*i) && !done.contains(i))
+        .collect();
     let resumed_shards = done.len();
-    progress.start(config.trajectories() as u64, "trajectories");
+    let in_part: usize = (0..config.shards())
+        .filter(|i| part.contains(*i))
+        .map(|i| config.shard_len(i))
+        .sum();
+    progress.start(in_part as u64, "trajectories");
     progress.advance(done.iter().map(|&i| config.shard_len(i) as u64).sum());
     if resumed_shards > 0 {
         progress.message(&format!("resumed: {resumed_shards} shards verified"));

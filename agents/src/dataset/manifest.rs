@@ -20,6 +20,7 @@ use drape_envs::scenes::{Dynamics, SceneKind};
 
 use super::error::DatasetError;
 use super::npy::DType;
+use super::part::Part;
 
 /// Version of the on-disk format described in `docs/dataset-format.md`.
 pub const FORMAT_VERSION: u32 = 1;
@@ -322,6 +323,10 @@ pub struct Manifest {
     pub shards: Vec<ShardRecord>,
     /// Train/test split by trajectory.
     pub split: Split,
+    /// The part of the dataset this folder collects (`drape collect --part i/n`), absent for
+    /// a whole dataset; merged folders are whole.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub part: Option<Part>,
 }
 
 impl Manifest {
@@ -341,6 +346,7 @@ impl Manifest {
             shards_total: config.shards(),
             shards: Vec::new(),
             split: Split::of(config),
+            part: None,
         }
     }
 

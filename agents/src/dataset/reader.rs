@@ -33,6 +33,16 @@ impl Dataset {
     /// Reads a complete dataset from `dir`.
     pub fn load(dir: &Path) -> Result<Self, DatasetError> {
         let manifest = Manifest::read(dir)?;
+        if let Some(part) = manifest.part {
+            return Err(DatasetError::Incomplete {
+                path: dir.to_path_buf(),
+                reason: format!(
+                    "this folder holds part {part} of a dataset ({} of its {} shards); merge the parts into one folder with `drape collect-merge --out DIR PART_DIR...`",
+                    manifest.shards.len(),
+                    manifest.shards_total
+                ),
+            });
+        }
         if !manifest.is_complete() {
             return Err(DatasetError::Incomplete {
                 path: dir.to_path_buf(),
