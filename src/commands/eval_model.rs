@@ -1,5 +1,6 @@
 //! `drape eval-model`: held-out metrics of trained models, and whether they can plan.
 
+use drape_envs::scenes::Dynamics;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -95,8 +96,9 @@ pub fn print_metrics(m: &Metrics, batch: usize) {
     println!("held-out prediction MSE     {}", opt(m.pred_mse));
 }
 
-/// The scene a checkpoint was trained on (its `dataset.json`).
-fn scene_of(model: &Path) -> Result<String> {
+/// The scene a checkpoint was trained on and its dynamics version (its `dataset.json`; v0
+/// where it names none, as every dataset before versions existed).
+fn scene_of(model: &Path) -> Result<(String, Dynamics)> {
     let path = model.join("dataset.json");
     let text = std::fs::read_to_string(&path).with_context(|| {
         format!(
@@ -106,27 +108,36 @@ fn scene_of(model: &Path) -> Result<String> {
     })?;
     let json: serde_json::Value =
         serde_json::from_str(&text).with_context(|| format!("{} is not JSON", path.display()))?;
-    json["scene"]
+    let scene = json["scene"]
         .as_str()
         .map(str::to_string)
-        .with_context(|| format!("{} names no scene; give --plan-tasks", path.display()))
+        .with_context(|| format!("{} names no scene; give --plan-tasks", path.display()))?;
+    let dynamics = match json["dynamics"].as_str() {
+        Some(d) => d.parse().map_err(anyhow::Error::msg)?,
+        None => Dynamics::V0,
+    };
+    Ok((scene, dynamics))
 }
 
-/// The default plan tasks of a scene, from the registry: its short tasks with random starts,
-/// the one with the flat goal (flat cloth, straight rope) first, then the random goal.
-fn default_tasks(scene: &str) -> Result<Vec<String>> {
+/// The default plan tasks of a scene on the dynamics its model was trained on, from the
+/// registry: its short tasks with random starts, the one with the flat goal (flat cloth,
+/// straight rope) first, then the random goal.
+fn default_tasks((scene, dynamics): &(String, Dynamics)) -> Result<Vec<String>> {
     use drape_envs::tasks::{Goal, Start};
     let mut tasks: Vec<_> = drape_envs::registry()
         .into_iter()
         .filter(|s| {
             s.task.scene.name() == scene
+                && s.task.dynamics == *dynamics
                 && s.task.tracking.is_none()
                 && s.task.start == Start::Random
         })
         .collect();
     tasks.sort_by_key(|s| s.task.goal != Goal::Flat);
     if tasks.is_empty() {
-        bail!("no short tasks with random starts for scene '{scene}'; give --plan-tasks");
+        bail!(
+            "no short tasks with random starts for scene '{scene}' on dynamics {dynamics}; give --plan-tasks"
+        );
     }
     Ok(tasks.into_iter().map(|s| s.id).collect())
 }

@@ -98,6 +98,10 @@ pub struct TrainArgs {
     /// Evaluate every this many steps.
     #[arg(long)]
     pub eval_every: Option<usize>,
+    /// Train as if the dataset had no hard negatives (they are scored by default when
+    /// `drape collect --hard-negatives` made them), e.g. to measure what they add.
+    #[arg(long)]
+    pub ignore_hard_negatives: bool,
     /// Seed of weights and batches.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -135,6 +139,7 @@ pub fn config(args: &TrainArgs) -> Result<TrainConfig> {
     c.eval_every = args.eval_every.unwrap_or(c.eval_every);
     c.checkpoint_every = c.checkpoint_every.min(c.eval_every.max(1) * 5);
     c.seed = args.seed;
+    c.use_hard_negatives = !args.ignore_hard_negatives;
     Ok(c)
 }
 

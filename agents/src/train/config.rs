@@ -58,6 +58,14 @@ pub struct TrainConfig {
     /// Seed of the initial weights and of the batch draws (step `s` draws from a stream
     /// derived from this seed and `s`, so a resumed run draws the same batches).
     pub seed: u64,
+    /// Score the dataset's hard negatives in the InfoNCE loss when it has them (on by
+    /// default; off trains as if the dataset had none, for comparisons).
+    #[serde(default = "yes")]
+    pub use_hard_negatives: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 impl TrainConfig {
@@ -76,6 +84,7 @@ impl TrainConfig {
                 eval_batches: 8,
                 checkpoint_every: 1_000,
                 seed: 0,
+                use_hard_negatives: true,
             },
             Preset::Cpu => {
                 model.width = 0.5;
@@ -91,6 +100,7 @@ impl TrainConfig {
                     eval_batches: 4,
                     checkpoint_every: 100,
                     seed: 0,
+                    use_hard_negatives: true,
                 }
             }
         }

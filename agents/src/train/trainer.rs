@@ -212,7 +212,10 @@ pub fn contrastive_step(
     config: &TrainConfig,
     ad: &Device,
 ) -> (f64, Cfm) {
-    let b = Batch::new(ds, picks, &config.model, ad);
+    let mut b = Batch::new(ds, picks, &config.model, ad);
+    if !config.use_hard_negatives {
+        b.hard = None;
+    }
     contrastive_step_on(cfm, optim, b, config)
 }
 
