@@ -1,6 +1,5 @@
 //! `drape eval-model`: held-out metrics of trained models, and whether they can plan.
 
-use drape_envs::scenes::Dynamics;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -12,6 +11,7 @@ use drape_agents::diagnostics::{
 };
 use drape_agents::train::{DeviceKind, EvalReport, Metrics, eval_model};
 use drape_envs::EnvConfig;
+use drape_envs::scenes::Dynamics;
 use serde::Serialize;
 
 use super::progress_bar::Bar;
