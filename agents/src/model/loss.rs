@@ -58,11 +58,7 @@ pub fn info_nce(
     mask: Tensor<2, Bool>,
     sim: Similarity,
 ) -> Tensor<1> {
-    let b = pred.dims()[0];
-    let negatives = similarity_matrix(pred.clone(), z, sim).mask_fill(mask, MASKED);
-    let positive = similarity_rows(pred, z_next, sim);
-    let logits = Tensor::cat(vec![negatives, positive], 1);
-    log_softmax(logits, 1).slice(s![.., b..b + 1]).mean().neg()
+    contrastive(pred, z, z_next, None, mask, sim)
 }
 
 /// The InfoNCE loss with hard negatives: as [`info_nce`], and row i also scores its own
@@ -77,19 +73,35 @@ pub fn info_nce_with_hard(
     mask: Tensor<2, Bool>,
     sim: Similarity,
 ) -> Tensor<1> {
+    contrastive(pred, z, z_next, Some(hard), mask, sim)
+}
+
+/// The cross-entropy of picking the positive among the batch's negatives and, if given, each
+/// row's hard negatives; the positive is the last column.
+fn contrastive(
+    pred: Tensor<2>,
+    z: Tensor<2>,
+    z_next: Tensor<2>,
+    hard: Option<Tensor<2>>,
+    mask: Tensor<2, Bool>,
+    sim: Similarity,
+) -> Tensor<1> {
     let [b, k] = pred.dims();
-    let m = hard.dims()[0] / b.max(1);
-    let negatives = similarity_matrix(pred.clone(), z, sim).mask_fill(mask, MASKED);
-    let repeated = pred
-        .clone()
-        .unsqueeze_dim::<3>(1)
-        .repeat_dim(1, m)
-        .reshape([b * m, k]);
-    let hard_scores = similarity_rows(repeated, hard, sim).reshape([b, m]);
-    let positive = similarity_rows(pred, z_next, sim);
-    let logits = Tensor::cat(vec![negatives, hard_scores, positive], 1);
+    let mut columns = vec![similarity_matrix(pred.clone(), z, sim).mask_fill(mask, MASKED)];
+    if let Some(hard) = hard {
+        let m = hard.dims()[0] / b.max(1);
+        let repeated = pred
+            .clone()
+            .unsqueeze_dim::<3>(1)
+            .repeat_dim(1, m)
+            .reshape([b * m, k]);
+        columns.push(similarity_rows(repeated, hard, sim).reshape([b, m]));
+    }
+    columns.push(similarity_rows(pred, z_next, sim));
+    let logits = Tensor::cat(columns, 1);
+    let last = logits.dims()[1] - 1;
     log_softmax(logits, 1)
-        .slice(s![.., b + m..b + m + 1])
+        .slice(s![.., last..last + 1])
         .mean()
         .neg()
 }
