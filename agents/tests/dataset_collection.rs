@@ -355,3 +355,55 @@ fn parts_collected_apart_merge_into_the_one_machine_dataset() {
         .to_string();
     assert!(err.contains("seed"), "{err}");
 }
+
+#[test]
+fn demonstration_starts_begin_where_the_oracle_leaves_the_rope_and_are_reproducible() {
+    let base = drape_agents::dataset::CollectConfig {
+        image_size: 64,
+        ..tiny_config(4, 2, 41)
+    };
+    let demo = drape_agents::dataset::CollectConfig {
+        demo_start_share: 1.0,
+        ..base.clone()
+    };
+    let (a, b, r) = (
+        TempDir::new("demo-a"),
+        TempDir::new("demo-b"),
+        TempDir::new("demo-r"),
+    );
+    collect_into(&demo, a.path(), 1);
+    collect_into(&demo, b.path(), 2);
+    collect_into(&base, r.path(), 2);
+    assert_eq!(
+        checksums(&Manifest::read(a.path()).unwrap()),
+        checksums(&Manifest::read(b.path()).unwrap()),
+        "the same files with one or two workers"
+    );
+    let (da, dr) = (
+        Dataset::load(a.path()).unwrap(),
+        Dataset::load(r.path()).unwrap(),
+    );
+    for t in 0..4 {
+        assert_ne!(
+            da.rgb(t, 0),
+            dr.rgb(t, 0),
+            "trajectory {t} does not start at random"
+        );
+        for u in 0..t {
+            assert_ne!(
+                da.rgb(t, 0),
+                da.rgb(u, 0),
+                "each demonstration start is its own"
+            );
+        }
+    }
+    let err = drape_agents::dataset::CollectConfig {
+        flat_start_share: 0.6,
+        demo_start_share: 0.6,
+        ..base
+    }
+    .validate()
+    .unwrap_err()
+    .to_string();
+    assert!(err.contains("add up to more than 1"), "{err}");
+}

@@ -35,6 +35,11 @@ pub struct CollectArgs {
     /// (SmoothCloth's goal, which random starts never show), e.g. 0.2.
     #[arg(long, default_value_t = 0.0)]
     pub flat_starts: f64,
+    /// Share of trajectories that start where an oracle demonstration of the scene's tracking
+    /// tasks starts (a cloth folded as in ClothUnfoldI/II, a looped rope as in RopeUnloop),
+    /// e.g. 0.2; the oracle makes each one from the episode's seed.
+    #[arg(long, default_value_t = 0.0)]
+    pub demo_starts: f64,
     /// Share of actions whose pull is shrunk to a tenth (at most 2.4 cm for the cloth), so
     /// fine corrections are in the data, e.g. 0.3.
     #[arg(long, default_value_t = 0.0)]
@@ -77,6 +82,7 @@ pub fn run(args: &CollectArgs) -> Result<()> {
         dynamics: args.dynamics,
         flat_start_share: args.flat_starts,
         small_pull_share: args.small_pulls,
+        demo_start_share: args.demo_starts,
         hard_negatives: args.hard_negatives,
         ..CollectConfig::new(args.scene, args.samples, args.seed)
     };

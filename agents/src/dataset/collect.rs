@@ -9,7 +9,9 @@
 //!
 //! Coverage options, each a share drawn per trajectory or action from the episode's seed:
 //! `flat_start_share` of the trajectories start from the flat object instead of a random start,
-//! and `small_pull_share` of the actions pull a tenth as far. With both at 0 (the default) a
+//! `demo_start_share` from where an oracle demonstration of one of the scene's tracking tasks
+//! starts (made afresh from the episode's seed; one the oracle cannot make is replaced), and
+//! `small_pull_share` of the actions pull a tenth as far. With both at 0 (the default) a
 //! dataset is bit-identical to one collected before the options existed.
 
 use std::collections::BTreeMap;
@@ -19,7 +21,10 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc;
 
-use drape_envs::{Env, EnvConfig, Observation, PickPull, PickPullSpace, Space, make};
+use drape_envs::tasks::{Direction, TrackingTask};
+use drape_envs::{
+    Env, EnvConfig, EnvState, Observation, PickPull, PickPullSpace, Space, StatefulEnv, make,
+};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -250,19 +255,59 @@ impl WorkerEnvs {
         Ok(Self { random, flat })
     }
 
-    /// The env of the trajectory with `episode_seed`: flat with probability
-    /// `flat_start_share`, decided by the seed alone.
+    /// The env of the trajectory with `episode_seed` and the state it starts from (`None`: a
+    /// plain reset), decided by the seed alone: flat with probability `flat_start_share`,
+    /// from a demonstration's start with probability `demo_start_share`, else a random start.
+    /// `Ok(None)` when the oracle could not make the demonstration (the episode is replaced).
     fn for_episode(
         &mut self,
         config: &CollectConfig,
         episode_seed: u64,
-    ) -> &mut drape_envs::SimEnv {
+    ) -> Result<Option<(&mut drape_envs::SimEnv, Option<EnvState>)>, drape_envs::EnvError> {
         let draw = splitmix(episode_seed ^ FLAT_START_STREAM) as f64 / u64::MAX as f64;
-        match &mut self.flat {
-            Some(flat) if draw < config.flat_start_share => flat,
-            _ => &mut self.random,
+        if let Some(flat) = self
+            .flat
+            .as_mut()
+            .filter(|_| draw < config.flat_start_share)
+        {
+            return Ok(Some((flat, None)));
         }
+        if draw < config.flat_start_share + config.demo_start_share {
+            let tasks = demo_tasks(config);
+            let task = tasks[(splitmix(episode_seed) % tasks.len() as u64) as usize];
+            return match drape_oracle::generate(
+                task,
+                config.dynamics,
+                episode_seed,
+                &env_config(config),
+            ) {
+                Ok(demo) => {
+                    let start = EnvState {
+                        tracking: None,
+                        ..demo.start
+                    };
+                    Ok(Some((&mut self.random, Some(start))))
+                }
+                Err(drape_oracle::OracleError::Env(e)) => Err(e),
+                Err(_) => Ok(None),
+            };
+        }
+        Ok(Some((&mut self.random, None)))
     }
+}
+
+/// The tracking tasks whose demonstrations give a scene's demonstration starts: those of the
+/// scene without an obstacle whose episodes start away from the flat object (the reverse
+/// tasks: a folded cloth, a looped rope).
+fn demo_tasks(config: &CollectConfig) -> Vec<TrackingTask> {
+    TrackingTask::ALL
+        .into_iter()
+        .filter(|t| {
+            t.scene() == config.scene.kind()
+                && t.obstacle().is_none()
+                && t.direction() == Direction::Reverse
+        })
+        .collect()
 }
 
 /// Mixed into an episode's seed to draw whether it starts flat.
@@ -301,8 +346,14 @@ fn collect_shard(
         loop {
             let episode_seed = splitmix(seed ^ splitmix(episode));
             episode += 1;
-            let env = envs.for_episode(config, episode_seed);
-            if let Some(tr) = run_episode(config, env, episode_seed, env_err)? {
+            let picked = envs.for_episode(config, episode_seed).map_err(env_err)?;
+            let trajectory = match picked {
+                Some((env, start)) => {
+                    run_episode(config, env, start.as_ref(), episode_seed, env_err)?
+                }
+                None => None,
+            };
+            if let Some(tr) = trajectory {
                 for obs in &tr.frames {
                     push_obs(&mut data, obs);
                 }
@@ -347,12 +398,17 @@ fn random_action(config: &CollectConfig, obs: &Observation, rng: &mut ChaCha8Rng
 fn run_episode(
     config: &CollectConfig,
     env: &mut drape_envs::SimEnv,
+    start: Option<&EnvState>,
     seed: u64,
     env_err: impl Fn(drape_envs::EnvError) -> DatasetError,
 ) -> Result<Option<Trajectory>, DatasetError> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut negative_rng = ChaCha8Rng::seed_from_u64(splitmix(seed ^ HARD_NEGATIVE_STREAM));
-    let (mut obs, _) = env.reset(Some(seed)).map_err(&env_err)?;
+    let (mut obs, _) = match start {
+        Some(state) => env.reset_from(Some(seed), state),
+        None => env.reset(Some(seed)),
+    }
+    .map_err(&env_err)?;
     let mut frames = vec![obs.clone()];
     let mut actions = Vec::with_capacity(config.traj_len);
     let mut negatives = Frames::default();

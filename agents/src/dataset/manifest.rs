@@ -103,6 +103,11 @@ pub struct CollectConfig {
     /// the cloth), so fine corrections are in the data.
     #[serde(default)]
     pub small_pull_share: f64,
+    /// Share of trajectories that start where an oracle demonstration of one of the scene's
+    /// tracking tasks starts (a folded cloth of ClothUnfoldI/II, a looped rope of RopeUnloop),
+    /// made afresh from the episode's seed.
+    #[serde(default)]
+    pub demo_start_share: f64,
     /// Hard negatives per recorded action (0 to 3): from the state before each action, this
     /// many other random actions are simulated and their outcomes stored (the `neg_*` arrays),
     /// so training can ask the model to tell pulls from the same state apart.
@@ -130,6 +135,7 @@ impl CollectConfig {
             dynamics: Dynamics::V0,
             flat_start_share: 0.0,
             small_pull_share: 0.0,
+            demo_start_share: 0.0,
             hard_negatives: 0,
         }
     }
@@ -169,10 +175,17 @@ impl CollectConfig {
         for (flag, share) in [
             ("--flat-starts", self.flat_start_share),
             ("--small-pulls", self.small_pull_share),
+            ("--demo-starts", self.demo_start_share),
         ] {
             if !(0.0..=1.0).contains(&share) {
                 return bad(format!("{flag} {share} must be a share between 0 and 1"));
             }
+        }
+        if self.flat_start_share + self.demo_start_share > 1.0 {
+            return bad(format!(
+                "--flat-starts {} and --demo-starts {} add up to more than 1",
+                self.flat_start_share, self.demo_start_share
+            ));
         }
         if self.hard_negatives > MAX_HARD_NEGATIVES {
             return bad(format!(
