@@ -108,6 +108,12 @@ pub fn run(args: &PerfStabilityArgs) -> Result<()> {
         .expect("a valid template"),
     );
     bar.set_message(args.env.clone());
+    let scene = spec.task.scene_spec();
+    let triangles = scene.triangles();
+    let mesh = Mesh {
+        hops: hop_distances(scene.n_vertices(), &triangles),
+        triangles,
+    };
     let next = AtomicUsize::new(0);
     let writer = Mutex::new(file);
     std::thread::scope(|s| -> Result<()> {
@@ -127,7 +133,9 @@ pub fn run(args: &PerfStabilityArgs) -> Result<()> {
                         let Some(&episode) = todo.get(i) else {
                             return Ok(());
                         };
-                        let report = play(&mut env, &args.env, episode, args.seed, horizon, &bar)?;
+                        let report = play(
+                            &mut env, &mesh, &args.env, episode, args.seed, horizon, &bar,
+                        )?;
                         let mut line = serde_json::to_string(&report)?;
                         line.push('\n');
                         let mut f = writer.lock().expect("writer lock");
@@ -146,16 +154,21 @@ pub fn run(args: &PerfStabilityArgs) -> Result<()> {
     summarise(&args.out, &args.env)
 }
 
+/// The object's triangles and the hop distances between its vertices, computed once.
+struct Mesh {
+    triangles: Vec<[usize; 3]>,
+    hops: Vec<Vec<usize>>,
+}
+
 fn play(
     env: &mut ManipulationEnv,
+    mesh: &Mesh,
     id: &str,
     episode: usize,
     seed: u64,
     horizon: usize,
     bar: &indicatif::ProgressBar,
 ) -> Result<EpisodeReport> {
-    let triangles = env.scene().triangles();
-    let hops = hop_distances(env.scene().n_vertices(), &triangles);
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed.wrapping_add(episode as u64));
     let (mut obs, _) = env.reset(Some(seed.wrapping_add(episode as u64)))?;
     let mut report = EpisodeReport {
@@ -185,7 +198,7 @@ fn play(
             break;
         }
         let (layers, creases): (Vec<_>, Vec<_>) =
-            crossings_with(&env.vertices(), &triangles, &hops)
+            crossings_with(&env.vertices(), &mesh.triangles, &mesh.hops)
                 .into_iter()
                 .partition(|c| c.is_layer());
         if !layers.is_empty() {

@@ -14,7 +14,8 @@
 //! `small_pull_share` of the actions pull a tenth as far. With both at 0 (the default) a
 //! dataset is bit-identical to one collected before the options existed.
 
-use std::collections::BTreeMap;
+use std::collections::hash_map::Entry;
+use std::collections::{BTreeMap, HashMap};
 use std::fs;
 use std::path::Path;
 use std::sync::Mutex;
@@ -23,7 +24,8 @@ use std::sync::mpsc;
 
 use drape_envs::tasks::{Direction, TrackingTask};
 use drape_envs::{
-    Env, EnvConfig, EnvState, Observation, PickPull, PickPullSpace, Space, StatefulEnv, make,
+    Env, EnvConfig, EnvState, ManipulationEnv, Observation, PickPull, PickPullSpace, Space,
+    StatefulEnv, make,
 };
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -61,6 +63,14 @@ struct Frames {
 }
 
 impl Frames {
+    /// Moves `other`'s frames to the end of these.
+    fn append(&mut self, mut other: Frames) {
+        self.rgb.append(&mut other.rgb);
+        self.depth.append(&mut other.depth);
+        self.mask.append(&mut other.mask);
+        self.actions.append(&mut other.actions);
+    }
+
     fn push(&mut self, obs: &Observation, action: &PickPull) {
         self.rgb.extend(obs.rgb.iter());
         self.depth.extend(obs.depth.iter());
@@ -237,6 +247,8 @@ fn push_obs(data: &mut ShardData, obs: &Observation) {
 struct WorkerEnvs {
     random: drape_envs::SimEnv,
     flat: Option<drape_envs::SimEnv>,
+    /// The oracle's env of each task whose demonstrations give starts, made on first use.
+    demos: HashMap<TrackingTask, ManipulationEnv>,
 }
 
 impl WorkerEnvs {
@@ -252,7 +264,11 @@ impl WorkerEnvs {
         } else {
             None
         };
-        Ok(Self { random, flat })
+        Ok(Self {
+            random,
+            flat,
+            demos: HashMap::new(),
+        })
     }
 
     /// The env of the trajectory with `episode_seed` and the state it starts from (`None`: a
@@ -275,12 +291,19 @@ impl WorkerEnvs {
         if draw < config.flat_start_share + config.demo_start_share {
             let tasks = demo_tasks(config);
             let task = tasks[(splitmix(episode_seed) % tasks.len() as u64) as usize];
-            return match drape_oracle::generate(
-                task,
-                config.dynamics,
-                episode_seed,
-                &env_config(config),
-            ) {
+            let env_config = env_config(config);
+            let demo_env = match self.demos.entry(task) {
+                Entry::Occupied(e) => e.into_mut(),
+                Entry::Vacant(v) => {
+                    match drape_oracle::demo::demo_env(task, config.dynamics, &env_config) {
+                        Ok(env) => v.insert(env),
+                        Err(drape_oracle::OracleError::Env(e)) => return Err(e),
+                        Err(_) => return Ok(None),
+                    }
+                }
+            };
+            return match drape_oracle::demo::generate_in(demo_env, task, episode_seed, &env_config)
+            {
                 Ok(demo) => {
                     let start = EnvState {
                         tracking: None,
@@ -358,11 +381,7 @@ fn collect_shard(
                     push_obs(&mut data, obs);
                 }
                 data.actions.extend(tr.actions.iter().flat_map(|a| a.0));
-                let n = &mut data.negatives;
-                n.rgb.extend(tr.negatives.rgb);
-                n.depth.extend(tr.negatives.depth);
-                n.mask.extend(tr.negatives.mask);
-                n.actions.extend(tr.negatives.actions);
+                data.negatives.append(tr.negatives);
                 break;
             }
             data.discarded += 1;
