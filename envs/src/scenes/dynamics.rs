@@ -155,6 +155,21 @@ mod tests {
     }
 
     #[test]
+    fn a_rope_task_on_v1_is_an_error_that_names_the_versions() {
+        use crate::tasks::{Goal, Start, TaskSpec};
+        let task =
+            TaskSpec::short(SceneKind::Rope, Start::Flat, Goal::Flat).with_dynamics(Dynamics::V1);
+        let e = crate::ManipulationEnv::new(task, crate::EnvConfig::default())
+            .err()
+            .expect("refused")
+            .to_string();
+        assert!(
+            e.contains("no dynamics v1") && e.contains("it has v0"),
+            "{e}"
+        );
+    }
+
+    #[test]
     fn versions_parse_with_or_without_the_v() {
         assert_eq!("v1".parse::<Dynamics>(), Ok(Dynamics::V1));
         assert_eq!("0".parse::<Dynamics>(), Ok(Dynamics::V0));
