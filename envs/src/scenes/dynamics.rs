@@ -160,8 +160,7 @@ mod tests {
         let task =
             TaskSpec::short(SceneKind::Rope, Start::Flat, Goal::Flat).with_dynamics(Dynamics::V1);
         let e = crate::ManipulationEnv::new(task, crate::EnvConfig::default())
-            .err()
-            .expect("refused")
+            .expect_err("refused")
             .to_string();
         assert!(
             e.contains("no dynamics v1") && e.contains("it has v0"),
