@@ -14,6 +14,7 @@ use crate::commands;
 ///   drape bench --suite quick --trials 3 --out out/bench
 ///   drape perf env --actions 100
 ///   drape sim-robot --scene cloth --config cell.toml --seconds 60
+///   drape robot run --cell sim2real/config/sim.toml --agents mpc:8 --trials 3 --actions 5 --out out/robot
 #[derive(Debug, Parser)]
 #[command(name = "drape", version, verbatim_doc_comment)]
 pub struct Cli {
@@ -56,6 +57,11 @@ pub enum Command {
     /// A simulated robot cell (cloth or rope, RGB-D camera with an AprilTag, pick-and-place
     /// arm) on the real robot's ROS 2 topics over 127.0.0.1, for RealEnv without hardware.
     SimRobot(commands::sim_robot::SimRobotArgs),
+    #[cfg(feature = "robot")]
+    /// Agents on a robot cell (real, or `drape sim-robot`) through RealEnv: the benchmark's
+    /// agents, seeds and records, with a bag per episode; and goals captured from the cell.
+    #[command(subcommand)]
+    Robot(commands::robot::RobotCommand),
 }
 
 /// The `drape perf` subcommands.
@@ -103,6 +109,8 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Leaderboard(a) => commands::leaderboard::run(&a)?,
         #[cfg(feature = "robot")]
         Command::SimRobot(a) => commands::sim_robot::run(&a)?,
+        #[cfg(feature = "robot")]
+        Command::Robot(c) => commands::robot::run(&c)?,
     }
     Ok(())
 }

@@ -1,9 +1,11 @@
 //! The drape benchmark: [`suite`]s of tasks with their default agents, [`spec`] (agents named
 //! on the command line, e.g. `mpc:8` or `hybrid-prox:8,32`), the parallel, resumable,
-//! shardable [`runner`] writing one [`record`] per trial, and the [`leaderboard`] that merges
-//! and ranks them.
+//! shardable [`runner`] writing one [`record`] per trial, [`cell`] (the same trials and records
+//! on a robot cell), and the [`leaderboard`] that merges and ranks them, sim and real side by
+//! side.
 #![deny(missing_docs)]
 
+pub mod cell;
 pub mod error;
 pub mod leaderboard;
 pub mod record;

@@ -20,8 +20,16 @@ pub struct TrialRecord {
     pub format: u32,
     /// The suite the trial belongs to (`short`, `tracking`, `thesis`, or a custom name).
     pub suite: String,
-    /// The environment id, e.g. `drape/SmoothCloth-v0`.
+    /// The environment id, e.g. `drape/SmoothCloth-v0`; on a robot cell, the simulator task
+    /// whose goal, horizon and action scaling the trial used.
     pub task: String,
+    /// Where the trial ran: `sim` (drape's simulator; left out of the JSON) or `real` (a robot
+    /// cell through `RealEnv`, simulated or not).
+    #[serde(default, skip_serializing_if = "Backend::is_sim")]
+    pub backend: Backend,
+    /// The cell of a `real` trial: its name and the episode's bag.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cell: Option<CellRun>,
     /// The agent as given to the runner, e.g. `mpc:k8` (what the leaderboard ranks).
     pub agent: String,
     /// The agent's own name, e.g. `mpc-k8`.
@@ -52,6 +60,37 @@ pub struct TrialRecord {
     pub provenance: Provenance,
 }
 
+/// Where a trial ran.
+#[derive(
+    Debug, Clone, Copy, Default, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize,
+)]
+#[serde(rename_all = "lowercase")]
+pub enum Backend {
+    /// drape's MuJoCo simulator.
+    #[default]
+    Sim,
+    /// A robot cell over ROS 2 (`RealEnv`): a real one, or `drape sim-robot`.
+    Real,
+}
+
+impl Backend {
+    /// Whether this is the simulator (records leave the field out then).
+    pub fn is_sim(&self) -> bool {
+        *self == Self::Sim
+    }
+}
+
+/// The robot cell a `real` trial ran in.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CellRun {
+    /// The cell's name (`drape robot run --cell-name`; by default its configuration file's
+    /// stem).
+    pub name: String,
+    /// The episode's ROS 2 bag folder, as written.
+    pub bag: Option<String>,
+}
+
 /// One step of a trial.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -68,6 +107,10 @@ pub struct StepRecord {
     pub stage: usize,
     /// Whether the pick grasped the object.
     pub grasped: Option<bool>,
+    /// On a robot cell, why the cell refused the action (the safety envelope or the arm's
+    /// reach); nothing moved. Absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub refused: Option<String>,
     /// Whether the agent chose to leave the object alone.
     pub stay: bool,
     /// Index of the active model in the agent's model set.
@@ -140,6 +183,7 @@ impl TrialRecord {
         TrialKey {
             suite: self.suite.clone(),
             task: self.task.clone(),
+            cell: self.cell.as_ref().map(|c| c.name.clone()),
             agent: self.agent.clone(),
             trial: self.trial,
         }
@@ -163,6 +207,8 @@ pub struct TrialKey {
     pub suite: String,
     /// Task id.
     pub task: String,
+    /// The robot cell (`None`: the simulator).
+    pub cell: Option<String>,
     /// Agent spec.
     pub agent: String,
     /// Trial index.

@@ -16,7 +16,9 @@ use drape_agents::control::{
 use drape_envs::{EnvSpec, Observation, SimEnv};
 
 use crate::error::{BenchError, Result};
-use crate::record::{FORMAT_VERSION, Provenance, StepRecord, Timing, TrialKey, TrialRecord};
+use crate::record::{
+    Backend, FORMAT_VERSION, Provenance, StepRecord, Timing, TrialKey, TrialRecord,
+};
 use crate::spec::{AgentContext, AgentSpec};
 use crate::suite::Suite;
 
@@ -114,10 +116,10 @@ pub struct RunSummary {
 
 /// One unit of work.
 #[derive(Debug, Clone)]
-struct Unit {
-    task: String,
-    agent: AgentSpec,
-    trial: usize,
+pub(crate) struct Unit {
+    pub(crate) task: String,
+    pub(crate) agent: AgentSpec,
+    pub(crate) trial: usize,
 }
 
 /// Runs the suite. `on_trial` sees each finished trial (after its record is on file) with
@@ -147,15 +149,7 @@ pub fn run(
         .open(&path)
         .map_err(|e| BenchError::io(&path, e))?;
     let queue = Arc::new(Mutex::new(todo));
-    let provenance = Provenance {
-        drape_version: env!("CARGO_PKG_VERSION").into(),
-        commit: commit(),
-        build_commit: BUILD_COMMIT.into(),
-        build_dirty: BUILD_DIRTY.into(),
-        machine: machine(),
-        runner: "rust".into(),
-        finished_unix: 0,
-    };
+    let provenance = provenance();
     let (tx, rx) = mpsc::channel::<Result<TrialResult>>();
     let mut ran = 0;
     let mut first_error = None;
@@ -186,6 +180,19 @@ pub fn run(
             skipped,
             ran,
         }),
+    }
+}
+
+/// The provenance of records this process writes (`finished_unix` set per trial).
+pub(crate) fn provenance() -> Provenance {
+    Provenance {
+        drape_version: env!("CARGO_PKG_VERSION").into(),
+        commit: commit(),
+        build_commit: BUILD_COMMIT.into(),
+        build_dirty: BUILD_DIRTY.into(),
+        machine: machine(),
+        runner: "rust".into(),
+        finished_unix: 0,
     }
 }
 
@@ -226,6 +233,7 @@ fn key(suite: &str, u: &Unit) -> TrialKey {
     TrialKey {
         suite: suite.into(),
         task: u.task.clone(),
+        cell: None,
         agent: u.agent.to_string(),
         trial: u.trial,
     }
@@ -283,12 +291,8 @@ fn run_unit(
     } else {
         Vec::new()
     };
-    let mut provenance = provenance.clone();
-    provenance.finished_unix = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0, |d| d.as_secs());
     let record = to_record(
-        options,
+        &options.suite.name,
         unit,
         agent.as_ref(),
         seeds,
@@ -310,15 +314,20 @@ pub fn seeds_of(seed: u64, trial: usize) -> EpisodeSeeds {
     EpisodeSeeds { env, agent }
 }
 
-fn to_record(
-    options: &RunOptions,
+/// The record of a finished trial (on the simulator; [`crate::cell`] adds a cell's fields).
+pub(crate) fn to_record(
+    suite: &str,
     unit: &Unit,
     agent: &dyn Agent,
     seeds: EpisodeSeeds,
     outcome: &EpisodeOutcome,
     trial_s: f64,
-    provenance: Provenance,
+    provenance: &Provenance,
 ) -> TrialRecord {
+    let mut provenance = provenance.clone();
+    provenance.finished_unix = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs());
     let median = |mut v: Vec<f64>| -> Option<f64> {
         v.sort_by(f64::total_cmp);
         v.get(v.len() / 2).copied()
@@ -335,8 +344,10 @@ fn to_record(
     };
     TrialRecord {
         format: FORMAT_VERSION,
-        suite: options.suite.name.clone(),
+        suite: suite.into(),
         task: unit.task.clone(),
+        backend: Backend::Sim,
+        cell: None,
         agent: unit.agent.to_string(),
         agent_name: agent.name(),
         agent_config: agent.config(),
@@ -358,6 +369,7 @@ fn to_record(
                 shape_distance: s.shape_distance,
                 stage: s.trace.stage,
                 grasped: s.grasped,
+                refused: s.refused.clone(),
                 stay: s.trace.stay,
                 model: s.trace.model,
                 latent_size: s.trace.latent_size,
@@ -375,7 +387,7 @@ fn to_record(
     }
 }
 
-fn append(file: &mut File, path: &Path, record: &TrialRecord) -> Result<()> {
+pub(crate) fn append(file: &mut File, path: &Path, record: &TrialRecord) -> Result<()> {
     let mut line = serde_json::to_string(record).expect("records serialise");
     line.push('\n');
     file.write_all(line.as_bytes())
@@ -427,7 +439,7 @@ pub fn read_records(path: &Path) -> Result<Vec<TrialRecord>> {
 }
 
 /// The keys on file, after cutting off a half-written last line so appends start clean.
-fn read_keys_repairing(path: &Path) -> Result<HashSet<TrialKey>> {
+pub(crate) fn read_keys_repairing(path: &Path) -> Result<HashSet<TrialKey>> {
     let records = read_records(path)?;
     if let Ok(text) = fs::read(path) {
         let keep = text.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);

@@ -25,6 +25,11 @@ pub struct Topics {
     pub motion: String,
     /// Robot status (`drape_msgs/RobotStatus`, robot → agent): idle, and done with a motion.
     pub status: String,
+    /// Scene reset requests (`drape_msgs/SceneReset`, agent → simulated cell): only a simulated
+    /// cell has one; with it, `reset(Some(seed))` lays out the simulator's start of that seed.
+    /// Leave it out for a real cell, whose operator resets the scene between episodes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scene_reset: Option<String>,
 }
 
 /// Where the camera intrinsics come from.
@@ -107,6 +112,11 @@ pub struct Motion {
     pub rate_hz: f64,
     /// Time the arm holds still at the grasp and release poses while the gripper acts (s).
     pub gripper_dwell: f64,
+    /// Where the arm waits after each motion (base frame, m), out of the camera's crop, so the
+    /// observation after an action shows the object alone. Without it the arm stays above the
+    /// place point and perception removes it by its height (occluding what lies below).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub park: Option<[f64; 3]>,
 }
 
 /// Gripper settings.
@@ -119,6 +129,16 @@ pub struct Gripper {
     pub grasp_width: f64,
     /// Grasp force (N).
     pub force: f64,
+}
+
+/// An arm model whose kinematics the env checks every target against (and the simulated
+/// cell draws and moves).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ArmModel {
+    /// A Franka Emika Panda with the Franka Hand, its base at the base frame's origin
+    /// ([`panda`](crate::panda)).
+    FrankaPanda,
 }
 
 /// Time limits; a missing message or motion past its limit is an error, never a hang.
@@ -160,6 +180,11 @@ pub struct RealConfig {
     /// Pixels nearer the camera than the table by more than this (m) and outside the object
     /// are the robot and are removed from the mask.
     pub robot_depth_margin: f64,
+    /// The arm (`"franka-panda"`), if its kinematics are to be checked: a target it cannot
+    /// reach with the fingertips pointing down is refused before anything is published. Left
+    /// out, only the workspace box bounds the targets.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub arm: Option<ArmModel>,
 }
 
 /// The tag families OpenCV's aruco module detects.
@@ -246,6 +271,18 @@ impl RealConfig {
         self.base_t_tag
             .pose()
             .map_err(|e| RealError::Config(format!("base_t_tag: {e}")))?;
+        if let Some(park) = self.motion.park {
+            crate::safety::Envelope::new(self.workspace)
+                .check(park)
+                .map_err(|e| RealError::Config(format!("motion.park: {e}")))?;
+            if self.arm == Some(ArmModel::FrankaPanda)
+                && crate::panda::Panda::solve(park, &crate::panda::Q_READY).is_none()
+            {
+                return Err(RealError::Config(format!(
+                    "motion.park = {park:?} is out of the Franka Panda's reach (fingertips down); park it nearer the base"
+                )));
+            }
+        }
         Ok(())
     }
 }

@@ -39,6 +39,18 @@ pub enum RealError {
     /// Writing or reading a bag failed.
     #[error("bag {0}")]
     Bag(String),
+    /// A stop was asked for (Ctrl-C) and the env refused to start another action; the arm is
+    /// at rest after the last one.
+    #[error(
+        "stopped on request before action {step}; the arm is at rest after the last action and the episode's bag is closed"
+    )]
+    Interrupted {
+        /// The action that was not started (0-based).
+        step: usize,
+    },
+    /// Writing or reading a goal folder failed (see [`goal`](crate::goal)).
+    #[error("goal {0}")]
+    Goal(String),
     /// A replayed episode was given an action other than the recorded one, or the recording
     /// lacks what a replay needs.
     #[error("replay: {0}")]

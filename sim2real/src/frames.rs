@@ -8,10 +8,11 @@ use std::time::{Duration, Instant};
 use ros2_client::Subscription;
 
 use crate::config::Topics;
+use crate::contract;
 use crate::error::{RealError, Result};
 use crate::msgs::{CameraInfo, Image, Time};
 use crate::recorder::{Channel, Recorder};
-use crate::ros::{RosLink, drain, stream_qos};
+use crate::ros::{RosLink, drain};
 
 /// How many recent images of each kind are kept to pair colour with depth.
 const KEEP: usize = 4;
@@ -58,9 +59,9 @@ impl FrameSource {
     pub fn new(link: &mut RosLink, topics: &Topics) -> Result<Self> {
         Ok(Self {
             topics: topics.clone(),
-            color: link.subscription(&topics.color, stream_qos(2))?,
-            depth: link.subscription(&topics.depth, stream_qos(2))?,
-            info: link.subscription(&topics.camera_info, stream_qos(2))?,
+            color: link.subscription(&topics.color, contract::COLOR.qos)?,
+            depth: link.subscription(&topics.depth, contract::DEPTH.qos)?,
+            info: link.subscription(&topics.camera_info, contract::CAMERA_INFO.qos)?,
             colors: VecDeque::new(),
             depths: VecDeque::new(),
             latest_info: None,

@@ -1,5 +1,6 @@
 //! Motion generation: the pick-and-place path of one action as Cartesian waypoints (approach
-//! above the pick, descend, grasp, lift, transfer, descend to the place, release, retreat),
+//! above the pick, descend, grasp, lift, transfer, descend to the place, release, retreat, and
+//! park out of the camera's view if the cell has a park position),
 //! each straight segment timed with a trapezoidal velocity profile under the speed and
 //! acceleration limits, sampled at the target stream's rate.
 //!
@@ -115,7 +116,7 @@ pub fn pick_and_place(
         position,
         gripper,
     };
-    let waypoints = vec![
+    let mut waypoints = vec![
         wp("start", from, Some(open)),
         wp("approach", above(pick, motion.approach_height), None),
         wp("grasp", pick, Some(close)),
@@ -124,6 +125,9 @@ pub fn pick_and_place(
         wp("place", place, Some(open)),
         wp("retreat", above(place, motion.approach_height), None),
     ];
+    if let Some(park) = motion.park {
+        waypoints.push(wp("park", park, None));
+    }
     let points: Vec<Vec3> = waypoints.iter().map(|w| w.position).collect();
     envelope.check_all(&points)?;
     let dt = 1.0 / motion.rate_hz;

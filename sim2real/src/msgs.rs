@@ -179,6 +179,17 @@ pub struct RobotStatus {
     pub position: Point,
 }
 
+/// `drape_msgs/SceneReset`: a request to a simulated cell to lay out the start of an episode
+/// drawn with `seed` (as the simulator's `reset(seed)`), so runs on the simulated cell start
+/// where the simulator's do. A real cell has no such topic: its operator resets the scene.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SceneReset {
+    /// When the request was sent; the cell's next done status is stamped after it.
+    pub header: Header,
+    /// Seed of the start state.
+    pub seed: u64,
+}
+
 /// `drape_msgs/EpisodeEvent`: written to the episode's bag only (never published), one per
 /// observation the env returned, so a replay can find the frames and actions.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -289,6 +300,13 @@ ros_message!(
     "RobotStatus",
     "std_msgs/Header header\nuint32 motion\nuint32 targets\nbool done\nbool grasped\ngeometry_msgs/Point position\n",
     [HEADER, TIME, POINT]
+);
+ros_message!(
+    SceneReset,
+    "drape_msgs",
+    "SceneReset",
+    "std_msgs/Header header\nuint64 seed\n",
+    [HEADER, TIME]
 );
 ros_message!(
     EpisodeEvent,

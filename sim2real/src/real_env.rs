@@ -2,14 +2,18 @@
 //! (64×64 `rgb`, `depth`, `mask`) and [`PickPull`] action.
 //!
 //! - `reset`: waits for the robot's status (where the arm is) and a camera frame, detects the
-//!   AprilTag (the calibration of the episode), and observes. The seed is ignored: the real
-//!   world draws its own start. A real cell has no saved states, so `RealEnv` is no
-//!   [`StatefulEnv`](drape_envs::StatefulEnv).
+//!   AprilTag (the calibration of the episode), and observes. On a real cell the seed is
+//!   ignored: the real world draws its own start (the operator lays it out). A simulated cell
+//!   (one with `topics.scene_reset`) is asked to lay out the simulator's start of the seed
+//!   first, so its episodes start where the simulator's do. A real cell has no saved states,
+//!   so `RealEnv` is no [`StatefulEnv`](drape_envs::StatefulEnv).
 //! - `step`: maps the action to pick and place points in the robot base frame exactly as the
 //!   simulator does ([`actions`](crate::actions)); a pick pixel off the object mask grasps
 //!   nothing in the simulator, so nothing moves here either. Otherwise it plans the pick and
-//!   place ([`motion`](crate::motion)), checks every waypoint against the safety envelope (an
-//!   unsafe plan is a [`RealError::Unsafe`] and nothing is published), streams the targets at
+//!   place ([`motion`](crate::motion)), checks every waypoint against the safety envelope and,
+//!   for a cell with an arm model, every target against the arm's reach
+//!   ([`panda`](crate::panda)) (an unsafe plan is a [`RealError::Unsafe`] and nothing is
+//!   published), streams the targets at
 //!   the configured rate with the gripper commands, sends the motion's end mark, waits for the
 //!   robot's done status, and observes the frames stamped at or after it.
 //! - Reward and info as the simulator: the mask IoU to the goal, when one is given.
@@ -20,6 +24,8 @@
 //! [`EnvError::Backend`] holding the [`RealError`].
 
 use std::path::PathBuf;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use drape_envs::metrics::iou;
@@ -35,18 +41,20 @@ use serde_json::json;
 use crate::actions::{PickPlace, pick_place, task_camera};
 use crate::calibration::detect_tag;
 use crate::camera_msgs;
-use crate::config::{CameraInfoSource, RealConfig};
+use crate::config::{ArmModel, CameraInfoSource, RealConfig};
+use crate::contract;
 use crate::error::{RealError, Result};
 use crate::frames::{FramePair, FrameSource};
 use crate::geometry::{Calibration, Vec3};
 use crate::motion::{Trajectory, pick_and_place};
 use crate::msgs::{
     EpisodeEvent, GripperCommand, Header, MotionEnd, Point, Pose, PoseStamped, Quaternion,
-    RobotStatus, Time,
+    RobotStatus, SceneReset, Time,
 };
+use crate::panda::{Panda, Q_READY};
 use crate::perception::{Frame, Segmentation, observe};
 use crate::recorder::{Channel, Recorder};
-use crate::ros::{LinkOptions, RosLink, command_qos, drain, now, publish, stream_qos};
+use crate::ros::{Endpoint, LinkOptions, RosLink, drain, now, publish};
 use crate::safety::Envelope;
 
 /// Frame id of the targets (the robot base frame).
@@ -66,6 +74,15 @@ pub struct RealEnvOptions {
     pub goal: Option<Observation>,
     /// Perception thresholds.
     pub segmentation: Segmentation,
+    /// When set (a Ctrl-C handler sets it), `step` starts no further action: it closes the
+    /// episode's bag and returns [`RealError::Interrupted`]. An action under way always runs to
+    /// its end, so the arm stops at rest.
+    pub stop: Option<Arc<AtomicBool>>,
+    /// What an action the safety envelope refuses does: `false`, `step` returns
+    /// [`RealError::Unsafe`] (the episode cannot go on); `true`, nothing moves and the step
+    /// returns the unchanged scene with `info["refused"]` saying why (a benchmark on a cell
+    /// counts the refusal against the agent and goes on). Nothing is published either way.
+    pub refuse_unsafe: bool,
 }
 
 /// What the env knows after observing.
@@ -97,11 +114,12 @@ pub struct RealEnv {
     options: RealEnvOptions,
     pull: PullParams,
     envelope: Envelope,
-    _link: RosLink,
+    link: RosLink,
     frames: FrameSource,
     target_pub: Publisher<PoseStamped>,
     gripper_pub: Publisher<GripperCommand>,
     motion_pub: Publisher<MotionEnd>,
+    reset_pub: Option<Publisher<SceneReset>>,
     status_sub: Subscription<RobotStatus>,
     recorder: Option<Recorder>,
     last_bag: Option<PathBuf>,
@@ -143,20 +161,26 @@ impl RealEnv {
         let mut link = RosLink::new(&options.link)?;
         let t = config.topics.clone();
         let frames = FrameSource::new(&mut link, &t)?;
-        let target_pub = link.publisher(&t.ee_target, command_qos(4096))?;
-        let gripper_pub = link.publisher(&t.gripper, command_qos(64))?;
-        let motion_pub = link.publisher(&t.motion, command_qos(64))?;
-        let status_sub = link.subscription(&t.status, stream_qos(10))?;
+        let target_pub = link.publisher(&t.ee_target, contract::EE_TARGET.qos)?;
+        let gripper_pub = link.publisher(&t.gripper, contract::GRIPPER.qos)?;
+        let motion_pub = link.publisher(&t.motion, contract::MOTION.qos)?;
+        let status_sub = link.subscription(&t.status, contract::STATUS.qos)?;
+        let reset_pub = t
+            .scene_reset
+            .as_ref()
+            .map(|topic| link.publisher(topic, contract::SCENE_RESET.qos))
+            .transpose()?;
         Ok(Self {
             pull: options.scene.spec().pull,
             envelope: Envelope::new(config.workspace),
             config,
             options,
-            _link: link,
+            link,
             frames,
             target_pub,
             gripper_pub,
             motion_pub,
+            reset_pub,
             status_sub,
             recorder: None,
             last_bag: None,
@@ -168,6 +192,23 @@ impl RealEnv {
             elapsed: 0,
             needs_reset: true,
         })
+    }
+
+    /// Replaces the goal rewards are scored against (a task whose goal changes with the
+    /// episode, or a goal captured from the cell); it holds from the next observation on.
+    pub fn set_goal(&mut self, goal: Option<Observation>) {
+        self.options.goal = goal;
+    }
+
+    /// The publishers and subscriptions the env created (the contract test checks them).
+    pub fn endpoints(&self) -> &[Endpoint] {
+        self.link.endpoints()
+    }
+
+    /// Whether the cell lays out a seed's start on reset (a simulated cell, with
+    /// `topics.scene_reset`); a real cell's operator resets the scene instead.
+    pub fn resets_scene(&self) -> bool {
+        self.reset_pub.is_some()
     }
 
     /// The calibration of the current episode (from the tag seen at reset).
@@ -316,13 +357,31 @@ impl RealEnv {
         }
     }
 
-    /// [`Env::reset`] with the real-robot error type.
-    pub fn try_reset(&mut self) -> Result<(Observation, Info)> {
+    /// [`Env::reset`] with the real-robot error type: on a simulated cell `seed` picks the
+    /// start it lays out; on a real cell it is ignored.
+    pub fn try_reset(&mut self, seed: Option<u64>) -> Result<(Observation, Info)> {
         self.finish_episode()?;
         self.recorder = Some(Recorder::start(&self.options.bag_dir, &self.config.topics)?);
         let wait =
             Duration::from_secs_f64(self.config.timeouts.image + self.config.timeouts.motion_slack);
-        let status = self.wait_status(wait, "an idle status (done = true)", |s| s.done)?;
+        // statuses from before a scene reset describe the old scene: wait for a newer one
+        let mut after = Time::default();
+        if let (Some(seed), Some(reset_pub), Some(topic)) =
+            (seed, &self.reset_pub, &self.config.topics.scene_reset)
+        {
+            after = now();
+            let request = SceneReset {
+                header: Header {
+                    stamp: after,
+                    frame_id: String::new(),
+                },
+                seed,
+            };
+            publish(reset_pub, topic, request)?;
+        }
+        let status = self.wait_status(wait, "an idle status (done = true)", |s| {
+            s.done && s.header.stamp >= after
+        })?;
         let p = status.position;
         self.arm = Some([p.x, p.y, p.z]);
         let seen = self.observe_since(status.header.stamp)?;
@@ -364,6 +423,17 @@ impl RealEnv {
             &self.config.gripper,
             &self.envelope,
         )?;
+        if self.config.arm == Some(ArmModel::FrankaPanda) {
+            let points: Vec<Vec3> = traj.samples.iter().map(|s| s.position).collect();
+            Panda::check_path(&points, &Q_READY).map_err(|(k, point)| RealError::Unsafe {
+                point,
+                reason: format!(
+                    "the Franka Panda cannot reach it with the fingertips pointing down within its joint limits (target {} of {} of the motion)",
+                    k + 1,
+                    points.len()
+                ),
+            })?;
+        }
         Ok((pp, traj))
     }
 
@@ -425,16 +495,37 @@ impl RealEnv {
         action
             .validate()
             .map_err(|e| RealError::Config(e.to_string()))?;
-        let (pp, traj) = self.plan(action)?;
+        if self
+            .options
+            .stop
+            .as_ref()
+            .is_some_and(|s| s.load(Ordering::Relaxed))
+        {
+            self.finish_episode()?;
+            self.needs_reset = true;
+            return Err(RealError::Interrupted { step: self.elapsed });
+        }
         let mut info = Info::new();
-        info.insert("pick".into(), json!(pp.pick));
-        info.insert("place".into(), json!(pp.place));
-        info.insert("lift".into(), json!(pp.lift));
-        let seen = self.seen.as_ref().expect("planned");
-        let on_object = seen.obs.mask[[pp.pixel.1, pp.pixel.0]] != 0;
-        let since = if on_object {
+        let planned = match self.plan(action) {
+            Ok(planned) => Some(planned),
+            Err(e @ RealError::Unsafe { .. }) if self.options.refuse_unsafe => {
+                info.insert("refused".into(), json!(e.to_string()));
+                None
+            }
+            Err(e) => return Err(e),
+        };
+        if let Some((pp, _)) = &planned {
+            info.insert("pick".into(), json!(pp.pick));
+            info.insert("place".into(), json!(pp.place));
+            info.insert("lift".into(), json!(pp.lift));
+        }
+        let seen = self.seen.as_ref().expect("reset before");
+        let on_object = planned
+            .as_ref()
+            .is_some_and(|(pp, _)| seen.obs.mask[[pp.pixel.1, pp.pixel.0]] != 0);
+        let since = if let Some((_, traj)) = planned.as_ref().filter(|_| on_object) {
             let started = Instant::now();
-            let motion = self.stream(&traj)?;
+            let motion = self.stream(traj)?;
             let slack = Duration::from_secs_f64(self.config.timeouts.motion_slack);
             let status =
                 self.wait_status(slack, &format!("the done status of motion {motion}"), |s| {
@@ -456,13 +547,15 @@ impl RealEnv {
             status.header.stamp
         } else {
             info.insert("grasped".into(), json!(false));
-            info.insert(
-                "miss_reason".into(),
-                json!(format!(
-                    "pick pixel (col {}, row {}) is not on the object",
-                    pp.pixel.0, pp.pixel.1
-                )),
-            );
+            if let Some((pp, _)) = &planned {
+                info.insert(
+                    "miss_reason".into(),
+                    json!(format!(
+                        "pick pixel (col {}, row {}) is not on the object",
+                        pp.pixel.0, pp.pixel.1
+                    )),
+                );
+            }
             now()
         };
         let seen = self.observe_since(since)?;
@@ -500,9 +593,10 @@ impl Env for RealEnv {
 
     type Frame = Observation;
 
-    /// The seed is ignored: the real world draws its own start.
-    fn reset(&mut self, _seed: Option<u64>) -> drape_envs::Result<(Observation, Info)> {
-        Ok(self.try_reset()?)
+    /// On a real cell the seed is ignored (the real world draws its own start); a simulated
+    /// cell lays out the simulator's start of the seed.
+    fn reset(&mut self, seed: Option<u64>) -> drape_envs::Result<(Observation, Info)> {
+        Ok(self.try_reset(seed)?)
     }
 
     fn step(&mut self, action: &PickPull) -> drape_envs::Result<Step<Observation>> {

@@ -32,6 +32,7 @@ pub struct LinkOptions {
 pub struct RosLink {
     node: Node,
     _context: Context,
+    endpoints: Vec<Endpoint>,
 }
 
 impl std::fmt::Debug for RosLink {
@@ -44,15 +45,75 @@ fn ros(e: impl std::fmt::Debug) -> RealError {
     RealError::Ros(format!("{e:?}"))
 }
 
-/// The QoS of the image and command topics: reliable, the latest few messages kept.
-pub fn stream_qos(depth: usize) -> QosProfile {
-    DEFAULT_PUBLISHER_QOS.history(ros2_client::qos::History::KeepLast { depth })
+/// The QoS of a topic of the contract.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Qos {
+    /// Reliable, volatile, the latest `depth` messages kept: frames and statuses (a reader
+    /// that joins late wants the next one, not old ones).
+    Stream {
+        /// Messages kept.
+        depth: usize,
+    },
+    /// Reliable, transient-local, `depth` kept: commands (a robot whose subscription matches
+    /// late still gets what it missed).
+    Command {
+        /// Messages kept.
+        depth: usize,
+    },
 }
 
-/// The QoS of the command topics (targets, gripper, motion ends): reliable, transient-local
-/// (a robot whose subscription matches late still gets what it missed), `depth` kept.
-pub fn command_qos(depth: usize) -> QosProfile {
-    stream_qos(depth).durability(ros2_client::qos::Durability::TransientLocal)
+impl Qos {
+    /// The DDS profile.
+    pub fn profile(&self) -> QosProfile {
+        match *self {
+            Qos::Stream { depth } => {
+                DEFAULT_PUBLISHER_QOS.history(ros2_client::qos::History::KeepLast { depth })
+            }
+            Qos::Command { depth } => Qos::Stream { depth }
+                .profile()
+                .durability(ros2_client::qos::Durability::TransientLocal),
+        }
+    }
+
+    /// In words, as the contract's table writes it: `reliable, keep last 2`.
+    pub fn describe(&self) -> String {
+        match self {
+            Qos::Stream { depth } => format!("reliable, keep last {depth}"),
+            Qos::Command { depth } => format!("reliable, transient-local, keep last {depth}"),
+        }
+    }
+}
+
+/// [`Qos::Stream`] of `depth`.
+pub fn stream_qos(depth: usize) -> Qos {
+    Qos::Stream { depth }
+}
+
+/// [`Qos::Command`] of `depth`.
+pub fn command_qos(depth: usize) -> Qos {
+    Qos::Command { depth }
+}
+
+/// Which way an endpoint carries messages.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    /// It publishes.
+    Publisher,
+    /// It subscribes.
+    Subscriber,
+}
+
+/// A publisher or subscription a link created: what the contract test checks.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Endpoint {
+    /// The topic.
+    pub topic: String,
+    /// The message type, `pkg/msg/Type`.
+    pub type_name: String,
+    /// Publisher or subscriber.
+    pub role: Role,
+    /// Its QoS.
+    pub qos: Qos,
 }
 
 /// Splits `/a/b/c` into a ROS name (namespace `/a/b`, base `c`).
@@ -88,7 +149,22 @@ impl RosLink {
         Ok(Self {
             node,
             _context: context,
+            endpoints: Vec::new(),
         })
+    }
+
+    /// Every publisher and subscription created on this link, in order.
+    pub fn endpoints(&self) -> &[Endpoint] {
+        &self.endpoints
+    }
+
+    fn note<M: RosMessage>(&mut self, topic: &str, role: Role, qos: Qos) {
+        self.endpoints.push(Endpoint {
+            topic: topic.into(),
+            type_name: M::full_name(),
+            role,
+            qos,
+        });
     }
 
     /// The ROS topic `topic` of message type `M`.
@@ -107,23 +183,23 @@ impl RosLink {
     }
 
     /// A publisher of `M` on `topic`.
-    pub fn publisher<M: RosMessage>(
-        &mut self,
-        topic: &str,
-        qos: QosProfile,
-    ) -> Result<Publisher<M>> {
-        let t = self.topic::<M>(topic, &qos)?;
-        self.node.create_publisher(&t, None).map_err(ros)
+    pub fn publisher<M: RosMessage>(&mut self, topic: &str, qos: Qos) -> Result<Publisher<M>> {
+        let t = self.topic::<M>(topic, &qos.profile())?;
+        let p = self.node.create_publisher(&t, None).map_err(ros)?;
+        self.note::<M>(topic, Role::Publisher, qos);
+        Ok(p)
     }
 
     /// A subscription to `M` on `topic`.
     pub fn subscription<M: RosMessage>(
         &mut self,
         topic: &str,
-        qos: QosProfile,
+        qos: Qos,
     ) -> Result<Subscription<M>> {
-        let t = self.topic::<M>(topic, &qos)?;
-        self.node.create_subscription(&t, None).map_err(ros)
+        let t = self.topic::<M>(topic, &qos.profile())?;
+        let s = self.node.create_subscription(&t, None).map_err(ros)?;
+        self.note::<M>(topic, Role::Subscriber, qos);
+        Ok(s)
     }
 }
 

@@ -5,16 +5,23 @@
 //! sends to a real arm.
 //!
 //! Execution: the gripper point follows the received targets (robot base frame, mapped to the
-//! scene through the task frame of [`actions`](crate::actions)). A close command grasps the
+//! scene through the task frame of [`actions`](crate::actions)). With `arm = "franka-panda"`
+//! in the configuration, a Franka Panda stands at the base frame's origin: its joints follow
+//! each target by differential inverse kinematics within their speed and position limits
+//! ([`panda`](crate::panda)), the grasp happens at its fingertips, and the camera sees it
+//! (white capsule links, a grey hand and fingers), occluding the object while it moves over
+//! it. A close command grasps the
 //! cloth or rope vertex nearest the gripper if it lies within the scene's grasp radius; while
 //! it holds, each target advances the physics by the targets' stamp difference. An open command
 //! releases. (Targets while nothing is held move the gripper without stepping the physics, as
 //! the simulator's own pick-and-pull does.) A gripper command applies after the targets received
 //! before it. On a motion's end mark, once all of its targets have run (or 2 s passed), the scene
 //! settles by the simulator's rule, a frame is published and then a done status stamped like it.
-//! Whenever it has nothing to execute the node publishes a frame, the camera info and its status
-//! every [`SimRobotOptions::frame_period`] (`done` is false while a motion's targets are still
-//! arriving).
+//! The camera streams a frame and the camera info every [`SimRobotOptions::frame_period`],
+//! during motions too; whenever it has nothing to execute the node also publishes its status
+//! (`done` is false while a motion's targets are still arriving). A `SceneReset` request on
+//! `topics.scene_reset` lays out the start of its seed, drops any motion under way, and is
+//! answered by a frame and a done status stamped after the request.
 //!
 //! Everything is bounded: [`SimRobot::serve`] returns after [`SimRobotOptions::run_for`] or when
 //! its stop flag is set.
@@ -24,18 +31,24 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use drape_envs::physics::Physics;
-use drape_envs::render::{Renderer, Shape, object_shapes, table_shape};
+use drape_envs::render::{Geometry, Renderer, Shape, object_shapes, table_shape};
 use drape_envs::scenes::TABLE_HALF;
-use drape_envs::{Camera, Env, EnvConfig, EnvState, Observation, StatefulEnv, make, pickpull};
+use drape_envs::{
+    Camera, Env, EnvConfig, EnvState, Observation, SimEnv, StatefulEnv, make, pickpull,
+};
 
 use crate::actions::base_t_task;
-use crate::config::RealConfig;
+use crate::config::{ArmModel, RealConfig};
+use crate::contract;
 use crate::error::{RealError, Result};
 use crate::geometry::{Pose, Vec3};
+use crate::motion::Trajectory;
 use crate::msgs::{
-    CameraInfo, GripperCommand, Header, Image, MotionEnd, Point, PoseStamped, RobotStatus, Time,
+    CameraInfo, GripperCommand, Header, Image, MotionEnd, Point, PoseStamped, RobotStatus,
+    SceneReset, Time,
 };
-use crate::ros::{LinkOptions, RosLink, command_qos, drain, now, publish, stream_qos};
+use crate::panda::{Panda, Q_READY};
+use crate::ros::{Endpoint, LinkOptions, RosLink, drain, now, publish};
 use crate::sim_camera::{camera_info, color_image, depth_image, native_camera, tag_shapes};
 
 /// How the simulated cell runs.
@@ -71,6 +84,10 @@ pub struct ServeReport {
     pub grasps: u32,
     /// Frames published.
     pub frames: u64,
+    /// Scene resets done on request (`topics.scene_reset`).
+    pub resets: u32,
+    /// The publishers and subscriptions the cell served (the contract test checks them).
+    pub endpoints: Vec<Endpoint>,
 }
 
 /// A gripper command waiting for the targets received before it to run.
@@ -84,6 +101,7 @@ struct PendingGripper {
 pub struct SimRobot {
     config: RealConfig,
     options: SimRobotOptions,
+    env: SimEnv,
     physics: Physics,
     state: EnvState,
     camera: Camera,
@@ -92,7 +110,21 @@ pub struct SimRobot {
     world_t_base: Pose,
     gripper: Vec3,
     held: Option<(usize, Vec3)>,
+    arm: Option<Panda>,
 }
+
+/// Radius of the arm's links as drawn (m): the Panda's links are about 12 cm thick.
+const LINK_RADIUS: f64 = 0.06;
+
+/// The Franka Panda's white.
+const ARM_COLOR: [f32; 3] = [0.92, 0.92, 0.9];
+
+/// The hand's and fingers' grey.
+const HAND_COLOR: [f32; 3] = [0.35, 0.35, 0.37];
+
+/// Parts of the arm nearer the camera than this (m, along the vertical) are not drawn: the
+/// rasteriser needs geometry in front of its image plane.
+const CAMERA_CLEARANCE: f64 = 0.1;
 
 impl std::fmt::Debug for SimRobot {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -140,24 +172,172 @@ impl SimRobot {
         let world_t_base = base_t_world.inverse();
         let world_t_tag = world_t_base.compose(&config.base_t_tag.pose()?);
         let tag = tag_shapes(&config.tag, &world_t_tag, 0.0)?;
-        let home = [
-            0.5 * (config.workspace.min[0] + config.workspace.max[0]),
-            0.5 * (config.workspace.min[1] + config.workspace.max[1]),
-            (config.workspace.table_z + 0.25).min(config.workspace.max[2] - 0.01),
-        ];
-        let gripper = world_t_base.apply(home);
-        Ok(Self {
+        let mut robot = Self {
             config: config.clone(),
             options,
+            env,
             physics,
             state,
             camera,
             renderer: Renderer::new(),
             tag,
             world_t_base,
-            gripper,
+            gripper: [0.0; 3],
             held: None,
-        })
+            arm: None,
+        };
+        robot.arm_home()?;
+        Ok(robot)
+    }
+
+    /// Lays out the start the simulator's `reset(Some(seed))` draws (a `SceneReset` request):
+    /// the gripper lets go and returns home, the scene and its colours are the new episode's.
+    pub fn reset_scene(&mut self, seed: u64) -> Result<()> {
+        let env_err = |e: drape_envs::EnvError| RealError::Config(format!("simulated scene: {e}"));
+        self.env.reset(Some(seed)).map_err(env_err)?;
+        self.state = self.env.get_state().map_err(env_err)?;
+        if self.held.take().is_some() {
+            self.physics.release();
+        }
+        self.physics
+            .set_state(&self.state.physics)
+            .map_err(env_err)?;
+        self.arm_home()
+    }
+
+    /// Puts the gripper (and the arm, if the cell has one) at the home position.
+    fn arm_home(&mut self) -> Result<()> {
+        let home = self.home();
+        if self.config.arm == Some(ArmModel::FrankaPanda) {
+            let q = Panda::solve(home, &Q_READY).ok_or_else(|| {
+                RealError::Config(format!(
+                    "the simulated Franka Panda cannot reach its home {home:?} above the workspace centre; move the workspace box nearer the base"
+                ))
+            })?;
+            self.arm = Some(Panda { q });
+        }
+        self.gripper = self.world_t_base.apply(home);
+        Ok(())
+    }
+
+    /// The arm as drawn (world frame): capsules through the joints, the hand and two fingers,
+    /// cut below the camera.
+    fn arm_shapes(&self) -> Vec<Shape> {
+        let Some(arm) = &self.arm else {
+            return Vec::new();
+        };
+        let f = arm.frames();
+        let world = |p: Vec3| self.world_t_base.apply(p);
+        let ceiling = self.camera.position[2] - CAMERA_CLEARANCE;
+        let mut links = vec![world([0.0; 3])];
+        links.extend(
+            [0, 2, 3, 4, 6]
+                .iter()
+                .map(|&i| world(f.joints[i].translation)),
+        );
+        links.push(world(f.flange.translation));
+        let along = |pose: &Pose, x: f64, y: f64, z: f64| world(pose.apply([x, y, z]));
+        // the hand: a block below the flange; the fingers: from its bottom to the fingertips
+        let hand = vec![
+            along(&f.tcp, 0.0, 0.0, -0.1034),
+            along(&f.tcp, 0.0, 0.0, -0.045),
+        ];
+        let width = 0.02;
+        let fingers = [-1.0, 1.0].map(|side| {
+            vec![
+                along(&f.tcp, 0.0, side * width, -0.045),
+                along(&f.tcp, 0.0, side * width, 0.0),
+            ]
+        });
+        let tube = |points: Vec<Vec3>, radius: f64, color: [f32; 3]| {
+            clip_below(&points, ceiling)
+                .into_iter()
+                .map(move |points| Shape {
+                    geometry: Geometry::Tube { points, radius },
+                    color,
+                    object: 0,
+                })
+        };
+        let mut shapes: Vec<Shape> = tube(links, LINK_RADIUS, ARM_COLOR).collect();
+        shapes.extend(tube(hand, 0.04, HAND_COLOR));
+        for finger in fingers {
+            shapes.extend(tube(finger, 0.009, HAND_COLOR));
+        }
+        shapes
+    }
+
+    /// Plays a trajectory without ROS: every sample is executed as a streamed target would be
+    /// (gripper commands included), and every `every`-th sample the native frame is rendered
+    /// twice, with the arm and without it (the same object state), and after the last sample.
+    /// For measuring perception's robot removal on real occlusions.
+    pub fn play(&mut self, traj: &Trajectory, every: usize) -> Vec<(Observation, Observation)> {
+        let mut pairs = Vec::new();
+        let mut last_t = 0.0;
+        for (k, s) in traj.samples.iter().enumerate() {
+            let target = PoseStamped {
+                header: Header::default(),
+                pose: crate::msgs::Pose {
+                    position: Point {
+                        x: s.position[0],
+                        y: s.position[1],
+                        z: s.position[2],
+                    },
+                    orientation: crate::msgs::Quaternion {
+                        x: 1.0,
+                        y: 0.0,
+                        z: 0.0,
+                        w: 0.0,
+                    },
+                },
+            };
+            self.execute_target(&target, s.t - last_t);
+            last_t = s.t;
+            if let Some(g) = s.gripper {
+                self.execute_gripper(&GripperCommand {
+                    position: g.width,
+                    max_effort: g.force,
+                });
+            }
+            if every > 0 && (k % every == 0 || k + 1 == traj.samples.len()) {
+                let with_arm = self.frame();
+                let without = self.render(false);
+                pairs.push((with_arm, without));
+            }
+        }
+        pairs
+    }
+
+    /// Where the gripper waits (base frame): the park position, if the cell has one, else
+    /// above the workspace centre.
+    fn home(&self) -> Vec3 {
+        let w = &self.config.workspace;
+        self.config.motion.park.unwrap_or([
+            0.5 * (w.min[0] + w.max[0]),
+            0.5 * (w.min[1] + w.max[1]),
+            (w.table_z + 0.25).min(w.max[2] - 0.01),
+        ])
+    }
+
+    /// The object's vertices now, in the robot base frame.
+    pub fn vertices_in_base(&mut self) -> Vec<Vec3> {
+        self.physics.sync();
+        let base_t_world = self.world_t_base.inverse();
+        self.physics
+            .vertices()
+            .iter()
+            .map(|v| base_t_world.apply(*v))
+            .collect()
+    }
+
+    /// The arm, if the cell has one.
+    pub fn arm(&self) -> Option<&Panda> {
+        self.arm.as_ref()
+    }
+
+    /// The gripper's (fingertips') position now, in the robot base frame.
+    pub fn gripper_position(&self) -> Vec3 {
+        let p = self.gripper_in_base();
+        [p.x, p.y, p.z]
     }
 
     /// The native camera (simulator world frame, drape's pixel convention).
@@ -170,20 +350,27 @@ impl SimRobot {
         &self.state
     }
 
-    /// The scene now: cloth or rope, obstacle, table and tag; no walls.
-    fn shapes(&self) -> Vec<Shape> {
+    /// The scene now: cloth or rope, obstacle, table, tag and (`with_arm`) the arm; no walls.
+    fn shapes(&self, with_arm: bool) -> Vec<Shape> {
         let spec = self.physics.spec();
         let d = &self.state.domain;
         let mut shapes = vec![table_shape(TABLE_HALF, d.table_color)];
         shapes.extend(self.tag.iter().cloned());
         shapes.extend(object_shapes(spec, self.physics.vertices(), d.object_color));
+        if with_arm {
+            shapes.extend(self.arm_shapes());
+        }
         shapes
     }
 
-    /// Renders the native frame of the scene now.
+    /// Renders the native frame of the scene now, the arm included (if the cell has one).
     pub fn frame(&mut self) -> Observation {
+        self.render(true)
+    }
+
+    fn render(&mut self, with_arm: bool) -> Observation {
         self.physics.sync();
-        let shapes = self.shapes();
+        let shapes = self.shapes(with_arm);
         self.renderer
             .render(&self.camera, &shapes, &self.state.domain.lighting)
     }
@@ -224,7 +411,18 @@ impl SimRobot {
     /// it holds the object.
     fn execute_target(&mut self, target: &PoseStamped, dt: f64) {
         let p = target.pose.position;
-        self.gripper = self.world_t_base.apply([p.x, p.y, p.z]);
+        let mut reached = [p.x, p.y, p.z];
+        if let Some(arm) = self.arm.as_mut() {
+            // a joint velocity controller: the fingertips go where the joints' speed allows
+            let period = if dt > 0.0 {
+                dt.min(0.1)
+            } else {
+                1.0 / self.config.motion.rate_hz
+            };
+            arm.follow(reached, period);
+            reached = arm.tcp();
+        }
+        self.gripper = self.world_t_base.apply(reached);
         if let Some((_, offset)) = self.held {
             let g = self.gripper;
             self.physics
@@ -271,13 +469,18 @@ impl SimRobot {
     pub fn serve(mut self, stop: &AtomicBool) -> Result<ServeReport> {
         let t = self.config.topics.clone();
         let mut link = RosLink::new(&self.options.link)?;
-        let color_pub = link.publisher::<Image>(&t.color, stream_qos(2))?;
-        let depth_pub = link.publisher::<Image>(&t.depth, stream_qos(2))?;
-        let info_pub = link.publisher::<CameraInfo>(&t.camera_info, stream_qos(2))?;
-        let status_pub = link.publisher::<RobotStatus>(&t.status, stream_qos(10))?;
-        let target_sub = link.subscription::<PoseStamped>(&t.ee_target, command_qos(4096))?;
-        let gripper_sub = link.subscription::<GripperCommand>(&t.gripper, command_qos(64))?;
-        let motion_sub = link.subscription::<MotionEnd>(&t.motion, command_qos(64))?;
+        let color_pub = link.publisher::<Image>(&t.color, contract::COLOR.qos)?;
+        let depth_pub = link.publisher::<Image>(&t.depth, contract::DEPTH.qos)?;
+        let info_pub = link.publisher::<CameraInfo>(&t.camera_info, contract::CAMERA_INFO.qos)?;
+        let status_pub = link.publisher::<RobotStatus>(&t.status, contract::STATUS.qos)?;
+        let target_sub = link.subscription::<PoseStamped>(&t.ee_target, contract::EE_TARGET.qos)?;
+        let gripper_sub = link.subscription::<GripperCommand>(&t.gripper, contract::GRIPPER.qos)?;
+        let motion_sub = link.subscription::<MotionEnd>(&t.motion, contract::MOTION.qos)?;
+        let reset_sub = t
+            .scene_reset
+            .as_ref()
+            .map(|topic| link.subscription::<SceneReset>(topic, contract::SCENE_RESET.qos))
+            .transpose()?;
         let start = Instant::now();
         let mut report = ServeReport::default();
         let mut targets: VecDeque<PoseStamped> = VecDeque::new();
@@ -325,8 +528,33 @@ impl SimRobot {
                 });
             }
             ends.extend(drain(&motion_sub, &t.motion)?);
+            if let (Some(sub), Some(topic)) = (&reset_sub, &t.scene_reset) {
+                // a reset drops whatever motion was under way and starts the episode afresh
+                if let Some(request) = drain(sub, topic)?.pop() {
+                    self.reset_scene(request.seed)?;
+                    report.resets += 1;
+                    targets.clear();
+                    grippers.clear();
+                    ends.clear();
+                    (executed_motion, last_stamp, grasped) = (0, None, false);
+                    end_seen_at = None;
+                    let stamp = publish_frame(&mut self, &mut report)?;
+                    publish(
+                        &status_pub,
+                        &t.status,
+                        self.status(stamp, last_motion, last_targets, true, false),
+                    )?;
+                    next_frame = Instant::now() + self.options.frame_period;
+                    continue;
+                }
+            }
             let executed_total = report.targets;
             let busy = !targets.is_empty() || !grippers.is_empty() || !ends.is_empty();
+            if busy && Instant::now() >= next_frame {
+                // the camera streams while the arm moves (in view, over the object)
+                publish_frame(&mut self, &mut report)?;
+                next_frame = Instant::now() + self.options.frame_period;
+            }
             if let Some(g) = grippers
                 .front()
                 .copied()
@@ -393,6 +621,56 @@ impl SimRobot {
             }
             std::thread::sleep(Duration::from_millis(1));
         }
+        report.endpoints = link.endpoints().to_vec();
         Ok(report)
+    }
+}
+
+/// The parts of a polyline at or below height `ceiling`, each a polyline of at least two
+/// points (segments crossing the height are cut there).
+fn clip_below(points: &[Vec3], ceiling: f64) -> Vec<Vec<Vec3>> {
+    let mut parts: Vec<Vec<Vec3>> = Vec::new();
+    let mut current: Vec<Vec3> = Vec::new();
+    let cut = |a: Vec3, b: Vec3| {
+        let s = (ceiling - a[2]) / (b[2] - a[2]);
+        [a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]), ceiling]
+    };
+    for (k, &p) in points.iter().enumerate() {
+        let below = p[2] <= ceiling;
+        if k > 0 {
+            let a = points[k - 1];
+            let was_below = a[2] <= ceiling;
+            if was_below && !below {
+                current.push(cut(a, p));
+                parts.push(std::mem::take(&mut current));
+            } else if !was_below && below {
+                current.push(cut(a, p));
+            }
+        }
+        if below {
+            current.push(p);
+        }
+    }
+    parts.push(current);
+    parts.retain(|p| p.len() >= 2);
+    parts
+}
+
+#[cfg(test)]
+mod tests {
+    use super::clip_below;
+
+    #[test]
+    fn polylines_are_cut_at_the_ceiling() {
+        let line = [[0.0, 0.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]];
+        let parts = clip_below(&line, 0.5);
+        assert_eq!(
+            parts,
+            vec![
+                vec![[0.0, 0.0, 0.0], [0.0, 0.0, 0.5]],
+                vec![[0.5, 0.0, 0.5], [1.0, 0.0, 0.0]]
+            ]
+        );
+        assert!(clip_below(&[[0.0, 0.0, 2.0], [1.0, 0.0, 3.0]], 0.5).is_empty());
     }
 }

@@ -41,4 +41,22 @@ fn unknown_keys_missing_fields_and_bad_values_are_named() {
         "quaternion = [0.0, 0.0, 0.0, 0.0]",
     ));
     assert!(e.contains("base_t_tag") && e.contains("quaternion"), "{e}");
+    let e = err(&EXAMPLE.replace("arm = \"franka-panda\"", "arm = \"ur5\""));
+    assert!(e.contains("ur5") && e.contains("franka-panda"), "{e}");
+    let e = err(&EXAMPLE.replace("park = [0.30, -0.30, 0.30]", "park = [0.30, -0.30, 0.60]"));
+    assert!(
+        e.contains("motion.park") && e.contains("workspace box"),
+        "{e}"
+    );
+    // inside the box, but beyond the arm's reach with the fingertips down
+    let far = EXAMPLE
+        .replace("max = [0.80, 0.35, 0.45]", "max = [0.95, 0.35, 0.45]")
+        .replace("park = [0.30, -0.30, 0.30]", "park = [0.93, 0.30, 0.0]");
+    let e = err(&far);
+    assert!(e.contains("motion.park") && e.contains("reach"), "{e}");
+    let c = RealConfig::from_toml(&far.replace("arm = \"franka-panda\"\n", "")).unwrap();
+    assert_eq!(
+        c.arm, None,
+        "without an arm model only the box bounds the targets"
+    );
 }

@@ -159,7 +159,10 @@ fn spawn_robot(
 
 #[test]
 fn a_real_env_episode_on_the_simulated_cell_matches_the_simulator() {
-    let config = RealConfig::from_toml(CONFIG).unwrap();
+    // a 10 cm ceiling, below the top of the lift range (12 cm), so a high pull is unsafe
+    let low_ceiling = CONFIG.replace("max = [0.80, 0.35, 0.20]", "max = [0.80, 0.35, 0.10]");
+    let config = RealConfig::from_toml(&low_ceiling).unwrap();
+    assert_eq!(config.workspace.max[2], 0.10);
     let stop = Arc::new(AtomicBool::new(false));
     let robot = spawn_robot(&config, ENV_ID, link("e2e_sim_robot"), &stop);
     let bag_dir = std::env::temp_dir().join(format!("drape-e2e-{}", std::process::id()));
@@ -174,6 +177,8 @@ fn a_real_env_episode_on_the_simulated_cell_matches_the_simulator() {
             bag_dir: bag_dir.clone(),
             goal: direct.goal().cloned(),
             segmentation: Segmentation::default(),
+            stop: None,
+            refuse_unsafe: false,
         },
     )
     .unwrap();
@@ -345,6 +350,8 @@ fn a_missing_robot_is_a_timeout_naming_the_topic() {
             bag_dir: bag_dir.clone(),
             goal: None,
             segmentation: Segmentation::default(),
+            stop: None,
+            refuse_unsafe: false,
         },
     )
     .unwrap();
@@ -392,6 +399,8 @@ fn the_rope_cell_observes_and_pulls_like_the_simulator() {
             bag_dir: bag_dir.clone(),
             goal: direct.goal().cloned(),
             segmentation: Segmentation::default(),
+            stop: None,
+            refuse_unsafe: false,
         },
     )
     .unwrap();

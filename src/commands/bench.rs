@@ -142,7 +142,11 @@ pub fn run(args: &BenchArgs) -> Result<()> {
             rec.task, rec.agent, rec.trial, rec.start_iou, rec.final_iou, rec.timing.trial_s
         ));
         if !r.frames.is_empty()
-            && let Err(e) = save_rollout(&args.out, r)
+            && let Err(e) = save_rollout(
+                &args.out,
+                &drape_bench::leaderboard::slug(&rec.task, None),
+                r,
+            )
         {
             bar.println(format!("could not write the rollout GIF: {e:#}"));
         }
@@ -163,15 +167,12 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     Ok(())
 }
 
-/// `rollouts/<task>/<agent>-<trial>.gif`: each frame the observation (left, with the action's
-/// arrow) next to the active sub-goal (right).
-fn save_rollout(out: &Path, r: &TrialResult) -> Result<()> {
+/// `rollouts/<board>/<agent>-<trial>.gif` (`board`: the leaderboard's
+/// [`slug`](drape_bench::leaderboard::slug) of the task and cell): each frame the observation
+/// (left, with the action's arrow) next to the active sub-goal (right).
+pub fn save_rollout(out: &Path, board: &str, r: &TrialResult) -> Result<()> {
     let rec = &r.record;
-    let task = rec
-        .task
-        .trim_start_matches("drape/")
-        .trim_end_matches("-v0");
-    let dir = out.join("rollouts").join(task);
+    let dir = out.join("rollouts").join(board);
     std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
     let spec = drape_envs::registry::spec(&rec.task)?;
     let scene = spec.task.scene_spec();

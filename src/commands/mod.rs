@@ -14,6 +14,8 @@ pub mod perf_profile;
 pub mod perf_stability;
 pub mod perf_vector;
 pub mod progress_bar;
+#[cfg(feature = "robot")]
+pub mod robot;
 pub mod rollout;
 #[cfg(feature = "robot")]
 pub mod sim_robot;

@@ -21,6 +21,9 @@ pub struct StepOutcome {
     pub shape_distance: Option<f64>,
     /// Whether the pick grasped the object.
     pub grasped: Option<bool>,
+    /// Why a robot cell refused the action (it moved nothing): `info["refused"]`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub refused: Option<String>,
     /// Seconds the environment took.
     pub env_seconds: f64,
     /// Seconds the agent took to decide.
@@ -150,6 +153,11 @@ fn run_loop<E: PickPullEnv + ?Sized>(
             iou: final_iou,
             shape_distance: final_shape_distance,
             grasped: step.info.get("grasped").and_then(|v| v.as_bool()),
+            refused: step
+                .info
+                .get("refused")
+                .and_then(|v| v.as_str())
+                .map(str::to_string),
             env_seconds,
             agent_seconds,
             timing: decision.timing,

@@ -5,8 +5,8 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use super::Leaderboard;
-use super::plots::{Plot, short};
-use super::tables::{COLUMNS, cells};
+use super::plots::Plot;
+use super::tables::{COLUMNS, SIM_VS_REAL, cells, sim_vs_real_cells};
 use crate::error::{BenchError, Result};
 
 /// A rollout GIF copied next to the page: (task short name, file relative to the page, label).
@@ -77,7 +77,7 @@ pub fn page(board: &Leaderboard, plots: &[Plot], gifs: &[Gif]) -> String {
         let _ = write!(
             h,
             "<h2>{}</h2>\n<table><tr><th>rank</th><th>agent</th>{head}</tr>\n",
-            esc(&t.task)
+            esc(&t.title())
         );
         for (i, e) in t.entries.iter().enumerate() {
             let row: String = cells(e).iter().map(|c| format!("<td>{c}</td>")).collect();
@@ -90,7 +90,7 @@ pub fn page(board: &Leaderboard, plots: &[Plot], gifs: &[Gif]) -> String {
             );
         }
         h.push_str("</table>\n");
-        for p in plots.iter().filter(|p| p.task == t.task) {
+        for p in plots.iter().filter(|p| p.board == t.slug()) {
             let _ = writeln!(
                 h,
                 "<figure class=\"plot\">{}<figcaption>{} (<a href=\"{stem}.png\">PNG</a>, <a href=\"{stem}.svg\">SVG</a>)</figcaption></figure>",
@@ -99,7 +99,7 @@ pub fn page(board: &Leaderboard, plots: &[Plot], gifs: &[Gif]) -> String {
                 stem = p.stem,
             );
         }
-        let name = short(&t.task);
+        let name = t.slug();
         let mine: Vec<&Gif> = gifs.iter().filter(|g| g.0 == name).collect();
         if !mine.is_empty() {
             h.push_str(
@@ -114,6 +114,30 @@ pub fn page(board: &Leaderboard, plots: &[Plot], gifs: &[Gif]) -> String {
                 );
             }
         }
+    }
+    if !board.sim_vs_real.is_empty() {
+        let head: String = SIM_VS_REAL
+            .iter()
+            .map(|c| format!("<th>{c}</th>"))
+            .collect();
+        let _ = writeln!(
+            h,
+            "<h2>Sim vs real</h2>\n<p>The same agent's gain over the start (final − start IoU, mean ± 95&nbsp;% CI, trials) in the simulator and on a robot cell.</p>\n<table><tr><th>task</th><th>agent</th><th>cell</th>{head}</tr>"
+        );
+        for p in &board.sim_vs_real {
+            let row: String = sim_vs_real_cells(p)
+                .iter()
+                .map(|c| format!("<td>{c}</td>"))
+                .collect();
+            let _ = writeln!(
+                h,
+                "<tr><td>{}</td><td>{}</td><td>{}</td>{row}</tr>",
+                esc(&p.task),
+                esc(&p.agent),
+                esc(&p.cell)
+            );
+        }
+        h.push_str("</table>\n");
     }
     if !board.provenance.is_empty() {
         let _ = writeln!(

@@ -46,13 +46,60 @@ pub struct Entry {
     pub latent_sizes: Vec<usize>,
 }
 
-/// The ranked agents of one task, best first.
+/// The ranked agents of one task on one backend, best first.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TaskBoard {
     /// The env id.
     pub task: String,
+    /// The robot cell the trials ran in (`None`: the simulator).
+    pub cell: Option<String>,
     /// Entries ranked by mean final IoU (ties: by name).
     pub entries: Vec<Entry>,
+}
+
+impl TaskBoard {
+    /// The heading: the task, and the cell for trials on a robot.
+    pub fn title(&self) -> String {
+        match &self.cell {
+            None => self.task.clone(),
+            Some(c) => format!("{} on the robot cell {c}", self.task),
+        }
+    }
+
+    /// A file-name stem: the task's short name, and the cell's.
+    pub fn slug(&self) -> String {
+        slug(&self.task, self.cell.as_deref())
+    }
+}
+
+/// The file-name stem of a task's trials on the simulator (`cell` `None`) or a cell: where
+/// plots go and where the leaderboard looks for rollout GIFs (`rollouts/<slug>/`).
+pub fn slug(task: &str, cell: Option<&str>) -> String {
+    let short = plots::short(task);
+    match cell {
+        None => short,
+        Some(c) => format!("{short}-cell-{}", crate::spec::file_stem(c)),
+    }
+}
+
+/// One agent on one task, in the simulator and on a robot cell: the same agent's gain over
+/// the start in both.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimVsReal {
+    /// The env id.
+    pub task: String,
+    /// The agent spec.
+    pub agent: String,
+    /// The cell.
+    pub cell: String,
+    /// Mean start IoU in the simulator.
+    pub sim_start: f64,
+    /// Gain over the start in the simulator.
+    pub sim: Summary,
+    /// Mean start IoU on the cell.
+    pub real_start: f64,
+    /// Gain over the start on the cell.
+    pub real: Summary,
 }
 
 /// The leaderboard of a set of records.
@@ -66,6 +113,8 @@ pub struct Leaderboard {
     pub duplicates: usize,
     /// Commits and machines the records came from.
     pub provenance: Vec<String>,
+    /// Every (task, agent) with trials both in the simulator and on a cell.
+    pub sim_vs_real: Vec<SimVsReal>,
 }
 
 /// Reads every `*.jsonl` (or gzipped `*.jsonl.gz`) file in `dirs` (or the files themselves)
@@ -114,10 +163,11 @@ pub fn load(dirs: &[PathBuf]) -> Result<(Vec<TrialRecord>, usize)> {
 
 /// Ranks `records` (already merged).
 pub fn rank(records: &[TrialRecord], duplicates: usize) -> Leaderboard {
-    let mut by_task: BTreeMap<&str, BTreeMap<&str, Vec<&TrialRecord>>> = BTreeMap::new();
+    let mut by_task: BTreeMap<(&str, Option<&str>), BTreeMap<&str, Vec<&TrialRecord>>> =
+        BTreeMap::new();
     for r in records {
         by_task
-            .entry(&r.task)
+            .entry((&r.task, r.cell.as_ref().map(|c| c.name.as_str())))
             .or_default()
             .entry(&r.agent)
             .or_default()
@@ -131,7 +181,7 @@ pub fn rank(records: &[TrialRecord], duplicates: usize) -> Leaderboard {
     };
     let mut tasks: Vec<TaskBoard> = by_task
         .into_iter()
-        .map(|(task, agents)| {
+        .map(|((task, cell), agents)| {
             let mut entries: Vec<Entry> = agents
                 .into_iter()
                 .map(|(agent, rs)| entry(agent, &rs))
@@ -144,11 +194,13 @@ pub fn rank(records: &[TrialRecord], duplicates: usize) -> Leaderboard {
             });
             TaskBoard {
                 task: task.to_string(),
+                cell: cell.map(str::to_string),
                 entries,
             }
         })
         .collect();
-    tasks.sort_by_key(|t| (order(&t.task), t.task.clone()));
+    tasks.sort_by_key(|t| (order(&t.task), t.task.clone(), t.cell.clone()));
+    let sim_vs_real = pair_sim_and_real(&tasks);
     let mut provenance: Vec<String> = records
         .iter()
         .map(|r| {
@@ -171,7 +223,35 @@ pub fn rank(records: &[TrialRecord], duplicates: usize) -> Leaderboard {
         trials: records.len(),
         duplicates,
         provenance,
+        sim_vs_real,
     }
+}
+
+/// The entries of one agent on one task in the simulator and on each cell.
+fn pair_sim_and_real(tasks: &[TaskBoard]) -> Vec<SimVsReal> {
+    let mut pairs = Vec::new();
+    for real in tasks.iter().filter(|t| t.cell.is_some()) {
+        let Some(sim) = tasks
+            .iter()
+            .find(|t| t.task == real.task && t.cell.is_none())
+        else {
+            continue;
+        };
+        for r in &real.entries {
+            if let Some(s) = sim.entries.iter().find(|s| s.agent == r.agent) {
+                pairs.push(SimVsReal {
+                    task: real.task.clone(),
+                    agent: r.agent.clone(),
+                    cell: real.cell.clone().expect("filtered"),
+                    sim_start: s.start_iou,
+                    sim: s.gain,
+                    real_start: r.start_iou,
+                    real: r.gain,
+                });
+            }
+        }
+    }
+    pairs
 }
 
 fn entry(agent: &str, rs: &[&TrialRecord]) -> Entry {
@@ -238,4 +318,78 @@ pub fn write(board: &Leaderboard, sources: &[PathBuf], out: &Path) -> Result<Str
     let gifs = html::collect_gifs(sources, out)?;
     put("index.html", &html::page(board, &plots, &gifs))?;
     Ok(md)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::record::{Backend, CellRun, FORMAT_VERSION, Provenance, Timing};
+
+    fn record(agent: &str, trial: usize, start: f64, end: f64, cell: Option<&str>) -> TrialRecord {
+        TrialRecord {
+            format: FORMAT_VERSION,
+            suite: "robot".into(),
+            task: "drape/SmoothCloth-v0".into(),
+            backend: if cell.is_some() {
+                Backend::Real
+            } else {
+                Backend::Sim
+            },
+            cell: cell.map(|c| CellRun {
+                name: c.into(),
+                bag: None,
+            }),
+            agent: agent.into(),
+            agent_name: agent.into(),
+            agent_config: serde_json::json!({}),
+            privileged: false,
+            trial,
+            env_seed: trial as u64,
+            agent_seed: 0,
+            start_iou: start,
+            final_iou: end,
+            start_shape_distance: None,
+            final_shape_distance: None,
+            steps: Vec::new(),
+            timing: Timing::default(),
+            provenance: Provenance::default(),
+        }
+    }
+
+    #[test]
+    fn cell_trials_rank_apart_and_pair_with_the_simulators() {
+        let records = [
+            record("mpc:8", 0, 0.6, 0.7, None),
+            record("mpc:8", 1, 0.6, 0.8, None),
+            record("mpc:8", 0, 0.6, 0.5, Some("bench")),
+            record("mpc:8", 1, 0.6, 0.6, Some("bench")),
+            record("random", 0, 0.6, 0.4, Some("bench")),
+        ];
+        let board = rank(&records, 0);
+        let titles: Vec<String> = board.tasks.iter().map(TaskBoard::title).collect();
+        assert_eq!(
+            titles,
+            [
+                "drape/SmoothCloth-v0",
+                "drape/SmoothCloth-v0 on the robot cell bench"
+            ]
+        );
+        assert_eq!(board.tasks[1].slug(), "SmoothCloth-cell-bench");
+        // random ran only on the cell: no pair
+        assert_eq!(board.sim_vs_real.len(), 1);
+        let p = &board.sim_vs_real[0];
+        assert_eq!((p.agent.as_str(), p.cell.as_str()), ("mpc:8", "bench"));
+        assert!((p.sim.mean - 0.15).abs() < 1e-12 && (p.real.mean + 0.05).abs() < 1e-12);
+        assert_eq!((p.sim.n, p.real.n), (2, 2));
+        let md = to_markdown(&board);
+        assert!(md.contains("## Sim vs real"), "{md}");
+        assert!(
+            md.contains("| drape/SmoothCloth-v0 | mpc:8 | bench | 0.600 | +0.150 ± "),
+            "{md}"
+        );
+        assert!(md.contains("| -0.200 |"), "{md}");
+        // the same trial index on the simulator and on the cell are different trials
+        let keys: std::collections::BTreeSet<TrialKey> = records.iter().map(|r| r.key()).collect();
+        assert_eq!(keys.len(), records.len());
+    }
 }

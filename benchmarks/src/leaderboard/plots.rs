@@ -14,8 +14,8 @@ use crate::error::{BenchError, Result};
 /// A drawn plot: its task, file stem relative to the output folder, caption and SVG text.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Plot {
-    /// The env id.
-    pub task: String,
+    /// The board it belongs to ([`TaskBoard::slug`](super::TaskBoard::slug)).
+    pub board: String,
     /// `plots/<name>` (add `.svg` or `.png`), relative to the output folder.
     pub stem: String,
     /// What it shows, in a sentence.
@@ -39,13 +39,13 @@ pub fn draw(board: &Leaderboard, out: &Path) -> Result<Vec<Plot>> {
     let dir = out.join("plots");
     std::fs::create_dir_all(&dir).map_err(|e| BenchError::io(&dir, e))?;
     let mut plots = Vec::new();
-    let mut save = |task: &str, stem: String, caption: String, chart: Chart| -> Result<()> {
+    let mut save = |board: &str, stem: String, caption: String, chart: Chart| -> Result<()> {
         let figure = Figure::single(chart, SIZE);
         let path = out.join(&stem);
         let failed = |e: FigureError| BenchError::io(&path, std::io::Error::other(e.to_string()));
         let svg = figure.write(&path).map_err(failed)?;
         plots.push(Plot {
-            task: task.to_string(),
+            board: board.to_string(),
             stem,
             caption,
             svg,
@@ -54,8 +54,8 @@ pub fn draw(board: &Leaderboard, out: &Path) -> Result<Vec<Plot>> {
     };
     for t in &board.tasks {
         save(
-            &t.task,
-            format!("plots/{}-iou", short(&t.task)),
+            &t.slug(),
+            format!("plots/{}-iou", t.slug()),
             "Mean IoU with the final goal after each action; the band is the 95 % confidence \
              interval of the mean over the trials (a trial that ended early counts with its \
              final IoU)."
@@ -65,8 +65,8 @@ pub fn draw(board: &Leaderboard, out: &Path) -> Result<Vec<Plot>> {
         for e in t.entries.iter().filter(|e| e.switching.len() > 1) {
             let agent = crate::spec::file_stem(&e.agent);
             save(
-                &t.task,
-                format!("plots/{}-{agent}-switching", short(&t.task)),
+                &t.slug(),
+                format!("plots/{}-{agent}-switching", t.slug()),
                 format!(
                     "{}: how many steps each model planned, per tenth of the episode, summed \
                      over all trials.",
@@ -96,7 +96,7 @@ fn iou_curves(t: &TaskBoard) -> Chart {
         .fold(0.0f64, f64::max);
     let top = ((top * 1.05).min(1.0) * 10.0).ceil() / 10.0;
     let mut chart = Chart::new(
-        format!("{}: IoU over the episode", short(&t.task)),
+        format!("{}: IoU over the episode", t.title()),
         Axis::new("action (0 = start)", 0.0..len as f64),
         Axis::new("IoU with the final goal", 0.0..top.max(0.1)),
     );

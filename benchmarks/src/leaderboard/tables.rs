@@ -64,7 +64,7 @@ pub fn to_markdown(board: &Leaderboard) -> String {
         }
     );
     for t in &board.tasks {
-        let _ = writeln!(md, "## {}\n", t.task);
+        let _ = writeln!(md, "## {}\n", t.title());
         let _ = writeln!(md, "| rank | agent | {} |", COLUMNS.join(" | "));
         let _ = writeln!(md, "|---:|---|{}", "---:|".repeat(COLUMNS.len()));
         for (i, e) in t.entries.iter().enumerate() {
@@ -79,16 +79,64 @@ pub fn to_markdown(board: &Leaderboard) -> String {
         }
         let _ = writeln!(md);
     }
+    if !board.sim_vs_real.is_empty() {
+        let _ = writeln!(
+            md,
+            "## Sim vs real\n\nThe same agent's gain over the start (final − start IoU, mean ± 95 % CI, trials) in the simulator and on a robot cell.\n"
+        );
+        let _ = writeln!(md, "| task | agent | cell | {} |", SIM_VS_REAL.join(" | "));
+        let _ = writeln!(md, "|---|---|---|{}", "---:|".repeat(SIM_VS_REAL.len()));
+        for p in &board.sim_vs_real {
+            let _ = writeln!(
+                md,
+                "| {} | {} | {} | {} |",
+                p.task,
+                p.agent,
+                p.cell,
+                sim_vs_real_cells(p).join(" | ")
+            );
+        }
+        let _ = writeln!(md);
+    }
     if !board.provenance.is_empty() {
         let _ = writeln!(md, "Records from: {}.", board.provenance.join("; "));
     }
     md
 }
 
+/// Column names of the sim-vs-real table (after task, agent and cell).
+pub(super) const SIM_VS_REAL: [&str; 5] = [
+    "sim start IoU",
+    "sim gain",
+    "real start IoU",
+    "real gain",
+    "real − sim gain",
+];
+
+/// A gain as `+0.012 ± 0.034 (n = 5)`.
+fn gain(s: &super::Summary) -> String {
+    if s.ci95.is_finite() {
+        format!("{:+.3} ± {:.3} (n = {})", s.mean, s.ci95, s.n)
+    } else {
+        format!("{:+.3} (n = {})", s.mean, s.n)
+    }
+}
+
+/// The cells of a sim-vs-real row under [`SIM_VS_REAL`].
+pub(super) fn sim_vs_real_cells(p: &super::SimVsReal) -> [String; 5] {
+    [
+        format!("{:.3}", p.sim_start),
+        gain(&p.sim),
+        format!("{:.3}", p.real_start),
+        gain(&p.real),
+        format!("{:+.3}", p.real.mean - p.sim.mean),
+    ]
+}
+
 /// One row per (task, agent).
 pub fn to_csv(board: &Leaderboard) -> String {
     let mut csv = String::from(
-        "task,rank,agent,privileged,trials,final_iou_mean,final_iou_std,final_iou_ci95,shape_distance_mean,start_iou_mean,gain_mean,gain_ci95,stay_fraction\n",
+        "task,cell,rank,agent,privileged,trials,final_iou_mean,final_iou_std,final_iou_ci95,shape_distance_mean,start_iou_mean,gain_mean,gain_ci95,stay_fraction\n",
     );
     for t in &board.tasks {
         for (i, e) in t.entries.iter().enumerate() {
@@ -108,8 +156,9 @@ pub fn to_csv(board: &Leaderboard) -> String {
             };
             let _ = writeln!(
                 csv,
-                "{},{},\"{}\",{},{},{:.6},{:.6},{ci},{shape},{:.6},{:.6},{gain_ci},{:.6}",
+                "{},{},{},\"{}\",{},{},{:.6},{:.6},{ci},{shape},{:.6},{:.6},{gain_ci},{:.6}",
                 t.task,
+                t.cell.as_deref().unwrap_or(""),
                 i + 1,
                 e.agent,
                 e.privileged,
