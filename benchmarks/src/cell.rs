@@ -8,7 +8,6 @@
 //! [`CellTrials`]; this crate knows nothing of ROS 2.
 
 use std::collections::VecDeque;
-use std::fs::OpenOptions;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -18,8 +17,8 @@ use drape_envs::PickPullEnv;
 use crate::error::{BenchError, Result};
 use crate::record::{Backend, CellRun};
 use crate::runner::{
-    RunSummary, Shard, TrialResult, Unit, append, provenance, read_keys_repairing, seeds_of,
-    to_record,
+    RunSummary, Shard, TrialResult, Unit, append, key, open_for_append, provenance,
+    read_keys_repairing, seeds_of, to_record,
 };
 use crate::spec::{AgentContext, AgentSpec};
 
@@ -104,23 +103,10 @@ pub fn run_cell<E: PickPullEnv + ?Sized>(
         })
         .collect();
     let planned = units.len();
-    units.retain(|u| {
-        let key = crate::record::TrialKey {
-            suite: options.suite.clone(),
-            task: u.task.clone(),
-            cell: Some(options.cell.clone()),
-            agent: u.agent.to_string(),
-            trial: u.trial,
-        };
-        !done.contains(&key)
-    });
+    units.retain(|u| !done.contains(&key(&options.suite, u, Some(&options.cell))));
     let todo: VecDeque<Unit> = units.into();
     let (skipped, total) = (planned - todo.len(), todo.len());
-    let mut file = OpenOptions::new()
-        .create(true)
-        .append(true)
-        .open(&path)
-        .map_err(|e| BenchError::io(&path, e))?;
+    let mut file = open_for_append(&path)?;
     let provenance = provenance();
     let mut agents = std::collections::HashMap::new();
     let mut ran = 0;

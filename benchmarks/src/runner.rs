@@ -140,14 +140,10 @@ pub fn run(
     let planned = units.len();
     let todo: VecDeque<Unit> = units
         .into_iter()
-        .filter(|u| !done.contains(&key(&options.suite.name, u)))
+        .filter(|u| !done.contains(&key(&options.suite.name, u, None)))
         .collect();
     let (skipped, total) = (planned - todo.len(), todo.len());
-    let mut file = OpenOptions::new()
-        .create(true)
-        .append(true)
-        .open(&path)
-        .map_err(|e| BenchError::io(&path, e))?;
+    let mut file = open_for_append(&path)?;
     let queue = Arc::new(Mutex::new(todo));
     let provenance = provenance();
     let (tx, rx) = mpsc::channel::<Result<TrialResult>>();
@@ -229,11 +225,12 @@ fn plan(options: &RunOptions) -> Result<Vec<Unit>> {
         .collect())
 }
 
-fn key(suite: &str, u: &Unit) -> TrialKey {
+/// The key of unit `u` of `suite` on the simulator (`cell` `None`) or a robot cell.
+pub(crate) fn key(suite: &str, u: &Unit, cell: Option<&str>) -> TrialKey {
     TrialKey {
         suite: suite.into(),
         task: u.task.clone(),
-        cell: None,
+        cell: cell.map(str::to_string),
         agent: u.agent.to_string(),
         trial: u.trial,
     }
@@ -385,6 +382,15 @@ pub(crate) fn to_record(
         timing,
         provenance,
     }
+}
+
+/// The results file, opened to append records (created if missing).
+pub(crate) fn open_for_append(path: &Path) -> Result<File> {
+    OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(path)
+        .map_err(|e| BenchError::io(path, e))
 }
 
 pub(crate) fn append(file: &mut File, path: &Path, record: &TrialRecord) -> Result<()> {
