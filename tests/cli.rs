@@ -510,6 +510,16 @@ fn a_rerun_reproduces_the_kept_records_bit_for_bit() {
     );
     let fresh = drape_bench::runner::read_records(&out.join("results.jsonl")).unwrap();
     assert_eq!(fresh.len(), 4);
+    // The encoder's float kernels are chosen by the CPU's SIMD instruction set, so latents
+    // (and the costs made of them) are bit-identical only on the same kind of CPU; elsewhere
+    // they agree to float precision and everything the agent did must still be identical.
+    let same_cpu = kept[0].provenance.machine == fresh[0].provenance.machine;
+    if !same_cpu {
+        eprintln!(
+            "records kept on {}, rerun on {}: latents compared to 1e-5",
+            kept[0].provenance.machine, fresh[0].provenance.machine
+        );
+    }
     for r in &fresh {
         let old = kept
             .iter()
@@ -535,7 +545,12 @@ fn a_rerun_reproduces_the_kept_records_bit_for_bit() {
             );
             let (now, then) = (now.as_object().unwrap(), then.as_object().unwrap());
             for (key, value) in then {
-                assert_eq!(now.get(key), Some(value), "{what}, step {t}: {key} differs");
+                let got = now.get(key);
+                if same_cpu || !LATENT_FIELDS.contains(&key.as_str()) {
+                    assert_eq!(got, Some(value), "{what}, step {t}: {key} differs");
+                } else {
+                    assert_close(got.unwrap(), value, &format!("{what}, step {t}: {key}"));
+                }
             }
             // the trace fields added after these records were made (the zero action's costs)
             for key in now.keys().filter(|k| !then.contains_key(*k)) {
@@ -547,6 +562,37 @@ fn a_rerun_reproduces_the_kept_records_bit_for_bit() {
         }
     }
     std::fs::remove_dir_all(&out).unwrap();
+}
+
+/// The trace fields made of latents (floats from the encoder and the forward model).
+const LATENT_FIELDS: [&str; 7] = [
+    "distance",
+    "selector_value",
+    "hold_cost",
+    "best_cost",
+    "prediction_error",
+    "predicted",
+    "actual",
+];
+
+/// Two JSON numbers (or arrays of them, or nulls) agree to 1e-5 (relative beyond 1).
+fn assert_close(a: &serde_json::Value, b: &serde_json::Value, what: &str) {
+    match (a, b) {
+        (serde_json::Value::Array(x), serde_json::Value::Array(y)) => {
+            assert_eq!(x.len(), y.len(), "{what}: lengths");
+            for (p, q) in x.iter().zip(y) {
+                assert_close(p, q, what);
+            }
+        }
+        (serde_json::Value::Number(x), serde_json::Value::Number(y)) => {
+            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+            assert!(
+                (x - y).abs() <= 1e-5 * x.abs().max(y.abs()).max(1.0),
+                "{what}: {x} vs {y}"
+            );
+        }
+        _ => assert_eq!(a, b, "{what}"),
+    }
 }
 
 #[test]

@@ -150,6 +150,29 @@ fn mpc_on_the_simulated_cell_matches_the_simulator_and_ranks_next_to_it() {
         "the goal is the task's"
     );
 
+    // a goal captured from the cell: what lies on the table now, as the env observes it
+    let goal_dir = dir.join("goal");
+    let out = drape()
+        .args(["robot", "capture-goal", "--cell"])
+        .arg(&config_path)
+        .args(["--domain-id", &d, "--out"])
+        .arg(&goal_dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let (goal, meta) = drape_sim2real::goal::load_goal(&goal_dir).unwrap();
+    assert_eq!((meta.cell.as_str(), meta.image_size), ("sim", 64));
+    assert_eq!(goal.mask_area(), meta.mask_area);
+    let last = real.last().unwrap();
+    assert!(
+        iou(&goal.mask, &last.mask) > 0.9,
+        "the captured goal is the scene the episode left"
+    );
+
     // the same trial in the simulator, and both in one leaderboard
     let status = drape()
         .args(["bench", "--suite", "short", "--tasks", "SmoothCloth"])
