@@ -39,7 +39,12 @@ fn drape() -> Command {
     Command::new(env!("CARGO_BIN_EXE_drape"))
 }
 
-/// A DDS domain per test (two tests of this binary may run at once).
+/// The tests of this file run one at a time: each runs a cell and an agent process (two busy
+/// processes on a 2-core machine), and with four the DDS discovery between a pair was seen to
+/// fail within its 40 s bound.
+static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+/// A DDS domain per test.
 fn domain(offset: u32) -> String {
     (std::process::id() % 100 * 2 + 15 + offset).to_string()
 }
@@ -93,6 +98,7 @@ fn robot_run(config: &Path, domain: &str, agents: &str, trials: &str, out: &Path
 
 #[test]
 fn mpc_on_the_simulated_cell_matches_the_simulator_and_ranks_next_to_it() {
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let config_path = root().join("sim2real/config/sim.toml");
     let config = RealConfig::from_toml(&std::fs::read_to_string(&config_path).unwrap()).unwrap();
     let d = domain(0);
@@ -217,10 +223,28 @@ fn mpc_on_the_simulated_cell_matches_the_simulator_and_ranks_next_to_it() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// Waits until `out/results.jsonl` holds `n` records (at most `limit`).
-fn wait_for_records(out: &Path, n: usize, limit: Duration) {
+/// Everything `child` wrote to its (piped) stderr, once it has ended.
+fn stderr_of(child: &mut Child) -> String {
+    let mut err = String::new();
+    for line in BufReader::new(child.stderr.take().unwrap()).lines() {
+        err.push_str(&line.unwrap());
+        err.push('\n');
+    }
+    err
+}
+
+/// Waits until `out/results.jsonl` holds `n` records (at most `limit`), failing at once with
+/// its stderr if `run` ends first.
+fn wait_for_records(run: &mut Child, out: &Path, n: usize, limit: Duration) {
     let start = Instant::now();
     while records(out).len() < n {
+        if let Some(status) = run.try_wait().unwrap() {
+            panic!(
+                "the run ended ({status}) with {} records: {}",
+                records(out).len(),
+                stderr_of(run)
+            );
+        }
         assert!(start.elapsed() < limit, "no {n} records within {limit:?}");
         std::thread::sleep(Duration::from_millis(200));
     }
@@ -250,11 +274,12 @@ fn bags_read_back(out: &Path, config: &RealConfig) -> usize {
 
 #[test]
 fn ctrl_c_stops_between_actions_and_a_dead_cell_is_a_timeout_naming_its_topic() {
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     // the simulated cell with short time limits, so a dead cell is noticed in seconds
     let text = std::fs::read_to_string(root().join("sim2real/config/sim.toml"))
         .unwrap()
-        .replace("motion_slack = 90.0", "motion_slack = 15.0")
-        .replace("image = 20.0", "image = 5.0");
+        .replace("motion_slack = 90.0", "motion_slack = 30.0")
+        .replace("image = 20.0", "image = 10.0");
     let dir = std::env::temp_dir().join(format!("drape-robot-stop-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
@@ -271,7 +296,7 @@ fn ctrl_c_stops_between_actions_and_a_dead_cell_is_a_timeout_naming_its_topic() 
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    wait_for_records(&out, 1, Duration::from_secs(240));
+    wait_for_records(&mut run, &out, 1, Duration::from_secs(240));
     let pid = run.id().to_string();
     assert!(
         Command::new("kill")
@@ -281,11 +306,7 @@ fn ctrl_c_stops_between_actions_and_a_dead_cell_is_a_timeout_naming_its_topic() 
             .success()
     );
     let status = run.wait().unwrap();
-    let mut err = String::new();
-    for line in BufReader::new(run.stderr.take().unwrap()).lines() {
-        err.push_str(&line.unwrap());
-        err.push('\n');
-    }
+    let err = stderr_of(&mut run);
     assert_eq!(status.code(), Some(130), "{err}");
     assert!(err.contains("stopped on request"), "{err}");
     let kept = records(&out);
@@ -315,14 +336,10 @@ fn ctrl_c_stops_between_actions_and_a_dead_cell_is_a_timeout_naming_its_topic() 
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    wait_for_records(&out, 4, Duration::from_secs(120));
+    wait_for_records(&mut run, &out, 4, Duration::from_secs(240));
     drop(cell);
     let status = run.wait().unwrap();
-    let mut err = String::new();
-    for line in BufReader::new(run.stderr.take().unwrap()).lines() {
-        err.push_str(&line.unwrap());
-        err.push('\n');
-    }
+    let err = stderr_of(&mut run);
     assert!(!status.success());
     let t = &config.topics;
     assert!(

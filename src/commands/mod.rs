@@ -9,6 +9,7 @@ pub mod oracle;
 pub mod perf;
 pub mod perf_dynamics;
 pub mod perf_model;
+pub mod perf_model_profile;
 pub mod perf_planner;
 pub mod perf_profile;
 pub mod perf_stability;

@@ -39,6 +39,10 @@ pub struct PerfModelArgs {
     /// cpu or cuda.
     #[arg(long, default_value = "cpu")]
     pub device: DeviceKind,
+    /// Also time the phases of a step (forward, backward, optimizer) and each encoder layer's
+    /// forward and forward + backward with its GFLOP/s: where the time goes.
+    #[arg(long)]
+    pub profile: bool,
     /// Write the numbers as JSON to this file.
     #[arg(long)]
     pub json: Option<PathBuf>,
@@ -98,9 +102,13 @@ pub fn run(args: &PerfModelArgs) -> Result<()> {
         b as f64 / step_s,
         enc_ms
     );
+    let profile = args.profile.then(|| {
+        super::perf_model_profile::profile(&config, &batch, &device, &ad, args.steps)
+    });
     if let Some(p) = &args.json {
         let j = json!({"framework": "burn-flex", "batch": b, "channels": c, "width": args.width,
-            "step_s": step_s, "samples_per_s": b as f64 / step_s, "encode_ms": enc_ms, "threads": threads});
+            "step_s": step_s, "samples_per_s": b as f64 / step_s, "encode_ms": enc_ms, "threads": threads,
+            "profile": profile});
         std::fs::write(p, serde_json::to_string_pretty(&j)?)?;
     }
     Ok(())
