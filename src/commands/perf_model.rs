@@ -102,9 +102,9 @@ pub fn run(args: &PerfModelArgs) -> Result<()> {
         b as f64 / step_s,
         enc_ms
     );
-    let profile = args.profile.then(|| {
-        super::perf_model_profile::profile(&config, &batch, &device, &ad, args.steps)
-    });
+    let profile = args
+        .profile
+        .then(|| super::perf_model_profile::profile(&config, &batch, &device, &ad, args.steps));
     if let Some(p) = &args.json {
         let j = json!({"framework": "burn-flex", "batch": b, "channels": c, "width": args.width,
             "step_s": step_s, "samples_per_s": b as f64 / step_s, "encode_ms": enc_ms, "threads": threads,

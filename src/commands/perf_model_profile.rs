@@ -87,9 +87,14 @@ fn layers(config: &TrainConfig, rows: usize, device: &Device, ad: &Device, runs:
         let forward = median_s(runs, || {
             let _ = valid.forward(x.clone()).into_data();
         });
+        // as in the step: the images need no gradient, every later layer's input does
         let forward_backward = median_s(runs, || {
-            let y = conv.forward(x_ad.clone().require_grad());
-            let _ = y.sum().backward();
+            let x = if i == 0 {
+                x_ad.clone()
+            } else {
+                x_ad.clone().require_grad()
+            };
+            let _ = conv.forward(x).sum().backward();
         });
         out.push(json!({
             "layer": format!("conv{}", i + 1),
@@ -129,11 +134,7 @@ pub fn profile(
         ("optimizer (Adam, clipping)", "optimizer_s"),
     ] {
         let s = p[key].as_f64().unwrap_or(f64::NAN);
-        println!(
-            "{name:<34}{:>10.1}{:>8.0} %",
-            s * 1e3,
-            100.0 * s / step
-        );
+        println!("{name:<34}{:>10.1}{:>8.0} %", s * 1e3, 100.0 * s / step);
     }
     println!(
         "\n{:<8}{:>22}{:>9}{:>11}{:>10}{:>14}{:>10}",
@@ -157,6 +158,8 @@ pub fn profile(
             r["forward_backward_gflops"].as_f64().unwrap_or(0.0),
         );
     }
-    println!("(forward + backward counts 3× the forward's work: one product forward, two backward)");
+    println!(
+        "(forward + backward counts 3× the forward's work: one product forward, two backward; conv1 needs no input gradient, so its work is 2×: its GFLOP/s there is understated by a third)"
+    );
     json!({"phases": p, "layers": l})
 }
