@@ -364,7 +364,10 @@ impl RealEnv {
         self.recorder = Some(Recorder::start(&self.options.bag_dir, &self.config.topics)?);
         let wait =
             Duration::from_secs_f64(self.config.timeouts.image + self.config.timeouts.motion_slack);
-        // statuses from before a scene reset describe the old scene: wait for a newer one
+        // statuses from before a scene reset describe the old scene: wait for a newer one. (An
+        // idle status the cell sends in the moment between the request's send and its receipt
+        // also passes; the frames observed are stamped after it, so they come after the reset,
+        // and the arm is parked either side of it. An acknowledgement message would close this.)
         let mut after = Time::default();
         if let (Some(seed), Some(reset_pub), Some(topic)) =
             (seed, &self.reset_pub, &self.config.topics.scene_reset)

@@ -107,9 +107,25 @@ fn the_gripper_acts_only_at_rest_on_the_grasp_and_release_poses() {
     assert_eq!(
         names,
         [
-            "start", "approach", "grasp", "lift", "transfer", "place", "retreat"
+            "start", "approach", "grasp", "lift", "transfer", "place", "retreat", "park"
         ]
     );
+    // the arm ends the motion parked, out of the camera's crop
+    let park = c.motion.park.expect("example.toml parks the arm");
+    assert_eq!(t.samples.last().unwrap().position, park);
+    let mut unparked = c.clone();
+    unparked.motion.park = None;
+    let t = pick_and_place(
+        [0.5, 0.0, 0.4],
+        pick,
+        place,
+        0.05,
+        &unparked.motion,
+        &unparked.gripper,
+        &Envelope::new(unparked.workspace),
+    )
+    .unwrap();
+    assert_eq!(t.waypoints.last().unwrap().name, "retreat");
 }
 
 #[test]
