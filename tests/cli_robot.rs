@@ -73,6 +73,16 @@ impl Drop for Cell {
     }
 }
 
+/// Runs `command` to its end and asserts it succeeded, showing its stderr if not.
+fn succeed(command: &mut Command) {
+    let out = command.output().unwrap();
+    assert!(
+        out.status.success(),
+        "{command:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
 fn records(out: &Path) -> Vec<TrialRecord> {
     drape_bench::runner::read_records(&out.join("results.jsonl")).unwrap()
 }
@@ -107,15 +117,8 @@ fn mpc_on_the_simulated_cell_matches_the_simulator_and_ranks_next_to_it() {
     let _ = std::fs::remove_dir_all(&dir);
     let (real_out, sim_out) = (dir.join("robot"), dir.join("sim"));
     let started = Instant::now();
-    let out = robot_run(&config_path, &d, "mpc:8", "1", &real_out)
-        .output()
-        .unwrap();
+    succeed(&mut robot_run(&config_path, &d, "mpc:8", "1", &real_out));
     let run_s = started.elapsed().as_secs_f64();
-    assert!(
-        out.status.success(),
-        "drape robot run failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     let recs = records(&real_out);
     assert_eq!(recs.len(), 1, "one trial");
     let rec = &recs[0];
@@ -158,17 +161,12 @@ fn mpc_on_the_simulated_cell_matches_the_simulator_and_ranks_next_to_it() {
 
     // a goal captured from the cell: what lies on the table now, as the env observes it
     let goal_dir = dir.join("goal");
-    let out = drape()
-        .args(["robot", "capture-goal", "--cell"])
-        .arg(&config_path)
-        .args(["--domain-id", &d, "--out"])
-        .arg(&goal_dir)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    succeed(
+        drape()
+            .args(["robot", "capture-goal", "--cell"])
+            .arg(&config_path)
+            .args(["--domain-id", &d, "--out"])
+            .arg(&goal_dir),
     );
     let (goal, meta) = drape_sim2real::goal::load_goal(&goal_dir).unwrap();
     assert_eq!((meta.cell.as_str(), meta.image_size), ("sim", 64));
@@ -197,17 +195,12 @@ fn mpc_on_the_simulated_cell_matches_the_simulator_and_ranks_next_to_it() {
         "the same start, seen by two cameras"
     );
     let board = dir.join("board");
-    let out = drape()
-        .arg("leaderboard")
-        .args([&sim_out, &real_out])
-        .arg("--out")
-        .arg(&board)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    succeed(
+        drape()
+            .arg("leaderboard")
+            .args([&sim_out, &real_out])
+            .arg("--out")
+            .arg(&board),
     );
     let md = std::fs::read_to_string(board.join("leaderboard.md")).unwrap();
     assert!(
