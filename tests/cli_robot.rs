@@ -1,7 +1,8 @@
 //! `drape robot run` end to end over loopback DDS, as a user runs it: `drape sim-robot` in one
 #![cfg(feature = "robot")]
 //! process, the agents in another.
-//! - mpc:8 with the shipped model plays 3 actions on the simulated cell; each observation
+//! - random, then mpc:8 with the shipped model play 3 actions each on the simulated cell from
+//!   the same start (the cell lays it out again); each of mpc:8's observations
 //!   (recomputed from the episode's bag) matches the direct simulator's after the same actions
 //!   from the same start within [`MASK_IOU_BOUND`], and the record ranks next to `drape bench`'s
 //!   in a sim-vs-real table;
@@ -117,11 +118,24 @@ fn mpc_on_the_simulated_cell_matches_the_simulator_and_ranks_next_to_it() {
     let _ = std::fs::remove_dir_all(&dir);
     let (real_out, sim_out) = (dir.join("robot"), dir.join("sim"));
     let started = Instant::now();
-    succeed(&mut robot_run(&config_path, &d, "mpc:8", "1", &real_out));
+    succeed(&mut robot_run(
+        &config_path,
+        &d,
+        "random,mpc:8",
+        "1",
+        &real_out,
+    ));
     let run_s = started.elapsed().as_secs_f64();
     let recs = records(&real_out);
-    assert_eq!(recs.len(), 1, "one trial");
-    let rec = &recs[0];
+    assert_eq!(recs.len(), 2, "one trial of each agent");
+    // the cell laid out trial 0's start for each agent: the same start
+    assert!(
+        (recs[0].start_iou - recs[1].start_iou).abs() < 1e-9,
+        "both agents' trial 0 start from the same scene: {} vs {}",
+        recs[0].start_iou,
+        recs[1].start_iou
+    );
+    let rec = recs.iter().find(|r| r.agent == "mpc:8").unwrap();
     assert_eq!(rec.backend, Backend::Real);
     assert_eq!(rec.task, "drape/SmoothCloth-v0");
     assert_eq!(rec.steps.len(), 3);
@@ -334,9 +348,15 @@ fn ctrl_c_stops_between_actions_and_a_dead_cell_is_a_timeout_naming_its_topic() 
     let status = run.wait().unwrap();
     let err = stderr_of(&mut run);
     assert!(!status.success());
+    // whichever wait the cell died in (a motion's status, a frame, a reset's answer), it names
+    // the topic
     let t = &config.topics;
+    let ready = t.scene_ready.as_deref().unwrap();
     assert!(
-        err.contains("within") && (err.contains(&t.status) || err.contains(&t.color)),
+        err.contains("within")
+            && [t.status.as_str(), t.color.as_str(), ready]
+                .iter()
+                .any(|topic| err.contains(topic)),
         "{err}"
     );
     let after = records(&out);

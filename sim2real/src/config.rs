@@ -30,6 +30,10 @@ pub struct Topics {
     /// Leave it out for a real cell, whose operator resets the scene between episodes.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub scene_reset: Option<String>,
+    /// The simulated cell's answer to a scene reset (`drape_msgs/SceneReset`, cell → agent: the
+    /// request's seed, stamped when the new start is laid out); given with `scene_reset`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scene_ready: Option<String>,
 }
 
 /// Where the camera intrinsics come from.
@@ -271,6 +275,11 @@ impl RealConfig {
         self.base_t_tag
             .pose()
             .map_err(|e| RealError::Config(format!("base_t_tag: {e}")))?;
+        if self.topics.scene_reset.is_some() != self.topics.scene_ready.is_some() {
+            return Err(RealError::Config(
+                "topics.scene_reset and topics.scene_ready go together (a simulated cell has both, a real cell neither)".into(),
+            ));
+        }
         if let Some(park) = self.motion.park {
             crate::safety::Envelope::new(self.workspace)
                 .check(park)

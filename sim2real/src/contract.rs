@@ -117,8 +117,16 @@ pub const SCENE_RESET: TopicContract = TopicContract {
     required: false,
 };
 
+/// A simulated cell's answer to a scene reset: the request's seed, stamped when laid out.
+pub const SCENE_READY: TopicContract = TopicContract {
+    key: "scene_ready",
+    publisher: Side::Robot,
+    subscriber: Side::Env,
+    ..SCENE_RESET
+};
+
 /// Every topic of the contract, in the table's order.
-pub const CONTRACT: [TopicContract; 8] = [
+pub const CONTRACT: [TopicContract; 9] = [
     COLOR,
     DEPTH,
     CAMERA_INFO,
@@ -127,6 +135,7 @@ pub const CONTRACT: [TopicContract; 8] = [
     MOTION,
     STATUS,
     SCENE_RESET,
+    SCENE_READY,
 ];
 
 impl TopicContract {
@@ -141,6 +150,7 @@ impl TopicContract {
             "motion" => &topics.motion,
             "status" => &topics.status,
             "scene_reset" => return topics.scene_reset.as_deref(),
+            "scene_ready" => return topics.scene_ready.as_deref(),
             other => unreachable!("no topic key {other}"),
         })
     }

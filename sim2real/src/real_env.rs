@@ -120,6 +120,7 @@ pub struct RealEnv {
     gripper_pub: Publisher<GripperCommand>,
     motion_pub: Publisher<MotionEnd>,
     reset_pub: Option<Publisher<SceneReset>>,
+    ready_sub: Option<Subscription<SceneReset>>,
     status_sub: Subscription<RobotStatus>,
     recorder: Option<Recorder>,
     last_bag: Option<PathBuf>,
@@ -170,6 +171,11 @@ impl RealEnv {
             .as_ref()
             .map(|topic| link.publisher(topic, contract::SCENE_RESET.qos))
             .transpose()?;
+        let ready_sub = t
+            .scene_ready
+            .as_ref()
+            .map(|topic| link.subscription(topic, contract::SCENE_READY.qos))
+            .transpose()?;
         Ok(Self {
             pull: options.scene.spec().pull,
             envelope: Envelope::new(config.workspace),
@@ -181,6 +187,7 @@ impl RealEnv {
             gripper_pub,
             motion_pub,
             reset_pub,
+            ready_sub,
             status_sub,
             recorder: None,
             last_bag: None,
@@ -263,6 +270,31 @@ impl RealEnv {
                     topic,
                     waited_s: start.elapsed().as_secs_f64(),
                     hint: "is the robot node running on the same ROS_DOMAIN_ID and does it publish its status? raise timeouts.motion_slack for a slow robot".into(),
+                });
+            }
+            std::thread::sleep(Duration::from_millis(2));
+        }
+    }
+
+    /// Waits at most `timeout` for the simulated cell's answer to the scene reset of `seed`
+    /// requested at `requested`; returns its stamp.
+    fn wait_ready(&mut self, seed: u64, requested: Time, timeout: Duration) -> Result<Time> {
+        let (Some(sub), Some(topic)) = (&self.ready_sub, &self.config.topics.scene_ready) else {
+            return Ok(requested);
+        };
+        let start = Instant::now();
+        loop {
+            for m in drain(sub, topic)? {
+                if m.seed == seed && m.header.stamp >= requested {
+                    return Ok(m.header.stamp);
+                }
+            }
+            if start.elapsed() >= timeout {
+                return Err(RealError::Timeout {
+                    what: format!("answer to the scene reset of seed {seed}"),
+                    topic: topic.clone(),
+                    waited_s: start.elapsed().as_secs_f64(),
+                    hint: "is the simulated cell running on the same ROS_DOMAIN_ID, with the same topics.scene_reset and topics.scene_ready?".into(),
                 });
             }
             std::thread::sleep(Duration::from_millis(2));
@@ -364,10 +396,8 @@ impl RealEnv {
         self.recorder = Some(Recorder::start(&self.options.bag_dir, &self.config.topics)?);
         let wait =
             Duration::from_secs_f64(self.config.timeouts.image + self.config.timeouts.motion_slack);
-        // statuses from before a scene reset describe the old scene: wait for a newer one. (An
-        // idle status the cell sends in the moment between the request's send and its receipt
-        // also passes; the frames observed are stamped after it, so they come after the reset,
-        // and the arm is parked either side of it. An acknowledgement message would close this.)
+        // statuses from before a scene reset describe the old scene: wait for the cell's answer
+        // to this request, then for a status no older than it
         let mut after = Time::default();
         if let (Some(seed), Some(reset_pub), Some(topic)) =
             (seed, &self.reset_pub, &self.config.topics.scene_reset)
@@ -381,6 +411,7 @@ impl RealEnv {
                 seed,
             };
             publish(reset_pub, topic, request)?;
+            after = self.wait_ready(seed, after, wait)?;
         }
         let status = self.wait_status(wait, "an idle status (done = true)", |s| {
             s.done && s.header.stamp >= after

@@ -481,6 +481,11 @@ impl SimRobot {
             .as_ref()
             .map(|topic| link.subscription::<SceneReset>(topic, contract::SCENE_RESET.qos))
             .transpose()?;
+        let ready_pub = t
+            .scene_ready
+            .as_ref()
+            .map(|topic| link.publisher::<SceneReset>(topic, contract::SCENE_READY.qos))
+            .transpose()?;
         let start = Instant::now();
         let mut report = ServeReport::default();
         let mut targets: VecDeque<PoseStamped> = VecDeque::new();
@@ -544,6 +549,16 @@ impl SimRobot {
                         &t.status,
                         self.status(stamp, last_motion, last_targets, true, false),
                     )?;
+                    if let (Some(p), Some(topic)) = (&ready_pub, &t.scene_ready) {
+                        let ready = SceneReset {
+                            header: Header {
+                                stamp,
+                                frame_id: String::new(),
+                            },
+                            seed: request.seed,
+                        };
+                        publish(p, topic, ready)?;
+                    }
                     next_frame = Instant::now() + self.options.frame_period;
                     continue;
                 }
