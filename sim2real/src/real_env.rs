@@ -143,7 +143,7 @@ impl std::fmt::Debug for RealEnv {
 }
 
 /// The end effector pointing straight down: 180° about x, `(x, y, z, w) = (1, 0, 0, 0)`.
-const DOWN: Quaternion = Quaternion {
+pub const DOWN: Quaternion = Quaternion {
     x: 1.0,
     y: 0.0,
     z: 0.0,
@@ -276,14 +276,28 @@ impl RealEnv {
         }
     }
 
-    /// Waits at most `timeout` for the simulated cell's answer to the scene reset of `seed`
-    /// requested at `requested`; returns its stamp.
-    fn wait_ready(&mut self, seed: u64, requested: Time, timeout: Duration) -> Result<Time> {
+    /// Sends the scene reset `request` and waits at most `timeout` for the simulated cell's
+    /// answer; returns its stamp. The request is sent again each second until answered (a
+    /// request lost before the cell's subscription matched is not lost for good); the cell
+    /// lays out one start per request stamp.
+    fn wait_ready(&self, request: &SceneReset, timeout: Duration) -> Result<Time> {
+        let (Some(reset_pub), Some(reset_topic)) =
+            (&self.reset_pub, &self.config.topics.scene_reset)
+        else {
+            return Ok(request.header.stamp);
+        };
+        let (seed, requested) = (request.seed, request.header.stamp);
         let (Some(sub), Some(topic)) = (&self.ready_sub, &self.config.topics.scene_ready) else {
+            publish(reset_pub, reset_topic, request.clone())?;
             return Ok(requested);
         };
         let start = Instant::now();
+        let mut sent: Option<Instant> = None;
         loop {
+            if sent.is_none_or(|t| t.elapsed() >= Duration::from_secs(1)) {
+                publish(reset_pub, reset_topic, request.clone())?;
+                sent = Some(Instant::now());
+            }
             for m in drain(sub, topic)? {
                 if m.seed == seed && m.header.stamp >= requested {
                     return Ok(m.header.stamp);
@@ -399,9 +413,7 @@ impl RealEnv {
         // statuses from before a scene reset describe the old scene: wait for the cell's answer
         // to this request, then for a status no older than it
         let mut after = Time::default();
-        if let (Some(seed), Some(reset_pub), Some(topic)) =
-            (seed, &self.reset_pub, &self.config.topics.scene_reset)
-        {
+        if let (Some(seed), true) = (seed, self.reset_pub.is_some()) {
             after = now();
             let request = SceneReset {
                 header: Header {
@@ -410,8 +422,7 @@ impl RealEnv {
                 },
                 seed,
             };
-            publish(reset_pub, topic, request)?;
-            after = self.wait_ready(seed, after, wait)?;
+            after = self.wait_ready(&request, wait)?;
         }
         let status = self.wait_status(wait, "an idle status (done = true)", |s| {
             s.done && s.header.stamp >= after

@@ -21,7 +21,8 @@
 //! during motions too; whenever it has nothing to execute the node also publishes its status
 //! (`done` is false while a motion's targets are still arriving). A `SceneReset` request on
 //! `topics.scene_reset` lays out the start of its seed, drops any motion under way, and is
-//! answered by a frame and a done status stamped after the request.
+//! answered by a frame, a done status and a `SceneReset` on `topics.scene_ready` (the request's
+//! seed), all with one stamp after the request.
 //!
 //! Everything is bounded: [`SimRobot::serve`] returns after [`SimRobotOptions::run_for`] or when
 //! its stop flag is set.
@@ -282,12 +283,7 @@ impl SimRobot {
                         y: s.position[1],
                         z: s.position[2],
                     },
-                    orientation: crate::msgs::Quaternion {
-                        x: 1.0,
-                        y: 0.0,
-                        z: 0.0,
-                        w: 0.0,
-                    },
+                    orientation: crate::real_env::DOWN,
                 },
             };
             self.execute_target(&target, s.t - last_t);
@@ -494,6 +490,8 @@ impl SimRobot {
         let (mut received, mut executed_motion, mut last_stamp) = (0u64, 0u32, None::<Time>);
         let (mut last_motion, mut last_targets, mut grasped) = (0u32, 0u32, false);
         let mut end_seen_at: Option<Instant> = None;
+        // the stamp of the last scene reset's request, and of its answer
+        let (mut last_reset, mut last_reset_done) = (None::<Time>, Time::default());
         let mut next_frame = Instant::now();
         let publish_frame = |robot: &mut Self, report: &mut ServeReport| -> Result<Time> {
             let frame = robot.frame();
@@ -535,7 +533,22 @@ impl SimRobot {
             ends.extend(drain(&motion_sub, &t.motion)?);
             if let (Some(sub), Some(topic)) = (&reset_sub, &t.scene_reset) {
                 // a reset drops whatever motion was under way and starts the episode afresh
+                // a request sent again (same stamp) is answered again but laid out once
                 if let Some(request) = drain(sub, topic)?.pop() {
+                    if last_reset == Some(request.header.stamp) {
+                        if let (Some(p), Some(topic)) = (&ready_pub, &t.scene_ready) {
+                            let ready = SceneReset {
+                                header: Header {
+                                    stamp: last_reset_done,
+                                    frame_id: String::new(),
+                                },
+                                seed: request.seed,
+                            };
+                            publish(p, topic, ready)?;
+                        }
+                        continue;
+                    }
+                    last_reset = Some(request.header.stamp);
                     self.reset_scene(request.seed)?;
                     report.resets += 1;
                     targets.clear();
@@ -544,6 +557,7 @@ impl SimRobot {
                     (executed_motion, last_stamp, grasped) = (0, None, false);
                     end_seen_at = None;
                     let stamp = publish_frame(&mut self, &mut report)?;
+                    last_reset_done = stamp;
                     publish(
                         &status_pub,
                         &t.status,
