@@ -8,6 +8,7 @@ encode latency. Run through `benchmarks/cfm_vs_pytorch.sh`, which also runs the 
 
 import argparse
 import json
+import resource
 import statistics
 import time
 
@@ -38,6 +39,44 @@ def info_nce(pred, z, z_next):
     return -torch.log_softmax(logits, 1)[:, -1].mean()
 
 
+def median_s(runs, f):
+    """Median seconds of f over runs runs after one warm-up run."""
+    f()
+    t = []
+    for _ in range(max(runs, 1)):
+        t0 = time.perf_counter()
+        f()
+        t.append(time.perf_counter() - t0)
+    return statistics.median(t)
+
+
+def layer_profile(g, rows, channels, size, runs):
+    """Each convolution of the encoder at the step's shapes (as `drape perf model --profile`)."""
+    out, shape = [], (rows, channels, size, size)
+    convs = [m for m in g if isinstance(m, nn.Conv2d)]
+    for i, conv in enumerate(convs):
+        x = torch.rand(*shape) * 2 - 1
+        with torch.no_grad():
+            y = conv(x)
+        c_out, h, w = y.shape[1:]
+        macs = rows * c_out * h * w * conv.in_channels * conv.kernel_size[0] * conv.kernel_size[1]
+
+        def forward():
+            with torch.no_grad():
+                conv(x)
+
+        def forward_backward():
+            xi = x.clone().requires_grad_(i > 0)
+            conv(xi).sum().backward()
+
+        fwd, fb = median_s(runs, forward), median_s(runs, forward_backward)
+        out.append({"layer": f"conv{i + 1}", "input": list(shape), "output": [rows, c_out, h, w],
+                    "gflop": 2 * macs / 1e9, "forward_s": fwd, "forward_backward_s": fb,
+                    "forward_gflops": 2 * macs / 1e9 / fwd, "forward_backward_gflops": 6 * macs / 1e9 / fb})
+        shape = (rows, c_out, h, w)
+    return out
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--channels", type=int, default=4)
@@ -47,6 +86,8 @@ def main():
     p.add_argument("--steps", type=int, default=5)
     p.add_argument("--encodes", type=int, default=50)
     p.add_argument("--threads", type=int, default=0)
+    p.add_argument("--profile", action="store_true",
+                   help="also time each convolution forward and forward + backward at the step's shapes")
     a = p.parse_args()
     if a.threads:
         torch.set_num_threads(a.threads)
@@ -83,6 +124,8 @@ def main():
         "framework": f"pytorch-{torch.__version__}", "batch": a.batch, "channels": a.channels,
         "width": a.width, "step_s": step, "samples_per_s": a.batch / step,
         "encode_ms": statistics.median(lat) * 1e3, "threads": torch.get_num_threads(),
+        "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+        "profile": {"layers": layer_profile(g, 2 * a.batch, a.channels, size, a.steps)} if a.profile else None,
     }))
 
 

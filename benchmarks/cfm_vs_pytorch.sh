@@ -1,13 +1,20 @@
 #!/usr/bin/env bash
-# Training samples/s and single-image encode latency of the CFM encoder + forward model:
-# burn (flex CPU backend, `drape perf model`) side by side with the PyTorch reference
-# (benchmarks/cfm_pytorch.py), same architecture, batch and thread count, same machine.
+# Training samples/s, single-image encode latency and peak memory of the CFM encoder + forward
+# model on burn's CPU backends (`drape perf model --device ...`), side by side with the PyTorch
+# reference (benchmarks/cfm_pytorch.py): same architecture, batch and thread count, same
+# machine, one process per backend, one after the other.
 #
-#   bash benchmarks/cfm_vs_pytorch.sh [--channels 4] [--batch 64] [--width 1.0] [--steps 5]
+#   bash benchmarks/cfm_vs_pytorch.sh [--backends cpu,libtorch,ndarray] [--channels 4] \
+#        [--batch 64] [--width 1.0] [--steps 5] [--profile]
 #
-# PyTorch is not a dependency of the project or its tests: the first run installs the `torch`
-# package from PyPI into the project venv (.venv): the Linux wheel brings its CUDA libraries,
-# several GB, and runs on the CPU where there is no GPU.
+# --backends: the `--device` names to measure (default: cpu, burn's flex). `libtorch` and
+# `ndarray` are crate features; the script runs the set-up they need (`scripts/setup.sh --torch`,
+# `--openblas`) and builds `drape` in release with them. The other options go to both sides.
+#
+# PyTorch is not a dependency of the project or its tests: the reference runs on the torch
+# 2.9.0 wheel that `scripts/setup.sh --torch` installs into .venv (the libtorch of the
+# `libtorch` backend, so that backend and the reference run the same kernels). The Linux wheel
+# brings its CUDA libraries, several GB, and runs on the CPU where there is no GPU.
 #
 # A loaded machine slows PyTorch's multi-threaded kernels far more than burn's, so a loaded
 # run overstates burn. The script measures how busy the CPUs are (2 s of /proc/stat) and the
@@ -16,14 +23,32 @@
 # CPUs busy before it started or load stayed high after it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh >/dev/null
-if ! .venv/bin/python -c "import torch" 2>/dev/null; then
-  echo "installing PyTorch into .venv (benchmark only)..."
-  .venv/bin/pip install --quiet torch
-fi
+backends=cpu
+pass=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --backends) backends="${2:?--backends needs a list such as cpu,libtorch,ndarray}"; shift 2 ;;
+    --backends=*) backends="${1#--backends=}"; shift ;;
+    *) pass+=("$1"); shift ;;
+  esac
+done
+setup=(--torch)
+features=()
+IFS=, read -ra devices <<< "$backends"
+for d in "${devices[@]}"; do
+  case "$d" in
+    cpu) ;;
+    libtorch) features+=(libtorch) ;;
+    ndarray) features+=(ndarray); setup+=(--openblas) ;;
+    *) echo "unknown backend '$d'; allowed: cpu, libtorch, ndarray" >&2; exit 2 ;;
+  esac
+done
+bash scripts/setup.sh "${setup[@]}" >/dev/null
 threads=$(nproc)
 mkdir -p out/bench
-cargo build --release --quiet
+feature_list=$(IFS=,; echo "${features[*]:-}")
+# the robot crate (OpenCV, ROS 2) plays no part here: build without it
+cargo build --release --quiet --no-default-features ${feature_list:+--features "$feature_list"} --bin drape
 # How busy the CPUs are over 2 s (from /proc/stat), and the load averages.
 machine_load() {
   .venv/bin/python - "$1" <<'PY'
@@ -37,18 +62,32 @@ print(json.dumps({"when": sys.argv[1], "busy_cpu_fraction": round(busy, 3), "loa
 PY
 }
 before=$(machine_load before)
-./target/release/drape perf model "$@" --json out/bench/burn.json
-.venv/bin/python benchmarks/cfm_pytorch.py "$@" --threads "$threads" | tee out/bench/pytorch.json
+rm -f out/bench/burn-*.json
+for d in "${devices[@]}"; do
+  ./target/release/drape perf model "${pass[@]}" --device "$d" --json "out/bench/burn-$d.json"
+done
+.venv/bin/python benchmarks/cfm_pytorch.py "${pass[@]}" --threads "$threads" | tee out/bench/pytorch.json
 after=$(machine_load after)
 echo "[$before, $after]" > out/bench/load.json
-.venv/bin/python - <<'PY'
-import json, os
-b = json.load(open("out/bench/burn.json")); t = json.load(open("out/bench/pytorch.json"))
+.venv/bin/python - "${devices[@]}" <<'PY'
+import json, os, sys
+t = json.load(open("out/bench/pytorch.json"))
 before, after = json.load(open("out/bench/load.json"))
-print(f"{'':24}{'burn-flex':>12}{t['framework']:>18}{'ratio':>8}")
-print(f"{'train samples/s':24}{b['samples_per_s']:12.1f}{t['samples_per_s']:18.1f}{b['samples_per_s']/t['samples_per_s']:8.2f}")
-print(f"{'encode latency (ms)':24}{b['encode_ms']:12.2f}{t['encode_ms']:18.2f}{t['encode_ms']/b['encode_ms']:8.2f}")
-print(f"(batch {b['batch']}, {b['channels']} channels, width {b['width']}, {b['threads']} threads; ratio > 1: burn faster)")
+rows = [json.load(open(f"out/bench/burn-{d}.json")) for d in sys.argv[1:]]
+b0 = rows[0]
+print(f"\n(batch {b0['batch']}, {b0['channels']} channels, width {b0['width']}, {b0['threads']} threads; ratio > 1: burn faster)")
+print(f"{'backend':24}{'train samples/s':>16}{'ratio':>7}{'encode ms':>11}{'ratio':>7}{'peak MB':>9}")
+for r in rows + [t]:
+    print(f"{r['framework']:24}{r['samples_per_s']:16.1f}{r['samples_per_s'] / t['samples_per_s']:7.2f}"
+          f"{r['encode_ms']:11.2f}{t['encode_ms'] / r['encode_ms']:7.2f}{r.get('peak_rss_mb') or float('nan'):9.0f}")
+profiled = [r for r in rows + [t] if (r.get("profile") or {}).get("layers")]
+if profiled:
+    print("\nper convolution at the step's shapes, ms (forward | forward + backward):")
+    print(f"{'layer':8}" + "".join(f"{r['framework']:>26}" for r in profiled))
+    for i, layer in enumerate(profiled[0]["profile"]["layers"]):
+        cells = [r["profile"]["layers"][i] for r in profiled]
+        print(f"{layer['layer']:8}" + "".join(
+            f"{1e3 * c['forward_s']:>12.1f} | {1e3 * c['forward_backward_s']:>10.1f}" for c in cells))
 cores = os.cpu_count() or 1
 for m in (before, after):
     print(f"machine {m['when']}: {100 * m['busy_cpu_fraction']:.0f} % of the CPUs busy, load average {m['loadavg'][0]:.2f} {m['loadavg'][1]:.2f} {m['loadavg'][2]:.2f} on {cores} cores")

@@ -6,8 +6,9 @@
 #                                            run is 10,000: see docs/performance.md)
 #   vector-env scaling, 1 → N threads       (drape perf vector)
 #   latent-MPC planning latency, k = 8…64   (drape perf planner)
-#   training throughput vs PyTorch          (drape perf model + benchmarks/cfm_pytorch.py; only
-#                                            with --with-torch, which installs torch into .venv)
+#   training throughput vs PyTorch          (benchmarks/cfm_vs_pytorch.sh: burn's flex and
+#                                            libtorch backends; only with --with-torch, which
+#                                            installs torch 2.9.0 into .venv)
 #   Python binding overhead                 (python/benchmarks/step_loop.py)
 # JSON of each part and a Markdown summary land in out/perf/ (summary.md); copy the summary
 # into docs/performance.md with the machine it came from.
@@ -28,9 +29,12 @@ rm -f "$OUT/stability-v1-short.jsonl"
 "$BIN" perf planner --json "$OUT/planner.json"
 .venv/bin/python python/benchmarks/step_loop.py --json "$OUT/python.json"
 if [ "${1:-}" = "--with-torch" ]; then
-  if ! .venv/bin/python -c "import torch" 2>/dev/null; then .venv/bin/pip install --quiet torch; fi
-  "$BIN" perf model --channels 3 --batch 32 --width 0.5 --json "$OUT/burn.json"
-  .venv/bin/python benchmarks/cfm_pytorch.py --channels 3 --batch 32 --width 0.5 --threads "$(nproc)" > "$OUT/pytorch.json"
+  # burn's flex and libtorch backends and PyTorch, one process each (that script builds its
+  # own release binary with the libtorch feature and installs torch 2.9.0 into .venv)
+  bash benchmarks/cfm_vs_pytorch.sh --backends cpu,libtorch --channels 3 --batch 32 --width 0.5
+  cp out/bench/burn-cpu.json "$OUT/burn.json"
+  cp out/bench/burn-libtorch.json "$OUT/burn-libtorch.json"
+  cp out/bench/pytorch.json "$OUT/pytorch.json"
 fi
 .venv/bin/python - "$OUT" <<'PY'
 import json, os, platform, sys
@@ -59,9 +63,9 @@ if p:
     lines.append(f"| latent MPC step, {p['candidates']} candidates (target ≤ 5 ms) | {cells} | encode {p['rows'][0]['encode_ms']:.1f} ms |")
 for r in load("python.json") or []:
     lines.append(f"| Python vs Rust step loop, {r['env']} ({r['actions']}) | {r['python_cpu_ms_per_step']:.3f} vs {r['rust_cpu_ms_per_step']:.3f} ms/step CPU | {r['cpu_ratio']:.3f} |")
-b, t = load("burn.json"), load("pytorch.json")
-if b and t:
-    lines.append(f"| training, burn-flex vs PyTorch (batch {b['batch']}, width {b['width']}) | {b['samples_per_s']:.1f} vs {t['samples_per_s']:.1f} samples/s | {b['samples_per_s']/t['samples_per_s']:.2f} |")
+t = load("pytorch.json")
+for b in [x for x in (load("burn.json"), load("burn-libtorch.json")) if x and t]:
+    lines.append(f"| training, {b.get('framework', 'burn-flex')} vs PyTorch (batch {b['batch']}, width {b['width']}) | {b['samples_per_s']:.1f} vs {t['samples_per_s']:.1f} samples/s | {b['samples_per_s']/t['samples_per_s']:.2f} |")
 open(os.path.join(out, "summary.md"), "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))
 PY

@@ -10,7 +10,24 @@
 #   - the Python side: gymnasium, maturin and pytest (pinned) in .venv, and the `drape` Python
 #     package (python/) built with maturin and installed into .venv, rebuilt only when its
 #     sources (or those of the crates it wraps) changed.
+#
+# Optional CPU training backends (see docs/performance.md, "Backends side by side"):
+#   --torch     the `torch` 2.9.0 wheel (the libtorch that burn's `tch` backend links against,
+#               about 6.7 GB with its CUDA libraries) into .venv and .venv/libtorch pointing
+#               at it; then build with
+#               `--features libtorch` and train with `--device libtorch`
+#   --openblas  Debian's libopenblas-dev for `--features ndarray` (`--device ndarray`)
 set -euo pipefail
+WITH_TORCH=0
+WITH_OPENBLAS=0
+for arg in "$@"; do
+  case "$arg" in
+    --torch) WITH_TORCH=1 ;;
+    --openblas) WITH_OPENBLAS=1 ;;
+    -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
+    *) echo "[setup] unknown option '$arg'; allowed: --torch, --openblas, --help" >&2; exit 2 ;;
+  esac
+done
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 MUJOCO_VERSION=3.17.0
@@ -74,6 +91,24 @@ if ! .venv/bin/python -c 'import importlib.metadata as m, sys
 sys.exit(any(m.version(n) != v for n, v in (p.split("==") for p in sys.argv[1:])))' "${PY_PINS[@]}" >/dev/null 2>&1; then
   say "installing ${PY_PINS[*]} into .venv"
   .venv/bin/pip install -q --disable-pip-version-check "${PY_PINS[@]}"
+fi
+# libtorch for burn's `tch` backend: the one inside the torch wheel of the version tch pins
+# (.cargo/config.toml sets LIBTORCH to .venv/libtorch, so nothing is downloaded at build time)
+TORCH_VERSION=2.9.0
+if [ "$WITH_TORCH" = 1 ]; then
+  if ! .venv/bin/python -c "import torch, sys; sys.exit(torch.__version__.split('+')[0] != '$TORCH_VERSION')" >/dev/null 2>&1; then
+    say "installing torch==$TORCH_VERSION into .venv (about 6.7 GB with its CUDA libraries)"
+    .venv/bin/pip install -q --disable-pip-version-check "torch==$TORCH_VERSION"
+  fi
+  TORCH_DIR="$(.venv/bin/python -c 'import torch, os; print(os.path.dirname(torch.__file__))')"
+  # linked binaries find it through their rpath (agents/build.rs), not the system loader:
+  # torch's lib folder carries its own libgomp.so.1, which must not shadow the system's
+  ln -sfn "$TORCH_DIR" .venv/libtorch
+fi
+if [ "$WITH_OPENBLAS" = 1 ] && ! ls /usr/lib/*/libopenblas.so >/dev/null 2>&1; then
+  say "installing OpenBLAS for the ndarray backend (Debian: libopenblas-dev)"
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends libopenblas-dev
 fi
 # the drape Python package: rebuilt when the hash of everything it is built from changes
 STAMP=.venv/drape-python.stamp

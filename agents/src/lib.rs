@@ -13,8 +13,9 @@
 //!   CSV and PNG curves.
 //!
 //! Design decisions: burn 0.22 picks its backend at run time through a `Device`
-//! ([`train::DeviceKind`]), so the models carry no backend type parameter; the CPU backend is
-//! `flex`, the GPU backend sits behind this crate's `cuda` feature. Nothing here depends on a
+//! ([`train::DeviceKind`]), so the models carry no backend type parameter; the default CPU
+//! backend is `flex`, and burn's libtorch and ndarray CPU backends and its CUDA backend sit
+//! behind this crate's `libtorch`, `ndarray` and `cuda` features. Nothing here depends on a
 //! terminal: long jobs report through the [`Progress`] trait.
 #![deny(missing_docs)]
 

@@ -5,30 +5,14 @@
 mod common;
 
 use burn::tensor::{Device, Tensor};
-use common::{TempDir, collect_into, tiny_config};
+use common::{TempDir, collect_into, tiny_config, tiny_train_config};
 use drape_agents::NoProgress;
 use drape_agents::dataset::Dataset;
 use drape_agents::model::{Cfm, Channels, ModelConfig, TransitionKind};
 use drape_agents::train::batch::{Pick, draw, stream_rng};
 use drape_agents::train::checkpoint::{files, load_module, save_module};
 use drape_agents::train::trainer::{contrastive_step, fit_to_data};
-use drape_agents::train::{
-    DeviceKind, LatentScale, Preset, TrainConfig, TrainError, TrainedModel, eval_model, train,
-};
-
-fn tiny_train_config(channels: Channels, steps: usize) -> TrainConfig {
-    let mut model = ModelConfig::new(8, channels);
-    model.image_size = 16;
-    let mut c = TrainConfig::preset(Preset::Cpu, model);
-    c.model.width = 0.25;
-    c.steps = steps;
-    c.decoder_steps = 3;
-    c.batch_size = 8;
-    c.eval_every = 5;
-    c.eval_batches = 1;
-    c.checkpoint_every = 5;
-    c
-}
+use drape_agents::train::{DeviceKind, LatentScale, TrainError, TrainedModel, eval_model, train};
 
 #[test]
 fn contrastive_loss_decreases_on_a_tiny_dataset() {

@@ -57,8 +57,7 @@ pub struct EvalModelArgs {
     /// Seed of the planning states and candidates.
     #[arg(long, default_value_t = 0)]
     pub plan_seed: u64,
-    /// cpu or cuda.
-    #[arg(long, default_value = "cpu")]
+    #[arg(long, default_value = "cpu", help = super::DEVICE_HELP)]
     pub device: DeviceKind,
     /// Also write the report as JSON to this file (an object for one model, an array for
     /// several).

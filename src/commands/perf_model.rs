@@ -36,8 +36,7 @@ pub struct PerfModelArgs {
     /// Timed single-image encodes (after warm-up).
     #[arg(long, default_value_t = 50)]
     pub encodes: usize,
-    /// cpu or cuda.
-    #[arg(long, default_value = "cpu")]
+    #[arg(long, default_value = "cpu", help = super::DEVICE_HELP)]
     pub device: DeviceKind,
     /// Also time the phases of a step (forward, backward, optimizer) and each encoder layer's
     /// forward and forward + backward with its GFLOP/s: where the time goes.
@@ -95,23 +94,42 @@ pub fn run(args: &PerfModelArgs) -> Result<()> {
     }
     let enc_ms = median(&mut lat) * 1e3;
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let framework = format!("burn-{}", backend_name(args.device));
+    let peak_mb = peak_rss_mb();
     println!(
-        "burn ({:?}): train step {:.3} s at batch {b} ({:.1} samples/s), single-image encode {:.2} ms, {threads} threads",
-        args.device,
+        "{framework}: train step {:.3} s at batch {b} ({:.1} samples/s), single-image encode {:.2} ms, {threads} threads, peak memory {}",
         step_s,
         b as f64 / step_s,
-        enc_ms
+        enc_ms,
+        peak_mb.map_or("unknown".into(), |m| format!("{m:.0} MB")),
     );
     let profile = args
         .profile
         .then(|| super::perf_model_profile::profile(&config, &batch, &device, &ad, args.steps));
     if let Some(p) = &args.json {
-        let j = json!({"framework": "burn-flex", "batch": b, "channels": c, "width": args.width,
-            "step_s": step_s, "samples_per_s": b as f64 / step_s, "encode_ms": enc_ms, "threads": threads,
-            "profile": profile});
+        let j = json!({"framework": framework, "device": args.device.name(), "batch": b, "channels": c,
+            "width": args.width, "step_s": step_s, "samples_per_s": b as f64 / step_s, "encode_ms": enc_ms,
+            "threads": threads, "peak_rss_mb": peak_mb, "profile": profile});
         std::fs::write(p, serde_json::to_string_pretty(&j)?)?;
     }
     Ok(())
+}
+
+/// burn's name of the backend behind a device (`flex` for `cpu`).
+fn backend_name(device: DeviceKind) -> &'static str {
+    match device {
+        DeviceKind::Cpu => "flex",
+        DeviceKind::Libtorch => "tch",
+        other => other.name(),
+    }
+}
+
+/// The process's peak resident memory so far (VmHWM of /proc/self/status), in MB.
+fn peak_rss_mb() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb / 1024.0)
 }
 
 fn median(v: &mut [f64]) -> f64 {

@@ -105,8 +105,7 @@ pub struct TrainArgs {
     /// Seed of weights and batches.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// cpu (burn flex) or cuda (needs a build with --features drape-agents/cuda).
-    #[arg(long, default_value = "cpu")]
+    #[arg(long, default_value = "cpu", help = super::DEVICE_HELP)]
     pub device: DeviceKind,
     /// Checkpoint folder; a run there with the same settings is resumed.
     #[arg(long)]

@@ -6,6 +6,8 @@ use std::path::{Path, PathBuf};
 
 use drape_agents::NoProgress;
 use drape_agents::dataset::{CollectConfig, Scene, collect};
+use drape_agents::model::{Channels, ModelConfig};
+use drape_agents::train::{Preset, TrainConfig};
 
 /// A fresh empty folder under the system temp dir, removed when dropped.
 pub struct TempDir(pub PathBuf);
@@ -49,4 +51,20 @@ pub fn tiny_config(trajectories: usize, traj_len: usize, seed: u64) -> CollectCo
 /// Collects `config` into `dir` with `workers` threads.
 pub fn collect_into(config: &CollectConfig, dir: &Path, workers: usize) {
     collect(config, dir, workers, &NoProgress).expect("collection works");
+}
+
+/// A tiny training run: k = 8, 16 px, width 0.25, batch 8, `steps` contrastive steps and 3
+/// decoder steps, evaluated and checkpointed every 5 steps.
+pub fn tiny_train_config(channels: Channels, steps: usize) -> TrainConfig {
+    let mut model = ModelConfig::new(8, channels);
+    model.image_size = 16;
+    let mut c = TrainConfig::preset(Preset::Cpu, model);
+    c.model.width = 0.25;
+    c.steps = steps;
+    c.decoder_steps = 3;
+    c.batch_size = 8;
+    c.eval_every = 5;
+    c.eval_batches = 1;
+    c.checkpoint_every = 5;
+    c
 }
