@@ -6,10 +6,8 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
-
 use burn::tensor::{Tensor, TensorData};
-use common::{TempDir, collect_into, tiny_config, tiny_train_config};
+use common::{TempDir, collect_into, shipped_models, tiny_config, tiny_train_config};
 use drape_agents::NoProgress;
 use drape_agents::model::Channels;
 use drape_agents::train::{DeviceKind, TrainedModel, train};
@@ -21,17 +19,6 @@ fn cpu_backends() -> Vec<DeviceKind> {
         .into_iter()
         .filter(|k| *k != DeviceKind::Cuda)
         .collect()
-}
-
-fn shipped_models() -> Vec<PathBuf> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../models");
-    let mut dirs: Vec<PathBuf> = std::fs::read_dir(&root)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.join("config.json").is_file())
-        .collect();
-    dirs.sort();
-    dirs
 }
 
 /// The latents of `n` fixed pseudo-random images in [-1, 1] through `model`'s encoder.

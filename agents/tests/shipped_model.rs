@@ -3,26 +3,14 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use burn::tensor::Device;
-use common::{TempDir, collect_into};
+use common::{TempDir, collect_into, shipped_models};
 use drape_agents::dataset::{CollectConfig, Dataset, Scene};
 use drape_agents::train::TrainedModel;
 use drape_agents::train::batch::eval_batches;
 use drape_agents::train::metrics::evaluate;
-
-/// The shipped checkpoint folders (every folder of `models/` with a `config.json`), sorted.
-fn shipped_models() -> Vec<PathBuf> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../models");
-    let mut dirs: Vec<PathBuf> = std::fs::read_dir(&root)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.join("config.json").is_file())
-        .collect();
-    dirs.sort();
-    dirs
-}
 
 /// Fresh trajectories of `scene` (3 actions each, seed 4242, unlike any training set) and the
 /// retrieval batch size: one transition from each trajectory per batch. Cloth collects at

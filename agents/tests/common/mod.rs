@@ -68,3 +68,15 @@ pub fn tiny_train_config(channels: Channels, steps: usize) -> TrainConfig {
     c.checkpoint_every = 5;
     c
 }
+
+/// The shipped checkpoint folders (every folder of `models/` with a `config.json`), sorted.
+pub fn shipped_models() -> Vec<PathBuf> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../models");
+    let mut dirs: Vec<PathBuf> = std::fs::read_dir(&root)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.join("config.json").is_file())
+        .collect();
+    dirs.sort();
+    dirs
+}
