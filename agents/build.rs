@@ -13,16 +13,14 @@ fn main() {
         std::env::var("LIBTORCH").unwrap_or_else(|_| ".venv/libtorch".into()),
     );
     let lib = dir.join("lib");
-    println!(
-        "cargo:rerun-if-changed={}",
-        lib.join("libtorch_cpu.so").display()
-    );
-    if !lib.join("libtorch_cpu.so").exists() {
+    let so = lib.join("libtorch_cpu.so");
+    println!("cargo:rerun-if-changed={}", so.display());
+    if !so.exists() {
         panic!(
             "the `libtorch` feature links against libtorch, and {} is missing: run \
              `bash scripts/setup.sh --torch` (it installs the torch 2.9.0 wheel into .venv and \
              points .venv/libtorch at it), then build again",
-            lib.join("libtorch_cpu.so").display()
+            so.display()
         );
     }
     println!("cargo:rustc-link-arg=-Wl,-rpath,{}", lib.display());
