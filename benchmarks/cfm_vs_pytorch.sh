@@ -5,11 +5,16 @@
 # machine, one process per backend, one after the other.
 #
 #   bash benchmarks/cfm_vs_pytorch.sh [--backends cpu,libtorch,ndarray] [--channels 4] \
-#        [--batch 64] [--width 1.0] [--steps 5] [--profile]
+#        [--batch 64] [--width 1.0] [--steps 5] [--profile] [--allocator keep|default]
 #
 # --backends: the `--device` names to measure (default: cpu, burn's flex). `libtorch` and
 # `ndarray` are crate features; the script runs the set-up they need (`scripts/setup.sh --torch`,
 # `--openblas`) and builds `drape` in release with them. The other options go to both sides.
+#
+# --allocator: `keep` (default) is how `drape` runs: it tells glibc to keep freed memory for
+# reuse (src/allocator.rs), and PyTorch gets the same setting through GLIBC_TUNABLES, so the
+# ratios compare kernels, not allocators. `default` runs both sides on glibc's defaults, which
+# fault in every large tensor afresh on every step (docs/performance.md).
 #
 # PyTorch is not a dependency of the project or its tests: the reference runs on the torch
 # 2.9.0 wheel that `scripts/setup.sh --torch` installs into .venv (the libtorch of the
@@ -24,14 +29,23 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 backends=cpu
+allocator=keep
 pass=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --backends) backends="${2:?--backends needs a list such as cpu,libtorch,ndarray}"; shift 2 ;;
     --backends=*) backends="${1#--backends=}"; shift ;;
+    --allocator) allocator="${2:?--allocator needs keep or default}"; shift 2 ;;
     *) pass+=("$1"); shift ;;
   esac
 done
+# The same values src/allocator.rs sets with mallopt; glibc.malloc.mmap_max=65536 is glibc's
+# default, and naming it makes drape leave the allocator alone.
+case "$allocator" in
+  keep) burn_tunables=""; torch_tunables="glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=2147483647" ;;
+  default) burn_tunables="glibc.malloc.mmap_max=65536"; torch_tunables="" ;;
+  *) echo "unknown --allocator '$allocator'; allowed: keep (drape's setting on both sides), default (glibc's on both)" >&2; exit 2 ;;
+esac
 setup=(--torch)
 features=()
 IFS=, read -ra devices <<< "$backends"
@@ -64,18 +78,19 @@ PY
 before=$(machine_load before)
 rm -f out/bench/burn-*.json
 for d in "${devices[@]}"; do
-  ./target/release/drape perf model "${pass[@]}" --device "$d" --json "out/bench/burn-$d.json"
+  GLIBC_TUNABLES="$burn_tunables" ./target/release/drape perf model "${pass[@]}" --device "$d" --json "out/bench/burn-$d.json"
 done
-.venv/bin/python benchmarks/cfm_pytorch.py "${pass[@]}" --threads "$threads" | tee out/bench/pytorch.json
+GLIBC_TUNABLES="$torch_tunables" .venv/bin/python benchmarks/cfm_pytorch.py "${pass[@]}" --threads "$threads" | tee out/bench/pytorch.json
 after=$(machine_load after)
 echo "[$before, $after]" > out/bench/load.json
-.venv/bin/python - "${devices[@]}" <<'PY'
+.venv/bin/python - "$allocator" "${devices[@]}" <<'PY'
 import json, os, sys
 t = json.load(open("out/bench/pytorch.json"))
 before, after = json.load(open("out/bench/load.json"))
-rows = [json.load(open(f"out/bench/burn-{d}.json")) for d in sys.argv[1:]]
+allocator = sys.argv[1]
+rows = [json.load(open(f"out/bench/burn-{d}.json")) for d in sys.argv[2:]]
 b0 = rows[0]
-print(f"\n(batch {b0['batch']}, {b0['channels']} channels, width {b0['width']}, {b0['threads']} threads; ratio > 1: burn faster)")
+print(f"\n(batch {b0['batch']}, {b0['channels']} channels, width {b0['width']}, {b0['threads']} threads, allocator {allocator}; ratio > 1: burn faster)")
 print(f"{'backend':24}{'train samples/s':>16}{'ratio':>7}{'encode ms':>11}{'ratio':>7}{'peak MB':>9}")
 for r in rows + [t]:
     print(f"{r['framework']:24}{r['samples_per_s']:16.1f}{r['samples_per_s'] / t['samples_per_s']:7.2f}"

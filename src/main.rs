@@ -6,5 +6,6 @@
 use clap::Parser;
 
 fn main() -> anyhow::Result<()> {
+    drape::allocator::keep_freed_memory();
     drape::cli::run(drape::cli::Cli::parse())
 }
