@@ -26,6 +26,9 @@ struct LogState {
     unit: String,
     total: u64,
     done: u64,
+    /// When the first report of work done came, and how much was done then: the rate (and the
+    /// eta) counts from there, so units a resumed run skipped at once do not inflate it.
+    rate_from: Option<(Instant, u64)>,
     message: String,
 }
 
@@ -40,6 +43,7 @@ impl Bar {
                 unit: String::new(),
                 total: 0,
                 done: 0,
+                rate_from: None,
                 message: String::new(),
             })
         });
@@ -66,22 +70,28 @@ impl Bar {
             .is_none_or(|t| now.duration_since(t) >= LOG_EVERY);
         if force || due {
             state.last_line = Some(now);
-            eprintln!("{}", state.line(now.duration_since(state.started)));
+            eprintln!("{}", state.line(now));
         }
     }
 }
 
 impl LogState {
-    /// `[progress] 12/63 shards (19 %), 4m12s elapsed, eta 17m40s: loss 1.23`.
-    fn line(&self, elapsed: Duration) -> String {
+    /// `[progress] 12/63 shards (19 %), 4m12s elapsed, eta 17m40s: loss 1.23` at `now`.
+    fn line(&self, now: Instant) -> String {
         let mut line = format!("[progress] {}/{} {}", self.done, self.total, self.unit);
         if self.total > 0 {
             line += &format!(" ({:.0} %)", 100.0 * self.done as f64 / self.total as f64);
         }
-        line += &format!(", {} elapsed", clock(elapsed));
-        if self.done > 0 && self.done < self.total {
-            let left = elapsed.mul_f64((self.total - self.done) as f64 / self.done as f64);
-            line += &format!(", eta {}", clock(left));
+        line += &format!(", {} elapsed", clock(now.duration_since(self.started)));
+        if let Some((since, from)) = self.rate_from
+            && self.done > from
+            && self.done < self.total
+        {
+            let per_unit = now.duration_since(since).div_f64((self.done - from) as f64);
+            line += &format!(
+                ", eta {}",
+                clock(per_unit.mul_f64((self.total - self.done) as f64))
+            );
         }
         if !self.message.is_empty() {
             line += &format!(": {}", self.message);
@@ -116,7 +126,10 @@ impl Progress for Bar {
     }
     fn advance(&self, n: u64) {
         self.bar.inc(n);
-        self.log(false, |s| s.done += n);
+        self.log(false, |s| {
+            s.done += n;
+            s.rate_from.get_or_insert((Instant::now(), s.done));
+        });
     }
     fn message(&self, text: &str) {
         self.bar.set_message(text.to_string());
@@ -132,20 +145,24 @@ impl Progress for Bar {
 mod tests {
     use super::*;
 
-    fn state(done: u64, total: u64, message: &str) -> LogState {
-        LogState {
-            started: Instant::now(),
+    /// `done` of `total` after `elapsed`, the first `first` of them done at once (resumed).
+    fn at(done: u64, total: u64, first: u64, elapsed: u64, message: &str) -> String {
+        let started = Instant::now();
+        let state = LogState {
+            started,
             last_line: None,
             unit: "shards".into(),
             total,
             done,
+            rate_from: (done > 0).then_some((started, first)),
             message: message.into(),
-        }
+        };
+        state.line(started + Duration::from_secs(elapsed))
     }
 
     #[test]
     fn a_log_line_says_how_far_how_long_and_how_much_is_left() {
-        let line = state(12, 48, "loss 1.23").line(Duration::from_secs(252));
+        let line = at(12, 48, 0, 252, "loss 1.23");
         assert_eq!(
             line,
             "[progress] 12/48 shards (25 %), 4m12s elapsed, eta 12m36s: loss 1.23"
@@ -155,12 +172,21 @@ mod tests {
     #[test]
     fn no_eta_before_the_first_unit_or_after_the_last() {
         assert_eq!(
-            state(0, 63, "").line(Duration::from_secs(9)),
+            at(0, 63, 0, 9, ""),
             "[progress] 0/63 shards (0 %), 9s elapsed"
         );
         assert_eq!(
-            state(63, 63, "").line(Duration::from_secs(3 * 3600 + 125)),
+            at(63, 63, 0, 3 * 3600 + 125, ""),
             "[progress] 63/63 shards (100 %), 3h02m elapsed"
+        );
+    }
+
+    #[test]
+    fn the_eta_of_a_resumed_run_counts_only_the_work_done_now() {
+        // 500 steps resumed at once, then 37 more in 30 s: 963 left at 0.81 s each.
+        assert_eq!(
+            at(537, 1500, 500, 30, ""),
+            "[progress] 537/1500 shards (36 %), 30s elapsed, eta 13m00s"
         );
     }
 }
