@@ -1,6 +1,6 @@
 //! Training on a tiny dataset collected with the real rope env: the contrastive loss goes
 //! down, a checkpoint reloads to bit-identical outputs, a finished run resumes instead of
-//! starting over, and a foreign checkpoint folder is refused.
+//! starting over (or extends to more steps), and a foreign checkpoint folder is refused.
 
 mod common;
 
@@ -12,7 +12,9 @@ use drape_agents::model::{Cfm, Channels, ModelConfig, TransitionKind};
 use drape_agents::train::batch::{Pick, draw, stream_rng};
 use drape_agents::train::checkpoint::{files, load_module, save_module};
 use drape_agents::train::trainer::{contrastive_step, fit_to_data};
-use drape_agents::train::{DeviceKind, LatentScale, TrainError, TrainedModel, eval_model, train};
+use drape_agents::train::{
+    DeviceKind, LatentScale, TrainConfig, TrainError, TrainedModel, eval_model, train,
+};
 
 #[test]
 fn contrastive_loss_decreases_on_a_tiny_dataset() {
@@ -213,6 +215,23 @@ fn train_writes_a_checkpoint_that_evaluates_and_resumes() {
     .unwrap();
     assert_eq!((again.started_at, again.step), (9, 9));
 
+    // past its contrastive phase a run cannot get more contrastive steps: its encoder is frozen
+    let mut longer = config.clone();
+    longer.steps += 2;
+    let err = train(
+        data.path(),
+        out.path(),
+        longer,
+        DeviceKind::Cpu,
+        &NoProgress,
+    )
+    .unwrap_err();
+    assert!(
+        matches!(err, TrainError::ConfigMismatch { .. })
+            && err.to_string().contains("decoder phase began"),
+        "{err}"
+    );
+
     let mut other = config;
     other.model.k = 4;
     let err = train(data.path(), out.path(), other, DeviceKind::Cpu, &NoProgress).unwrap_err();
@@ -232,4 +251,69 @@ fn train_writes_a_checkpoint_that_evaluates_and_resumes() {
         eval.metrics.contrastive_loss
     );
     assert!(no_dec.metrics.recon_mse.is_none() && no_dec.metrics.pred_mse.is_none());
+}
+
+#[test]
+fn a_run_extended_to_more_steps_is_the_longer_run() {
+    let data = TempDir::new("extend-data");
+    collect_into(&tiny_config(8, 2, 2), data.path(), 2);
+    let mut short = tiny_train_config(Channels::Depth, 4);
+    short.decoder_steps = 0;
+    let long = TrainConfig {
+        steps: 7,
+        ..short.clone()
+    };
+    let extended = TempDir::new("extend-out");
+    let first = train(
+        data.path(),
+        extended.path(),
+        short,
+        DeviceKind::Cpu,
+        &NoProgress,
+    )
+    .unwrap();
+    assert_eq!((first.started_at, first.step), (0, 4));
+    let more = train(
+        data.path(),
+        extended.path(),
+        long.clone(),
+        DeviceKind::Cpu,
+        &NoProgress,
+    )
+    .unwrap();
+    assert_eq!((more.started_at, more.step), (4, 7));
+    let fresh = TempDir::new("extend-fresh");
+    train(
+        data.path(),
+        fresh.path(),
+        long.clone(),
+        DeviceKind::Cpu,
+        &NoProgress,
+    )
+    .unwrap();
+    let weights = |dir: &TempDir| std::fs::read(dir.path().join(files::CFM)).unwrap();
+    assert!(
+        weights(&extended) == weights(&fresh),
+        "4 + 3 steps give the weights of 7"
+    );
+    // the folder now records the longer run, so repeating its flags resumes it
+    let saved: TrainConfig = serde_json::from_str(
+        &std::fs::read_to_string(extended.path().join(files::CONFIG)).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(saved, long);
+    // fewer steps than the checkpoint has already taken are refused, naming both counts
+    let fewer = TrainConfig { steps: 5, ..long };
+    let err = train(
+        data.path(),
+        extended.path(),
+        fewer,
+        DeviceKind::Cpu,
+        &NoProgress,
+    )
+    .unwrap_err();
+    assert!(
+        err.to_string().contains("7 in the folder vs 5 now"),
+        "{err}"
+    );
 }

@@ -73,7 +73,8 @@ pub struct TrainArgs {
     /// Schedule preset (steps, batch, width); the flags below override it.
     #[arg(long, default_value = "cpu")]
     pub preset: Preset,
-    /// Contrastive steps.
+    /// Contrastive steps. Repeating a run's flags with a larger --steps extends it (while it has
+    /// not begun its decoder steps): the result is the longer run, step for step.
     #[arg(long)]
     pub steps: Option<usize>,
     /// Decoder steps after the contrastive steps.

@@ -83,8 +83,8 @@ pub fn train(
     let mut optim_dec = adam(&config);
     let mut rows = Vec::new();
     if resumed {
-        check_same(out, &config, &ds.manifest.config)?;
         step = read_json::<RunState>(&out.join(files::STATE))?.step;
+        check_same(out, &config, &ds.manifest.config, step)?;
         cfm = load_module(cfm, &out.join(files::CFM))?;
         decoder = load_module(decoder, &out.join(files::DECODER))?;
         if out.join(files::OPTIM_CFM).exists() {
@@ -274,23 +274,61 @@ pub fn decoder_step(
     (value, optim.step(config.lr, decoder, grads))
 }
 
-fn check_same(out: &Path, config: &TrainConfig, data: &CollectConfig) -> Result<(), TrainError> {
-    let path = out.join(files::CONFIG);
-    let saved: TrainConfig = read_json(&path)?;
-    if &saved != config {
-        let a = serde_json::to_value(&saved).unwrap_or_default();
-        let b = serde_json::to_value(config).unwrap_or_default();
-        return Err(TrainError::ConfigMismatch {
-            path,
-            difference: first_difference(&a, &b, ""),
-        });
-    }
+/// Checks that the run in `out`, checkpointed at `step`, has `config`'s settings and `data`'s
+/// training data. The one setting that may differ is a larger number of contrastive steps
+/// while the run is still in its contrastive phase: the run is then extended (the batches of
+/// step s depend only on the seed and s, and the optimiser's state is in the checkpoint, so an
+/// extended run is the longer run) and the folder's config.json records the new count.
+fn check_same(
+    out: &Path,
+    config: &TrainConfig,
+    data: &CollectConfig,
+    step: usize,
+) -> Result<(), TrainError> {
     let path = out.join(files::DATASET);
     let saved: CollectConfig = read_json(&path)?;
     if let Some(d) = saved.difference(data) {
         return Err(TrainError::ConfigMismatch {
             path,
             difference: format!("training data: {d}"),
+        });
+    }
+    let path = out.join(files::CONFIG);
+    let saved: TrainConfig = read_json(&path)?;
+    let extended = TrainConfig {
+        steps: config.steps,
+        ..saved.clone()
+    };
+    if config.steps != saved.steps && &extended == config {
+        let why = if step > saved.steps {
+            Some(format!(
+                "its decoder phase began after step {} and it is at step {step}: the encoder is frozen, so it cannot take more contrastive steps",
+                saved.steps
+            ))
+        } else if config.steps < step {
+            Some(format!(
+                "it has taken {step} steps already, so --steps can only grow (to extend it) or stay {} (to resume it)",
+                saved.steps
+            ))
+        } else {
+            None
+        };
+        if let Some(why) = why {
+            return Err(TrainError::ConfigMismatch {
+                path,
+                difference: format!(
+                    "steps: {} in the folder vs {} now; {why}",
+                    saved.steps, config.steps
+                ),
+            });
+        }
+        write_json(&path, config)?;
+    } else if &saved != config {
+        let a = serde_json::to_value(&saved).unwrap_or_default();
+        let b = serde_json::to_value(config).unwrap_or_default();
+        return Err(TrainError::ConfigMismatch {
+            path,
+            difference: first_difference(&a, &b, ""),
         });
     }
     Ok(())
