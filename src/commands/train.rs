@@ -74,7 +74,7 @@ pub struct TrainArgs {
     #[arg(long, default_value = "cpu")]
     pub preset: Preset,
     /// Contrastive steps. Repeating a run's flags with a larger --steps extends it (while it has
-    /// not begun its decoder steps): the result is the longer run, step for step.
+    /// not begun its decoder steps): the result is the longer run, to the bit.
     #[arg(long)]
     pub steps: Option<usize>,
     /// Decoder steps after the contrastive steps.
