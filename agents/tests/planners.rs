@@ -357,3 +357,43 @@ fn the_zero_action_scoring_is_in_the_config() {
     let agent = MpcAgent::new(Box::new(Centroid { scale: 1.0 }), MpcConfig::default()).unwrap();
     assert_eq!(agent.config()["zero"], "exact");
 }
+
+#[test]
+fn a_hold_margin_makes_only_pulls_predicted_to_gain_more_than_it() {
+    let (obs, goal) = (blob(30, 30), blob(35, 36));
+    let start = squared_distance(&centroid(&obs), &centroid(&goal));
+    let mpc = |margin: f32| {
+        let mut a = MpcAgent::new(Box::new(Centroid { scale: 1.0 }), MpcConfig::default())
+            .unwrap()
+            .with_hold_margin(vec![margin])
+            .unwrap();
+        a.reset(&context(goal.clone())).unwrap();
+        a
+    };
+    // the best pull predicts a gain of almost the whole start distance
+    let d = mpc(0.0).act(&obs).unwrap();
+    assert!(!d.trace.stay, "{:?}", d.trace);
+    let gain = d.trace.hold_cost.unwrap() - d.trace.best_cost.unwrap();
+    assert!(gain > 0.9 * start && gain <= start, "{gain} vs {start}");
+    // a margin below that gain still pulls, one above it holds
+    assert!(!mpc(0.5 * gain).act(&obs).unwrap().trace.stay);
+    let held = mpc(1.01 * start).act(&obs).unwrap();
+    assert!(held.trace.stay, "{:?}", held.trace);
+    // the margin is in the record's config only when set
+    assert_eq!(mpc(0.25).config()["hold_margin"], serde_json::json!([0.25]));
+    assert!(mpc(0.0).config().get("hold_margin").is_none());
+    // one margin per model, finite and not negative
+    let agent = || MpcAgent::new(Box::new(Centroid { scale: 1.0 }), MpcConfig::default()).unwrap();
+    let err = agent()
+        .with_hold_margin(vec![-1.0])
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(err.contains("-1") && err.contains("≥ 0"), "{err}");
+    let err = agent()
+        .with_hold_margin(vec![1.0, 2.0])
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(err.contains("one per model"), "{err}");
+}

@@ -1,7 +1,7 @@
 //! Agents as named on the command line and in result records. Every agent `drape bench` can
 //! run is one row of [`AGENTS`] (its name, what its spec takes, a line of help and the function
 //! that builds it); parsing, printing, the error messages and `drape bench --help` all read that
-//! table. A spec is `NAME[=EPS][:K,…][/zero=MODE]`:
+//! table. A spec is `NAME[=EPS][:K,…][/zero=MODE][/hold=F]`:
 //!
 //! - `:K` picks the shipped model of latent size K for the task's scene (`mpc:8`), a hybrid
 //!   takes several, coarse first (`hybrid-prox:8,32`);
@@ -10,7 +10,9 @@
 //!   ([`HybridConfig::calibrated`]);
 //! - the latent planners take `/zero=MODE`, how the zero action is scored ([`ZeroAction`]):
 //!   `exact` (the default, written without the suffix), `model` (the thesis's Algorithm 2) or
-//!   `relative`, e.g. `mpc:8/zero=model`.
+//!   `relative`, e.g. `mpc:8/zero=model`;
+//! - and `/hold=F`, a hold margin of F median one-action steps ([`AgentSpec::hold`]), e.g.
+//!   `mpc:8/hold=1`.
 //!
 //! Adding an agent: write it in `drape-agents` (one file implementing
 //! [`Agent`]), then add its row to [`AGENTS`] with a build
@@ -167,6 +169,10 @@ pub struct AgentSpec {
     pub epsilon: Option<f32>,
     /// How a latent planner scores the zero action (`Exact` for the other agents).
     pub zero: ZeroAction,
+    /// A latent planner's hold margin, in units of each model's median one-action step
+    /// (`latent_scale.json`): it pulls only when a pull's predicted cost beats the hold's by
+    /// more than that (0: the lower cost wins; 0 for the other agents).
+    pub hold: f32,
 }
 
 /// Every agent spelling, for messages: `random, mpc:K, … or oracle (…/zero=…)`.
@@ -176,7 +182,7 @@ pub fn agent_spellings() -> String {
     let planners: Vec<&str> = AGENTS.iter().filter(|a| a.zero).map(|a| a.name).collect();
     let modes: Vec<&str> = ZeroAction::ALL.iter().map(|z| z.name()).collect();
     format!(
-        "{} or {last} (the latent planners {} take /zero={})",
+        "{} or {last} (the latent planners {} take /zero={} and /hold=F)",
         rest.join(", "),
         planners.join(", "),
         modes.join("|")
@@ -191,7 +197,7 @@ pub fn agents_help() -> String {
         out.push_str(&format!("  {:width$}  {}\n", a.usage, a.help));
     }
     out.push_str(
-        "The latent planners take /zero=MODE, how the zero action (leave the object alone) is scored: exact (default: the\nhold with the exact latent), model (the thesis: {0}^6 through the forward model), relative (every prediction as\nz + f(z,u) - f(z,0)), e.g. mpc:8/zero=model.",
+        "The latent planners take /zero=MODE, how the zero action (leave the object alone) is scored: exact (default: the\nhold with the exact latent), model (the thesis: {0}^6 through the forward model), relative (every prediction as\nz + f(z,u) - f(z,0)), e.g. mpc:8/zero=model. They also take /hold=F: pull only when a pull's predicted cost beats\nthe hold's by more than F median one-action steps of the model (latent_scale.json; default 0), e.g. mpc:8/hold=1.",
     );
     out
 }
@@ -203,16 +209,29 @@ impl std::str::FromStr for AgentSpec {
         let bad = |why: &str| {
             BenchError::Usage(format!("agent '{text}': {why}; use {}", agent_spellings()))
         };
-        let (text_without_zero, zero) = match text.split_once("/zero=") {
-            Some((spec, mode)) => (
-                spec,
-                Some(
-                    mode.parse::<ZeroAction>()
-                        .map_err(|e| bad(&e.to_string()))?,
-                ),
-            ),
-            None => (text, None),
-        };
+        let mut options = text.split('/');
+        let text_without_zero = options.next().unwrap_or_default();
+        let (mut zero, mut hold) = (None, None);
+        for option in options {
+            match option.split_once('=') {
+                Some(("zero", mode)) if zero.is_none() => {
+                    zero = Some(
+                        mode.parse::<ZeroAction>()
+                            .map_err(|e| bad(&e.to_string()))?,
+                    );
+                }
+                Some(("hold", f)) if hold.is_none() => {
+                    hold = Some(f.parse::<f32>().ok().filter(|f| f.is_finite() && *f >= 0.0).ok_or_else(
+                        || bad("/hold=F takes a number ≥ 0 (the margin in median one-action steps)"),
+                    )?);
+                }
+                _ => {
+                    return Err(bad(&format!(
+                        "'/{option}' is not an option (each once: /zero=MODE, /hold=F)"
+                    )));
+                }
+            }
+        }
         let (head, ks) = match text_without_zero.split_once(':') {
             Some((h, ks)) => (h, Some(ks)),
             None => (text_without_zero, None),
@@ -242,9 +261,9 @@ impl std::str::FromStr for AgentSpec {
         if epsilon.is_some() && !kind.epsilon {
             return Err(bad(&format!("{name} takes no =EPS")));
         }
-        if zero.is_some() && !kind.zero {
+        if (zero.is_some() || hold.is_some()) && !kind.zero {
             return Err(bad(
-                "only the latent planners (mpc, cem, hybrid-…) take /zero=MODE",
+                "only the latent planners (mpc, cem, hybrid-…) take /zero=MODE and /hold=F",
             ));
         }
         let ks = match (kind.models, ks) {
@@ -269,6 +288,7 @@ impl std::str::FromStr for AgentSpec {
             ks,
             epsilon,
             zero: zero.unwrap_or_default(),
+            hold: hold.unwrap_or(0.0),
         })
     }
 }
@@ -286,6 +306,9 @@ impl fmt::Display for AgentSpec {
         }
         if self.zero != ZeroAction::Exact {
             write!(f, "/zero={}", self.zero)?;
+        }
+        if self.hold > 0.0 {
+            write!(f, "/hold={}", self.hold)?;
         }
         Ok(())
     }
@@ -332,6 +355,21 @@ impl AgentSpec {
         (self.kind.0.build)(self, task, context)
     }
 
+    /// The hold margin of each model, coarse first, in squared latent distance: `hold` times
+    /// the model's median one-action step (all 0 without `/hold`).
+    fn hold_margins(&self, task: &EnvSpec, context: &AgentContext) -> Result<Vec<f32>> {
+        self.ks
+            .iter()
+            .map(|&k| {
+                if self.hold == 0.0 {
+                    return Ok(0.0);
+                }
+                let dir = find_model(&context.models, task.task.scene, k)?;
+                Ok(self.hold * latent_scale(&dir, self)?.step_sq_p50 as f32)
+            })
+            .collect()
+    }
+
     /// The shipped model of latent size `k` for `task`'s scene.
     fn model(
         &self,
@@ -361,14 +399,18 @@ fn build_random(_: &AgentSpec, _: &EnvSpec, _: &AgentContext) -> Result<Box<dyn 
 fn build_mpc(spec: &AgentSpec, task: &EnvSpec, context: &AgentContext) -> Result<Box<dyn Agent>> {
     let model = spec.model(spec.ks[0], task, context)?;
     Ok(Box::new(
-        MpcAgent::new(model, MpcConfig::default())?.with_zero(spec.zero),
+        MpcAgent::new(model, MpcConfig::default())?
+            .with_zero(spec.zero)
+            .with_hold_margin(spec.hold_margins(task, context)?)?,
     ))
 }
 
 fn build_cem(spec: &AgentSpec, task: &EnvSpec, context: &AgentContext) -> Result<Box<dyn Agent>> {
     let model = spec.model(spec.ks[0], task, context)?;
     Ok(Box::new(
-        CemAgent::new(model, CemConfig::default())?.with_zero(spec.zero),
+        CemAgent::new(model, CemConfig::default())?
+            .with_zero(spec.zero)
+            .with_hold_margin(spec.hold_margins(task, context)?)?,
     ))
 }
 
@@ -398,7 +440,9 @@ fn build_hybrid(
         .map(|&k| spec.model(k, task, context))
         .collect::<Result<Vec<_>>>()?;
     Ok(Box::new(
-        HybridAgent::new(models, config)?.with_zero(spec.zero),
+        HybridAgent::new(models, config)?
+            .with_zero(spec.zero)
+            .with_hold_margin(spec.hold_margins(task, context)?)?,
     ))
 }
 
@@ -433,12 +477,22 @@ fn build_oracle(_: &AgentSpec, task: &EnvSpec, _: &AgentContext) -> Result<Box<d
 fn latent_scale(dir: &Path, spec: &AgentSpec) -> Result<LatentScale> {
     let scale = LatentScale::load(dir).map_err(|e| BenchError::Usage(e.to_string()))?;
     scale.ok_or_else(|| {
-        BenchError::Usage(format!(
-            "{spec} sets its ε from the coarse model's measured latent scale, and {} has no {SCALE_FILE}: write it with `drape eval-model --model {} --data DATA --calibrate` (DATA: the model's dataset), or give ε explicitly, e.g. {}",
-            dir.display(),
-            dir.display(),
-            spec.to_string().replacen(':', "=8:", 1)
-        ))
+        let fix = format!(
+            "write it with `drape eval-model --model {} --data DATA --calibrate` (DATA: the model's dataset)",
+            dir.display()
+        );
+        BenchError::Usage(if spec.hold > 0.0 {
+            format!(
+                "{spec} measures its hold margin in the models' median one-action step, and {} has no {SCALE_FILE}: {fix}",
+                dir.display()
+            )
+        } else {
+            format!(
+                "{spec} sets its ε from the coarse model's measured latent scale, and {} has no {SCALE_FILE}: {fix}, or give ε explicitly, e.g. {}",
+                dir.display(),
+                spec.to_string().replacen(':', "=8:", 1)
+            )
+        })
     })
 }
 
@@ -493,6 +547,9 @@ mod tests {
             "mpc:8/zero=model",
             "cem:16/zero=relative",
             "hybrid-prox:8,32/zero=model",
+            "mpc:8/hold=1",
+            "cem:8/zero=relative/hold=0.5",
+            "hybrid-prox:8,32/hold=2",
         ] {
             let spec: AgentSpec = text.parse().unwrap();
             assert_eq!(spec.to_string(), text);
@@ -517,6 +574,14 @@ mod tests {
         );
         assert_eq!(hybrid.zero(), Some(ZeroAction::Exact));
         assert_eq!("true-cem".parse::<AgentSpec>().unwrap().zero(), None);
+        // options in either order; a zero margin is the default and is not written
+        let held: AgentSpec = "mpc:8/hold=1.5/zero=model".parse().unwrap();
+        assert_eq!((held.hold, held.zero), (1.5, ZeroAction::Model));
+        assert_eq!(held.to_string(), "mpc:8/zero=model/hold=1.5");
+        assert_eq!(
+            "mpc:8/hold=0".parse::<AgentSpec>().unwrap().to_string(),
+            "mpc:8"
+        );
     }
 
     #[test]
@@ -531,6 +596,11 @@ mod tests {
             "hybrid-prox=x:8,16",
             "mpc:8/zero=thesis",
             "random/zero=model",
+            "random/hold=1",
+            "mpc:8/hold=-1",
+            "mpc:8/hold=x",
+            "mpc:8/hold=1/hold=2",
+            "mpc:8/greedy=1",
             "latent-cem",
             "mpc=3:8",
             "true-cem:8",

@@ -27,6 +27,8 @@ pub struct LatentAgent {
     selector: Option<ModeSelector>,
     search: SearchConfig,
     zero: ZeroAction,
+    /// Per model: how much lower than the hold's a pull's predicted cost must be to be made.
+    hold_margin: Vec<f32>,
     episode: Option<Episode>,
 }
 
@@ -64,10 +66,11 @@ impl LatentAgent {
         }
         Ok(Self {
             name: name.into(),
-            models,
             selector,
             search,
             zero: ZeroAction::default(),
+            hold_margin: vec![0.0; models.len()],
+            models,
             episode: None,
         })
     }
@@ -83,6 +86,32 @@ impl LatentAgent {
         self.zero
     }
 
+    /// The same agent holding still unless a pull's predicted cost beats the hold's by more
+    /// than `margins[m]` when model `m` plans (squared latent distance; one per model, coarse
+    /// first; default 0: the lower cost wins). A margin guards against the winner's curse of
+    /// an argmin over many noisy predictions: small predicted gains are mostly model error.
+    pub fn with_hold_margin(mut self, margins: Vec<f32>) -> Result<Self> {
+        if margins.len() != self.models.len() {
+            return Err(AgentError::Config(format!(
+                "{} hold margins for {} models; give one per model",
+                margins.len(),
+                self.models.len()
+            )));
+        }
+        if let Some(bad) = margins.iter().find(|m| !(m.is_finite() && **m >= 0.0)) {
+            return Err(AgentError::Config(format!(
+                "hold margin {bad} is not a finite number ≥ 0"
+            )));
+        }
+        self.hold_margin = margins;
+        Ok(self)
+    }
+
+    /// The hold margins, one per model (see [`LatentAgent::with_hold_margin`]).
+    pub fn hold_margin(&self) -> &[f32] {
+        &self.hold_margin
+    }
+
     /// The agent's name.
     pub fn name(&self) -> String {
         self.name.clone()
@@ -95,12 +124,17 @@ impl LatentAgent {
 
     /// Settings for result records.
     pub fn config(&self) -> Value {
-        json!({
+        let mut config = json!({
             "models": self.models.iter().map(|m| json!({"label": m.label(), "k": m.latent_size()})).collect::<Vec<_>>(),
             "search": self.search,
             "selector": self.selector.as_ref().map(|s| json!({"criterion": s.criterion(), "epsilon": s.epsilon()})),
             "zero": self.zero,
-        })
+        });
+        // only when set, so the records of agents without one stay as they were
+        if self.hold_margin.iter().any(|m| *m > 0.0) {
+            config["hold_margin"] = json!(self.hold_margin);
+        }
+        config
     }
 
     /// Starts an episode: encodes every sub-goal with every model.
@@ -172,7 +206,8 @@ impl LatentAgent {
         };
         let stay_cost = squared_distance(&z, goal);
         let hold_cost = squared_distance(&hold_prediction, goal);
-        let no_op = picks.no_op().filter(|_| hold_cost <= best.cost);
+        let margin = self.hold_margin[active];
+        let no_op = picks.no_op().filter(|_| hold_cost <= best.cost + margin);
         let (action, predicted, cost) = match no_op {
             Some(a) => (a, hold_prediction, hold_cost),
             None => {
@@ -277,6 +312,12 @@ macro_rules! delegate_latent_agent {
             /// [`ZeroAction::Exact`](crate::control::ZeroAction::Exact)).
             pub fn with_zero(self, zero: $crate::control::ZeroAction) -> Self {
                 Self(self.0.with_zero(zero))
+            }
+
+            /// The same agent with hold margins (see
+            /// [`LatentAgent::with_hold_margin`](crate::control::LatentAgent::with_hold_margin)).
+            pub fn with_hold_margin(self, margins: Vec<f32>) -> $crate::control::Result<Self> {
+                Ok(Self(self.0.with_hold_margin(margins)?))
             }
         }
 
