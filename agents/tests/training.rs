@@ -104,25 +104,8 @@ fn saved_weights_reload_to_bit_identical_outputs() {
     save_module(&cfm, &path).unwrap();
     device.seed(6);
     let reloaded = load_module(Cfm::new(&config, &device), &path).unwrap();
-    let x = Tensor::<4>::random(
-        [3, 3, 64, 64],
-        burn::tensor::Distribution::Uniform(-1.0, 1.0),
-        &device,
-    );
-    let u = Tensor::<2>::random(
-        [3, 6],
-        burn::tensor::Distribution::Uniform(-1.0, 1.0),
-        &device,
-    );
-    let out = |m: &Cfm| -> Vec<u32> {
-        let z = m.encoder.forward(x.clone());
-        let p = m.transition.forward(z.clone(), u.clone());
-        let v: Vec<f32> = Tensor::cat(vec![z, p], 1)
-            .into_data()
-            .try_to_vec::<f32>()
-            .unwrap();
-        v.into_iter().map(f32::to_bits).collect()
-    };
+    let probe = Probe::new(3, 64, &device);
+    let out = |m: &Cfm| probe.outputs(m);
     assert_eq!(out(&cfm), out(&reloaded));
     device.seed(6);
     let fresh = Cfm::new(&config, &device);
@@ -294,28 +277,9 @@ fn a_run_extended_to_more_steps_is_the_longer_run() {
     // the same outputs to the bit (the files differ: burn gives each parameter a random id)
     let device = Device::flex();
     device.seed(3);
-    let c = long.model.channels.count();
-    let size = long.model.image_size;
-    let x = Tensor::<4>::random(
-        [3, c, size, size],
-        burn::tensor::Distribution::Uniform(-1.0, 1.0),
-        &device,
-    );
-    let u = Tensor::<2>::random(
-        [3, 6],
-        burn::tensor::Distribution::Uniform(-1.0, 1.0),
-        &device,
-    );
-    let outputs = |dir: &TempDir| -> Vec<u32> {
-        let m = TrainedModel::load(dir.path(), &device).unwrap();
-        let z = m.cfm.encoder.forward(x.clone());
-        let p = m.cfm.transition.forward(z.clone(), u.clone());
-        let v: Vec<f32> = Tensor::cat(vec![z, p], 1)
-            .into_data()
-            .try_to_vec::<f32>()
-            .unwrap();
-        v.into_iter().map(f32::to_bits).collect()
-    };
+    let probe = Probe::new(long.model.channels.count(), long.model.image_size, &device);
+    let outputs =
+        |dir: &TempDir| probe.outputs(&TrainedModel::load(dir.path(), &device).unwrap().cfm);
     assert_eq!(
         outputs(&extended),
         outputs(&fresh),
@@ -341,4 +305,30 @@ fn a_run_extended_to_more_steps_is_the_longer_run() {
         err.to_string().contains("7 in the folder vs 5 now"),
         "{err}"
     );
+}
+
+/// Three random images and actions, and a model's latents and predictions on them as bits.
+struct Probe {
+    x: Tensor<4>,
+    u: Tensor<2>,
+}
+
+impl Probe {
+    fn new(channels: usize, size: usize, device: &Device) -> Self {
+        let uniform = burn::tensor::Distribution::Uniform(-1.0, 1.0);
+        Self {
+            x: Tensor::<4>::random([3, channels, size, size], uniform, device),
+            u: Tensor::<2>::random([3, 6], uniform, device),
+        }
+    }
+
+    fn outputs(&self, m: &Cfm) -> Vec<u32> {
+        let z = m.encoder.forward(self.x.clone());
+        let p = m.transition.forward(z.clone(), self.u.clone());
+        let v: Vec<f32> = Tensor::cat(vec![z, p], 1)
+            .into_data()
+            .try_to_vec::<f32>()
+            .unwrap();
+        v.into_iter().map(f32::to_bits).collect()
+    }
 }
