@@ -256,6 +256,13 @@ fn a_run_extended_to_more_steps_is_the_longer_run() {
     )
     .unwrap();
     assert_eq!((first.started_at, first.step), (0, 4));
+    // the same outputs to the bit (the files differ: burn gives each parameter a random id)
+    let device = Device::flex();
+    device.seed(3);
+    let probe = Probe::new(long.model.channels.count(), long.model.image_size, &device);
+    let outputs =
+        |dir: &TempDir| probe.outputs(&TrainedModel::load(dir.path(), &device).unwrap().cfm);
+    let after_four = outputs(&extended);
     let more = train(
         data.path(),
         extended.path(),
@@ -274,17 +281,12 @@ fn a_run_extended_to_more_steps_is_the_longer_run() {
         &NoProgress,
     )
     .unwrap();
-    // the same outputs to the bit (the files differ: burn gives each parameter a random id)
-    let device = Device::flex();
-    device.seed(3);
-    let probe = Probe::new(long.model.channels.count(), long.model.image_size, &device);
-    let outputs =
-        |dir: &TempDir| probe.outputs(&TrainedModel::load(dir.path(), &device).unwrap().cfm);
     assert_eq!(
         outputs(&extended),
         outputs(&fresh),
         "4 + 3 steps give the model of 7"
     );
+    assert_ne!(outputs(&extended), after_four, "the 3 extra steps trained");
     // the folder now records the longer run, so repeating its flags resumes it
     let saved: TrainConfig = serde_json::from_str(
         &std::fs::read_to_string(extended.path().join(files::CONFIG)).unwrap(),

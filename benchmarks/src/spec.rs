@@ -210,7 +210,7 @@ impl std::str::FromStr for AgentSpec {
             BenchError::Usage(format!("agent '{text}': {why}; use {}", agent_spellings()))
         };
         let mut options = text.split('/');
-        let text_without_zero = options.next().unwrap_or_default();
+        let spec_text = options.next().unwrap_or_default();
         let (mut zero, mut hold) = (None, None);
         for option in options {
             match option.split_once('=') {
@@ -232,9 +232,9 @@ impl std::str::FromStr for AgentSpec {
                 }
             }
         }
-        let (head, ks) = match text_without_zero.split_once(':') {
+        let (head, ks) = match spec_text.split_once(':') {
             Some((h, ks)) => (h, Some(ks)),
-            None => (text_without_zero, None),
+            None => (spec_text, None),
         };
         let ks = ks
             .map(|ks| {
@@ -358,12 +358,12 @@ impl AgentSpec {
     /// The hold margin of each model, coarse first, in squared latent distance: `hold` times
     /// the model's median one-action step (all 0 without `/hold`).
     fn hold_margins(&self, task: &EnvSpec, context: &AgentContext) -> Result<Vec<f32>> {
+        if self.hold == 0.0 {
+            return Ok(vec![0.0; self.ks.len()]);
+        }
         self.ks
             .iter()
             .map(|&k| {
-                if self.hold == 0.0 {
-                    return Ok(0.0);
-                }
                 let dir = find_model(&context.models, task.task.scene, k)?;
                 Ok(self.hold * latent_scale(&dir, self)?.step_sq_p50 as f32)
             })

@@ -107,11 +107,6 @@ impl LatentAgent {
         Ok(self)
     }
 
-    /// The hold margins, one per model (see [`LatentAgent::with_hold_margin`]).
-    pub fn hold_margin(&self) -> &[f32] {
-        &self.hold_margin
-    }
-
     /// The agent's name.
     pub fn name(&self) -> String {
         self.name.clone()
