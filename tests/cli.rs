@@ -263,6 +263,18 @@ fn bench_then_leaderboard_write_records_gifs_tables_and_the_page() {
         16,
         "every (task, agent, trial) exactly once: {lines}"
     );
+    // the cloth runs on the dynamics the shipped cloth models were trained on (v0); the rope
+    // has only v0
+    let tasks: std::collections::BTreeSet<&str> = keys.iter().map(|k| k.0.as_str()).collect();
+    assert_eq!(
+        tasks.into_iter().collect::<Vec<_>>(),
+        [
+            "drape/FlattenRope-v0",
+            "drape/RandomCloth-v0",
+            "drape/RandomRope-v0",
+            "drape/SmoothCloth-v0"
+        ]
+    );
     assert!(dir.join("rollouts/FlattenRope/mpc_8-0.gif").is_file());
     assert!(
         !dir.join("rollouts/FlattenRope/mpc_8-1.gif").exists(),

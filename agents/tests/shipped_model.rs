@@ -11,11 +11,12 @@ use drape_agents::dataset::{CollectConfig, Dataset, Scene};
 use drape_agents::train::TrainedModel;
 use drape_agents::train::batch::eval_batches;
 use drape_agents::train::metrics::evaluate;
+use drape_envs::scenes::Dynamics;
 
-/// Fresh trajectories of `scene` (3 actions each, seed 4242, unlike any training set) and the
-/// retrieval batch size: one transition from each trajectory per batch. Cloth collects at
-/// about 2 pick-pulls/s per core, so it gets fewer trajectories.
-fn unseen_data(scene: Scene, dir: &Path) -> (Dataset, usize) {
+/// Fresh trajectories of `scene` on `dynamics` (3 actions each, seed 4242, unlike any
+/// training set) and the retrieval batch size: one transition from each trajectory per batch.
+/// Cloth collects at 2–4 pick-pulls/s per core, so it gets fewer trajectories.
+fn unseen_data(scene: Scene, dynamics: Dynamics, dir: &Path) -> (Dataset, usize) {
     let trajectories = match scene {
         Scene::Rope => 24,
         Scene::Cloth => 10,
@@ -23,6 +24,7 @@ fn unseen_data(scene: Scene, dir: &Path) -> (Dataset, usize) {
     let config = CollectConfig {
         traj_len: 3,
         trajectories_per_shard: 12,
+        dynamics,
         ..CollectConfig::new(scene, trajectories * 4, 4242)
     };
     collect_into(&config, dir, 2);
@@ -48,15 +50,19 @@ fn every_shipped_model_beats_chance_on_unseen_trajectories() {
         .map(|d| TrainedModel::load(d, &device).unwrap())
         .collect();
 
-    for scene in [Scene::Rope, Scene::Cloth] {
+    // each model is checked on the scene and the dynamics it was trained on
+    let mut groups: Vec<(Scene, Dynamics)> = loaded
+        .iter()
+        .map(|m| (m.dataset.scene, m.dataset.dynamics))
+        .collect();
+    groups.sort_by_key(|&(s, d)| (s == Scene::Cloth, d.to_string()));
+    groups.dedup();
+    for (scene, dynamics) in groups {
         let of_scene: Vec<usize> = (0..loaded.len())
-            .filter(|&i| loaded[i].dataset.scene == scene)
+            .filter(|&i| loaded[i].dataset.scene == scene && loaded[i].dataset.dynamics == dynamics)
             .collect();
-        if of_scene.is_empty() {
-            continue;
-        }
         let data = TempDir::new("shipped");
-        let (ds, batch) = unseen_data(scene, data.path());
+        let (ds, batch) = unseen_data(scene, dynamics, data.path());
         let all: Vec<usize> = (0..ds.trajectories()).collect();
         let batches = eval_batches(&all, ds.traj_len(), batch, 3, 9);
         for i in of_scene {
@@ -69,7 +75,7 @@ fn every_shipped_model_beats_chance_on_unseen_trajectories() {
                 model.model_config(),
                 &device,
             );
-            eprintln!("{} on unseen {scene:?} trajectories: {m:?}", names[i]);
+            eprintln!("{} on unseen {scene:?}-{dynamics} trajectories: {m:?}", names[i]);
             assert!(
                 m.top1 > 4.0 * m.chance,
                 "{}: top-1 {} vs chance {}",

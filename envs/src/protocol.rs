@@ -9,6 +9,12 @@ use crate::tasks::{Start, TrackingTask};
 /// The names of the benchmark suites, in the order help lists them.
 pub const SUITE_NAMES: [&str; 4] = ["quick", "short", "tracking", "thesis"];
 
+/// The dynamics version the suites run their tasks on unless told otherwise (`drape bench
+/// --dynamics`, `drape.bench.run(..., dynamics=...)`): v0, the cloth the shipped cloth models
+/// were trained on. A scene without the version asked for (the rope has only v0) keeps v0.
+/// When cloth models trained on v1 ship, this one line moves the suites to v1.
+pub const SUITE_DYNAMICS: Dynamics = Dynamics::V0;
+
 /// The env ids a suite runs, in a stable order; `None` for an unknown suite name.
 ///
 /// - `quick`: FlattenRope and SmoothCloth (the main job);
@@ -42,6 +48,16 @@ pub fn suite_tasks(name: &str) -> Option<Vec<String>> {
             ids
         }
         _ => return None,
+    })
+}
+
+/// [`suite_tasks`] with every task on `dynamics` where its scene has that version (the
+/// others keep theirs); `None` for an unknown suite name.
+pub fn suite_tasks_on(name: &str, dynamics: Dynamics) -> Option<Vec<String>> {
+    suite_tasks(name).map(|ids| {
+        ids.iter()
+            .map(|id| crate::registry::on_dynamics(id, dynamics).expect("suite ids are registered"))
+            .collect()
     })
 }
 
@@ -85,6 +101,27 @@ mod tests {
             TrackingTask::ALL.len()
         );
         assert!(suite_tasks("long").is_none());
+    }
+
+    #[test]
+    fn the_suites_run_the_cloth_on_the_version_asked_for_and_the_rope_on_v0() {
+        assert_eq!(
+            suite_tasks_on("quick", Dynamics::V1).unwrap(),
+            ["drape/FlattenRope-v0", "drape/SmoothCloth-v1"]
+        );
+        // the default is the dynamics of the shipped cloth models
+        assert_eq!(
+            suite_tasks_on("quick", SUITE_DYNAMICS).unwrap(),
+            ["drape/FlattenRope-v0", "drape/SmoothCloth-v0"]
+        );
+        assert_eq!(
+            suite_tasks_on("short", Dynamics::V0).unwrap(),
+            suite_tasks("short").unwrap()
+        );
+        let tracking = suite_tasks_on("tracking", Dynamics::V1).unwrap();
+        assert!(tracking.contains(&"drape/RopeUnloop-v0".to_string()));
+        assert!(tracking.contains(&"drape/ClothUnfoldII-v1".to_string()));
+        assert!(suite_tasks_on("long", Dynamics::V1).is_none());
     }
 
     #[test]

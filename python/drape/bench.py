@@ -35,7 +35,8 @@ FORMAT_VERSION = 1
 
 
 def _short_name(task_id: str) -> str:
-    return task_id.removeprefix("drape/").removesuffix("-v0")
+    """``drape/SmoothCloth-v1`` → ``SmoothCloth``."""
+    return task_id.removeprefix("drape/").rsplit("-v", 1)[0]
 
 
 #: The tasks of each suite, as short names: read from the Rust side (``drape_envs::protocol``),
@@ -44,9 +45,16 @@ SUITES: dict[str, list[str]] = {
     name: [_short_name(t) for t in _drape.suite_tasks(name)] for name in _drape.suite_names()
 }
 
+#: The dynamics version the suites run on unless ``run`` is told otherwise (as ``drape bench
+#: --dynamics``): ``"v0"``, the cloth the shipped cloth models were trained on; the rope has v0 only.
+DYNAMICS: str = _drape.suite_dynamics()
 
-def _task_id(name: str) -> str:
-    return f"drape/{name}-v0"
+
+def tasks(suite: str, dynamics: str | None = None) -> list[str]:
+    """The env ids ``suite`` runs on ``dynamics`` (default :data:`DYNAMICS`), as ``drape bench``
+    runs them: ``tasks("quick", "v1") == ["drape/FlattenRope-v0", "drape/SmoothCloth-v1"]``.
+    Raises ``ValueError`` for an unknown suite or version, naming the allowed ones."""
+    return _drape.suite_tasks(suite, dynamics)
 
 
 def _version() -> str:
@@ -124,17 +132,20 @@ def run(
     seed: int = 0,
     max_actions: int | None = None,
     tasks: list[str] | None = None,
+    dynamics: str | None = None,
 ) -> Path:
     """Plays ``trials`` episodes of ``agent`` on every task of ``suite`` and appends one record
     per trial to ``out/results-python.jsonl`` (skipping trials already there). Returns the file.
 
     ``tasks`` (short names such as ``"SmoothCloth"``) narrows the suite; ``max_actions`` cuts
-    episodes short, as ``drape bench --max-actions`` does.
+    episodes short, as ``drape bench --max-actions`` does; ``dynamics`` (``"v0"``, ``"v1"``;
+    default :data:`DYNAMICS`) picks the cloth's version, as ``drape bench --dynamics`` does.
     """
     if suite not in SUITES:
         raise ValueError(f"unknown suite {suite!r}; use one of {', '.join(SUITES)}")
     if trials < 1:
         raise ValueError("trials must be at least 1")
+    ids = {_short_name(t): t for t in _drape.suite_tasks(suite, dynamics)}
     names = SUITES[suite] if tasks is None else tasks
     unknown = [t for t in names if t not in SUITES[suite]]
     if unknown:
@@ -154,7 +165,7 @@ def run(
     }
     with open(path, "a") as f:
         for name in names:
-            task = _task_id(name)
+            task = ids[name]
             env = None
             for trial in range(trials):
                 if (suite, task, spec, trial) in done:

@@ -43,16 +43,30 @@ fn registry() -> Vec<(String, String, usize, Option<usize>, Option<usize>)> {
         .collect()
 }
 
-/// The env ids of a benchmark suite (`drape_envs::protocol::suite_tasks`), for
-/// `drape.bench`; a `ValueError` names the suites for an unknown name.
+/// The env ids of a benchmark suite on a dynamics version (`v0`, `v1`; by default the
+/// suites' own, `drape_envs::protocol::SUITE_DYNAMICS`), for `drape.bench`. A `ValueError`
+/// names the suites for an unknown name and the versions for an unknown version.
 #[pyfunction]
-fn suite_tasks(name: &str) -> PyResult<Vec<String>> {
-    drape_envs::protocol::suite_tasks(name).ok_or_else(|| {
+#[pyo3(signature = (name, dynamics=None))]
+fn suite_tasks(name: &str, dynamics: Option<&str>) -> PyResult<Vec<String>> {
+    let dynamics = match dynamics {
+        None => drape_envs::protocol::SUITE_DYNAMICS,
+        Some(text) => text
+            .parse()
+            .map_err(pyo3::exceptions::PyValueError::new_err)?,
+    };
+    drape_envs::protocol::suite_tasks_on(name, dynamics).ok_or_else(|| {
         pyo3::exceptions::PyValueError::new_err(format!(
             "unknown suite {name:?}; use one of {}",
             drape_envs::protocol::SUITE_NAMES.join(", ")
         ))
     })
+}
+
+/// The dynamics version the suites run on unless told otherwise (`"v0"` today).
+#[pyfunction]
+fn suite_dynamics() -> String {
+    drape_envs::protocol::SUITE_DYNAMICS.to_string()
 }
 
 /// The names of the benchmark suites.
@@ -77,6 +91,7 @@ fn _drape(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(registry, m)?)?;
     m.add_function(wrap_pyfunction!(suite_tasks, m)?)?;
     m.add_function(wrap_pyfunction!(suite_names, m)?)?;
+    m.add_function(wrap_pyfunction!(suite_dynamics, m)?)?;
     m.add_function(wrap_pyfunction!(trial_seeds, m)?)?;
     m.add_function(wrap_pyfunction!(bench::rust_step_loop, m)?)?;
     Ok(())

@@ -32,12 +32,27 @@ def test_the_example_agent_writes_one_record_per_trial_and_resumes(tmp_path):
     assert [r["final_iou"] for r in again] == [r["final_iou"] for r in records]
 
 
+def test_the_suites_run_the_cloth_on_the_same_dynamics_as_drape_bench():
+    assert drape.bench.DYNAMICS == "v0"
+    assert drape.bench.tasks("quick") == ["drape/FlattenRope-v0", "drape/SmoothCloth-v0"]
+    assert drape.bench.tasks("quick", "v1") == ["drape/FlattenRope-v0", "drape/SmoothCloth-v1"]
+    assert "drape/ClothUnfoldII-v1" in drape.bench.tasks("tracking", "v1")
+    for args, words in [(("quick", "v9"), "the versions are v0, v1"), (("long",), "use one of quick")]:
+        try:
+            drape.bench.tasks(*args)
+        except ValueError as e:
+            assert words in str(e), str(e)
+        else:
+            raise AssertionError(args)
+
+
 def test_bad_arguments_say_what_is_allowed(tmp_path):
     class Agent:
         name = "x"
 
     for kwargs, words in [({"suite": "long"}, "quick"), ({"trials": 0}, "at least 1"),
-                          ({"tasks": ["ClothFold"]}, "not tasks of the quick suite")]:
+                          ({"tasks": ["ClothFold"]}, "not tasks of the quick suite"),
+                          ({"dynamics": "v7"}, "the versions are v0, v1")]:
         try:
             drape.bench.run(Agent(), out=tmp_path, **kwargs)
         except ValueError as e:
