@@ -196,7 +196,15 @@ fn mpc_on_the_simulated_cell_matches_the_simulator_and_ranks_next_to_it() {
     // the same trial in the simulator, and both in one leaderboard
     let status = drape()
         // the simulated cell runs the v0 cloth, so its twin in the simulator does too
-        .args(["bench", "--suite", "short", "--tasks", "SmoothCloth", "--dynamics", "v0"])
+        .args([
+            "bench",
+            "--suite",
+            "short",
+            "--tasks",
+            "SmoothCloth",
+            "--dynamics",
+            "v0",
+        ])
         .args(["--agents", "mpc:8", "--trials", "1", "--max-actions", "3"])
         .args(["--workers", "1", "--gifs", "0", "--models"])
         .arg(root().join("models"))

@@ -75,7 +75,10 @@ fn every_shipped_model_beats_chance_on_unseen_trajectories() {
                 model.model_config(),
                 &device,
             );
-            eprintln!("{} on unseen {scene:?}-{dynamics} trajectories: {m:?}", names[i]);
+            eprintln!(
+                "{} on unseen {scene:?}-{dynamics} trajectories: {m:?}",
+                names[i]
+            );
             assert!(
                 m.top1 > 4.0 * m.chance,
                 "{}: top-1 {} vs chance {}",
