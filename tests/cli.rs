@@ -263,16 +263,16 @@ fn bench_then_leaderboard_write_records_gifs_tables_and_the_page() {
         16,
         "every (task, agent, trial) exactly once: {lines}"
     );
-    // the cloth runs on the dynamics the shipped cloth models were trained on (v0); the rope
+    // the cloth runs on the dynamics the shipped cloth models were trained on (v1); the rope
     // has only v0
     let tasks: std::collections::BTreeSet<&str> = keys.iter().map(|k| k.0.as_str()).collect();
     assert_eq!(
         tasks.into_iter().collect::<Vec<_>>(),
         [
             "drape/FlattenRope-v0",
-            "drape/RandomCloth-v0",
+            "drape/RandomCloth-v1",
             "drape/RandomRope-v0",
-            "drape/SmoothCloth-v0"
+            "drape/SmoothCloth-v1"
         ]
     );
     assert!(dir.join("rollouts/FlattenRope/mpc_8-0.gif").is_file());
@@ -500,8 +500,10 @@ fn the_kept_records_rebuild_the_published_tables() {
 #[test]
 fn a_rerun_reproduces_the_kept_records_bit_for_bit() {
     // the kept SmoothCloth records (docs/records) were made before the Env trait split and the
-    // table of agents; the same seeds must give the same actions, IoUs and traces today
+    // table of agents, on the -v0 cloth with the first k = 8 cloth model (kept beside them);
+    // the same seeds must give the same actions, IoUs and traces today
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let kept_models = root.join("docs/records/2026-12-15-smoothcloth/models");
     let kept = drape_bench::runner::read_records(
         &root.join("docs/records/2026-12-15-smoothcloth/zero.jsonl.gz"),
     )
@@ -511,6 +513,8 @@ fn a_rerun_reproduces_the_kept_records_bit_for_bit() {
     let run = drape()
         .args(["bench", "--suite", "short", "--tasks", "SmoothCloth"])
         .args(["--agents", "mpc:8,mpc:8/zero=relative", "--trials", "2"])
+        .args(["--dynamics", "v0", "--models"])
+        .arg(&kept_models)
         .args(["--workers", "2", "--gifs", "0", "--out"])
         .arg(&out)
         .output()

@@ -11,7 +11,7 @@ use drape_agents::control::{
 use drape_envs::{EnvConfig, make};
 
 /// The dynamics the shipped cloth models were trained on (models/README.md).
-const TASK: &str = "drape/SmoothCloth-v0";
+const TASK: &str = "drape/SmoothCloth-v1";
 
 /// A small true-dynamics search: 8 candidates × 2 rounds, one action.
 const SMALL_CEM: CemConfig = CemConfig {

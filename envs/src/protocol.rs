@@ -10,10 +10,10 @@ use crate::tasks::{Start, TrackingTask};
 pub const SUITE_NAMES: [&str; 4] = ["quick", "short", "tracking", "thesis"];
 
 /// The dynamics version the suites run their tasks on unless told otherwise (`drape bench
-/// --dynamics`, `drape.bench.run(..., dynamics=...)`): v0, the cloth the shipped cloth models
-/// were trained on. A scene without the version asked for (the rope has only v0) keeps v0.
-/// When cloth models trained on v1 ship, this one line moves the suites to v1.
-pub const SUITE_DYNAMICS: Dynamics = Dynamics::V0;
+/// --dynamics`, `drape.bench.run(..., dynamics=...)`): v1, the cloth the shipped cloth models
+/// of the main job (k = 8 and 32) were trained on. A scene without the version asked for (the
+/// rope has only v0) keeps v0. Records made on v0 stay reproducible with `--dynamics v0`.
+pub const SUITE_DYNAMICS: Dynamics = Dynamics::V1;
 
 /// The env ids a suite runs, in a stable order; `None` for an unknown suite name.
 ///
@@ -112,7 +112,7 @@ mod tests {
         // the default is the dynamics of the shipped cloth models
         assert_eq!(
             suite_tasks_on("quick", SUITE_DYNAMICS).unwrap(),
-            ["drape/FlattenRope-v0", "drape/SmoothCloth-v0"]
+            ["drape/FlattenRope-v0", "drape/SmoothCloth-v1"]
         );
         assert_eq!(
             suite_tasks_on("short", Dynamics::V0).unwrap(),
