@@ -1,6 +1,6 @@
 //! End to end on the real environments: with a shipped model, latent MPC beats the random
-//! policy on SmoothCloth over seeded trials, and the privileged true-dynamics CEM beats both.
-//! The oracle agent completes a tracking task.
+//! policy and holding still on SmoothCloth over seeded trials, and the privileged
+//! true-dynamics CEM beats both. The oracle agent completes a tracking task.
 
 use std::path::PathBuf;
 
@@ -82,12 +82,13 @@ fn planners_against_random_and_against_holding_still_on_smooth_cloth() {
         "true-dynamics CEM {t:.3} must beat MPC {m:.3} and random {r:.3}"
     );
     assert!(m > r + 0.05, "MPC {m:.3} must beat random {r:.3} by 0.05");
-    // The shipped models do not make MPC beat holding still on SmoothCloth (docs/leaderboard.md:
-    // gain -0.012 ± 0.046 over 30 trials); what it must do is not lose to it by more than
-    // noise, which its exact hold guards.
+    // The shipped k = 8 cloth model (the 22k set, trained on the -v1 cloth) makes MPC beat
+    // holding still: +0.090 ± 0.049 over 30 SmoothCloth-v1 trials (docs/leaderboard.md), and
+    // 0.483 → 0.587 on these four seeds when it shipped. The first set could not (-0.012 ±
+    // 0.046 on -v0).
     assert!(
-        m > start - 0.05,
-        "MPC {m:.3} lost more than 0.05 to holding still ({start:.3})"
+        m > start,
+        "MPC {m:.3} must end above holding still ({start:.3}) with the shipped model"
     );
 }
 
