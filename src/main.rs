@@ -7,5 +7,10 @@ use clap::Parser;
 
 fn main() -> anyhow::Result<()> {
     drape::allocator::keep_freed_memory();
+    // the ROS 2 link's DDS library logs through `log`: shown only when asked for
+    #[cfg(feature = "robot")]
+    if std::env::var_os("RUST_LOG").is_some() {
+        env_logger::init();
+    }
     drape::cli::run(drape::cli::Cli::parse())
 }

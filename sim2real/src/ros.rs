@@ -4,6 +4,10 @@
 //!
 //! [`LinkOptions::loopback_only`] restricts the participant to 127.0.0.1 (tests, and a simulated
 //! robot on the same machine).
+//!
+//! The participant's threads take no signals ([`SignalsBlocked`]): RustDDS ends its event loop
+//! for good when a poll is interrupted, and a process-directed signal (a Ctrl-C that `drape robot
+//! run` handles, a child's SIGCHLD) may be delivered to any thread that does not block it.
 
 use std::net::{IpAddr, Ipv4Addr};
 use std::time::{Duration, Instant};
@@ -130,9 +134,55 @@ fn topic_name(topic: &str) -> Result<Name> {
     })
 }
 
+/// Blocks every asynchronous signal in this thread while it lives; threads started meanwhile
+/// inherit the mask and keep it.
+///
+/// Seen with `drape robot run` on a loaded 2-core machine: glibc's `posix_spawn` (running
+/// `git rev-parse`) blocks the spawning thread's signals until the child has exec'd; when the
+/// child ends before that thread restores its mask, the SIGCHLD goes to a DDS thread, whose
+/// `epoll_wait` fails with EINTR, and the participant is gone while the process runs on (every
+/// wait then times out). The faults a thread raises itself (SIGSEGV, SIGBUS, SIGFPE, SIGILL,
+/// SIGTRAP, SIGABRT) stay unblocked.
+struct SignalsBlocked(libc::sigset_t);
+
+impl SignalsBlocked {
+    fn new() -> Self {
+        // SAFETY: the sets are initialised by sigemptyset/sigfillset before use, and
+        // pthread_sigmask only changes this thread's mask
+        unsafe {
+            let mut block: libc::sigset_t = std::mem::zeroed();
+            libc::sigfillset(&mut block);
+            for fault in [
+                libc::SIGSEGV,
+                libc::SIGBUS,
+                libc::SIGFPE,
+                libc::SIGILL,
+                libc::SIGTRAP,
+                libc::SIGABRT,
+            ] {
+                libc::sigdelset(&mut block, fault);
+            }
+            let mut before: libc::sigset_t = std::mem::zeroed();
+            libc::sigemptyset(&mut before);
+            libc::pthread_sigmask(libc::SIG_BLOCK, &block, &mut before);
+            Self(before)
+        }
+    }
+}
+
+impl Drop for SignalsBlocked {
+    fn drop(&mut self) {
+        // SAFETY: restores the mask saved by `new`, in the same thread
+        unsafe {
+            libc::pthread_sigmask(libc::SIG_SETMASK, &self.0, std::ptr::null_mut());
+        }
+    }
+}
+
 impl RosLink {
-    /// Creates the participant and the node.
+    /// Creates the participant and the node; their threads take no signals.
     pub fn new(opts: &LinkOptions) -> Result<Self> {
+        let _quiet = SignalsBlocked::new();
         let mut builder = DomainParticipantBuilder::new(opts.domain_id);
         if opts.loopback_only {
             builder = builder.with_only_networks([IpAddr::V4(Ipv4Addr::LOCALHOST)]);
