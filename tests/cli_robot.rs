@@ -42,9 +42,10 @@ fn drape() -> Command {
     Command::new(env!("CARGO_BIN_EXE_drape"))
 }
 
-/// The tests of this file run one at a time: each runs a cell and an agent process (two busy
-/// processes on a 2-core machine), and with four the DDS discovery between a pair was seen to
-/// fail within its 40 s bound.
+/// The tests of this file run one at a time: each runs a cell and an agent process, two busy
+/// processes on a 2-core machine. (Their old failures, "no answer to the scene reset ... within
+/// 40 s", were not slow discovery but a signal that ended the agent's DDS event loop: see
+/// `sim2real/tests/ros_loopback.rs`.)
 static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
 /// A DDS domain per test.
