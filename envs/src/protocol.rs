@@ -10,8 +10,8 @@ use crate::tasks::{Start, TrackingTask};
 pub const SUITE_NAMES: [&str; 4] = ["quick", "short", "tracking", "thesis"];
 
 /// The dynamics version the suites run their tasks on unless told otherwise (`drape bench
-/// --dynamics`, `drape.bench.run(..., dynamics=...)`): v1, the cloth the shipped k = 8 cloth
-/// model was trained on (k = 16, 32 and 64 are still the first set, trained on v0). A scene
+/// --dynamics`, `drape.bench.run(..., dynamics=...)`): v1, the cloth the shipped cloth models
+/// were trained on. A scene
 /// without the version asked for (the rope has only v0) keeps v0. Records made on v0 stay
 /// reproducible with `--dynamics v0`.
 pub const SUITE_DYNAMICS: Dynamics = Dynamics::V1;

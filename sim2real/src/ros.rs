@@ -5,9 +5,10 @@
 //! [`LinkOptions::loopback_only`] restricts the participant to 127.0.0.1 (tests, and a simulated
 //! robot on the same machine).
 //!
-//! The participant's threads take no signals ([`SignalsBlocked`]): RustDDS ends its event loop
-//! for good when a poll is interrupted, and a process-directed signal (a Ctrl-C that `drape robot
-//! run` handles, a child's SIGCHLD) may be delivered to any thread that does not block it.
+//! [`RosLink::new`] starts the participant's threads with signals blocked: RustDDS ends its
+//! event loop for good when a poll is interrupted, and a process-directed signal (a Ctrl-C that
+//! `drape robot run` handles, a child's SIGCHLD) may be delivered to any thread that does not
+//! block it.
 
 use std::net::{IpAddr, Ipv4Addr};
 use std::time::{Duration, Instant};
