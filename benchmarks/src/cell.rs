@@ -175,5 +175,6 @@ pub fn run_cell<E: PickPullEnv + ?Sized>(
         planned,
         skipped,
         ran,
+        not_applicable: Vec::new(),
     })
 }

@@ -104,7 +104,7 @@ pub struct TrialResult {
 }
 
 /// What a run did.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct RunSummary {
     /// Trials of this shard in the suite.
     pub planned: usize,
@@ -112,6 +112,9 @@ pub struct RunSummary {
     pub skipped: usize,
     /// Trials run now.
     pub ran: usize,
+    /// The (task, agent) pairs of the suite that were not run because the agent does not
+    /// apply to the task (the oracle runs on forward tracking tasks only).
+    pub not_applicable: Vec<(String, String)>,
 }
 
 /// One unit of work.
@@ -136,7 +139,7 @@ pub fn run(
     fs::create_dir_all(&options.out).map_err(|e| BenchError::io(&options.out, e))?;
     let path = options.shard.results_file(&options.out);
     let done = read_keys_repairing(&path)?;
-    let units = plan(options)?;
+    let (units, not_applicable) = plan(options)?;
     let planned = units.len();
     let todo: VecDeque<Unit> = units
         .into_iter()
@@ -175,6 +178,7 @@ pub fn run(
             planned,
             skipped,
             ran,
+            not_applicable,
         }),
     }
 }
@@ -192,18 +196,21 @@ pub(crate) fn provenance() -> Provenance {
     }
 }
 
-/// Every unit of this shard, in a stable order.
-fn plan(options: &RunOptions) -> Result<Vec<Unit>> {
+/// Every unit of this shard, in a stable order, and the (task, agent) pairs left out because
+/// the agent does not apply to the task; a suite with no pair that applies is an error naming
+/// them.
+fn plan(options: &RunOptions) -> Result<(Vec<Unit>, Vec<(String, String)>)> {
     let specs: HashMap<String, EnvSpec> = drape_envs::registry()
         .into_iter()
         .map(|s| (s.id.clone(), s))
         .collect();
-    let mut units = Vec::new();
+    let (mut units, mut not_applicable) = (Vec::new(), Vec::new());
     for (task, agent) in &options.suite.entries {
         let spec = specs.get(task).ok_or_else(|| {
             BenchError::Usage(format!("unknown task {task}; `drape envs` lists them"))
         })?;
         if !agent.applies_to(spec) {
+            not_applicable.push((task.clone(), agent.to_string()));
             continue;
         }
         for trial in 0..options.trials {
@@ -217,12 +224,45 @@ fn plan(options: &RunOptions) -> Result<Vec<Unit>> {
     // Round by round (trial 0 of every task and agent first; stable within a round), so a run
     // stopped early leaves every row of the leaderboard with about the same number of trials.
     units.sort_by_key(|u| u.trial);
-    Ok(units
+    if units.is_empty() && !not_applicable.is_empty() {
+        return Err(BenchError::Usage(format!(
+            "nothing to run: {}; pick other tasks or agents (`drape bench --help` says where each agent applies)",
+            describe_not_applicable(&not_applicable)
+        )));
+    }
+    let units = units
         .into_iter()
         .enumerate()
         .filter(|(j, _)| j % options.shard.count == options.shard.index)
         .map(|(_, u)| u)
-        .collect())
+        .collect();
+    Ok((units, not_applicable))
+}
+
+/// `oracle does not apply to drape/A-v1, drape/B-v1: oracle is …`, one clause per agent.
+pub fn describe_not_applicable(pairs: &[(String, String)]) -> String {
+    let mut agents: Vec<&str> = Vec::new();
+    for (_, agent) in pairs {
+        if !agents.contains(&agent.as_str()) {
+            agents.push(agent);
+        }
+    }
+    agents
+        .iter()
+        .map(|agent| {
+            let tasks: Vec<&str> = pairs
+                .iter()
+                .filter(|(_, a)| a == agent)
+                .map(|(t, _)| t.as_str())
+                .collect();
+            let help = agent
+                .parse::<AgentSpec>()
+                .map(|s| format!(": {agent} is {}", s.kind().help))
+                .unwrap_or_default();
+            format!("{agent} does not apply to {}{help}", tasks.join(", "))
+        })
+        .collect::<Vec<_>>()
+        .join("; ")
 }
 
 /// The key of unit `u` of `suite` on the simulator (`cell` `None`) or a robot cell.

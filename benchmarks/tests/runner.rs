@@ -215,3 +215,33 @@ fn a_corrupt_results_line_is_an_error_naming_file_and_line() {
     );
     assert!("3/2".parse::<Shard>().is_err() && "1/4".parse::<Shard>().is_ok());
 }
+
+#[test]
+fn an_agent_that_does_not_apply_to_a_task_is_named_not_dropped_silently() {
+    let out = TempDir::new("not-applicable");
+    let spec = |t: &str| -> AgentSpec { t.parse().unwrap() };
+    let mut o = options(&out.0, Shard::default());
+    // the oracle runs on the forward tracking task only: alone on ClothUnfoldI there is nothing
+    // to run, and the error says why
+    o.suite = Suite::named("tracking", Some(&[spec("oracle")])).unwrap();
+    o.suite
+        .entries
+        .retain(|(task, _)| task == "drape/ClothUnfoldI-v0");
+    let err = drape_bench::run(&o, |_, _, _| {}).unwrap_err().to_string();
+    assert!(
+        err.contains("oracle does not apply to drape/ClothUnfoldI-v0") && err.contains("ClothFold"),
+        "{err}"
+    );
+    // beside an agent that applies, the rest runs and the summary names the pair left out
+    o.suite = Suite::named("short", Some(&[spec("random"), spec("oracle")])).unwrap();
+    o.suite
+        .entries
+        .retain(|(task, _)| task == "drape/FlattenRope-v0");
+    o.trials = 1;
+    let summary = drape_bench::run(&o, |_, _, _| {}).unwrap();
+    assert_eq!(summary.ran, 1);
+    assert_eq!(
+        summary.not_applicable,
+        [("drape/FlattenRope-v0".to_string(), "oracle".to_string())]
+    );
+}

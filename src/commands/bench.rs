@@ -160,6 +160,12 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         summary.skipped,
         options.shard.results_file(&args.out).display()
     );
+    if !summary.not_applicable.is_empty() {
+        println!(
+            "not run: {}",
+            drape_bench::runner::describe_not_applicable(&summary.not_applicable)
+        );
+    }
     println!(
         "rank them with: drape leaderboard {} --out {}/leaderboard",
         args.out.display(),
