@@ -104,7 +104,7 @@ pub struct TrialResult {
 }
 
 /// What a run did.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct RunSummary {
     /// Trials of this shard in the suite.
     pub planned: usize,
@@ -114,7 +114,7 @@ pub struct RunSummary {
     pub ran: usize,
     /// The (task, agent) pairs of the suite that were not run because the agent does not
     /// apply to the task (the oracle runs on forward tracking tasks only).
-    pub not_applicable: Vec<(String, String)>,
+    pub not_applicable: Vec<(String, AgentSpec)>,
 }
 
 /// One unit of work.
@@ -199,7 +199,7 @@ pub(crate) fn provenance() -> Provenance {
 /// Every unit of this shard, in a stable order, and the (task, agent) pairs left out because
 /// the agent does not apply to the task; a suite with no pair that applies is an error naming
 /// them.
-fn plan(options: &RunOptions) -> Result<(Vec<Unit>, Vec<(String, String)>)> {
+fn plan(options: &RunOptions) -> Result<(Vec<Unit>, Vec<(String, AgentSpec)>)> {
     let specs: HashMap<String, EnvSpec> = drape_envs::registry()
         .into_iter()
         .map(|s| (s.id.clone(), s))
@@ -210,7 +210,7 @@ fn plan(options: &RunOptions) -> Result<(Vec<Unit>, Vec<(String, String)>)> {
             BenchError::Usage(format!("unknown task {task}; `drape envs` lists them"))
         })?;
         if !agent.applies_to(spec) {
-            not_applicable.push((task.clone(), agent.to_string()));
+            not_applicable.push((task.clone(), agent.clone()));
             continue;
         }
         for trial in 0..options.trials {
@@ -240,10 +240,10 @@ fn plan(options: &RunOptions) -> Result<(Vec<Unit>, Vec<(String, String)>)> {
 }
 
 /// `oracle does not apply to drape/A-v1, drape/B-v1: oracle is …`, one clause per agent.
-pub fn describe_not_applicable(pairs: &[(String, String)]) -> String {
-    let mut agents: Vec<&str> = Vec::new();
+pub fn describe_not_applicable(pairs: &[(String, AgentSpec)]) -> String {
+    let mut agents: Vec<&AgentSpec> = Vec::new();
     for (_, agent) in pairs {
-        if !agents.contains(&agent.as_str()) {
+        if !agents.contains(&agent) {
             agents.push(agent);
         }
     }
@@ -252,14 +252,14 @@ pub fn describe_not_applicable(pairs: &[(String, String)]) -> String {
         .map(|agent| {
             let tasks: Vec<&str> = pairs
                 .iter()
-                .filter(|(_, a)| a == agent)
+                .filter(|(_, a)| a == *agent)
                 .map(|(t, _)| t.as_str())
                 .collect();
-            let help = agent
-                .parse::<AgentSpec>()
-                .map(|s| format!(": {agent} is {}", s.kind().help))
-                .unwrap_or_default();
-            format!("{agent} does not apply to {}{help}", tasks.join(", "))
+            format!(
+                "{agent} does not apply to {}: {agent} is {}",
+                tasks.join(", "),
+                agent.kind().help
+            )
         })
         .collect::<Vec<_>>()
         .join("; ")

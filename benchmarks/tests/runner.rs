@@ -242,6 +242,6 @@ fn an_agent_that_does_not_apply_to_a_task_is_named_not_dropped_silently() {
     assert_eq!(summary.ran, 1);
     assert_eq!(
         summary.not_applicable,
-        [("drape/FlattenRope-v0".to_string(), "oracle".to_string())]
+        [("drape/FlattenRope-v0".to_string(), spec("oracle"))]
     );
 }
