@@ -1,11 +1,15 @@
 //! Every CPU backend this build has — burn's flex always, libtorch and ndarray when the crate
 //! features `libtorch` / `ndarray` are on (`cargo test -p drape-agents --features
 //! libtorch,ndarray --test backends`, after `bash scripts/setup.sh --torch --openblas`) — loads
-//! every shipped model unchanged and encodes as flex does, and trains deterministically for a
-//! fixed seed.
+//! every shipped model unchanged and encodes as flex does, differentiates the encoder's layer (a
+//! convolution and leaky ReLU, whose backward the patched burn crates replace: vendor/README.md)
+//! as its definition says, and trains deterministically for a fixed seed.
 
 mod common;
 
+use burn::tensor::activation::leaky_relu;
+use burn::tensor::module::conv2d;
+use burn::tensor::ops::ConvOptions;
 use burn::tensor::{Tensor, TensorData};
 use common::{TempDir, collect_into, shipped_models, tiny_config, tiny_train_config};
 use drape_agents::NoProgress;
@@ -92,5 +96,170 @@ fn training_on_each_backend_is_deterministic_for_a_seed() {
             runs[0], runs[1],
             "{kind}: the same seed trains to the same weights"
         );
+    }
+}
+
+/// The encoder's layer, `sum(leaky_relu(conv2d(x, w), 0.2) * g)`, on fixed pseudo-random `x`
+/// (2×3×9×9), `w` (4×3×4×4) and `g`.
+struct Layer {
+    x: Vec<f32>,
+    w: Vec<f32>,
+    g: Vec<f32>,
+    options: ConvOptions<2>,
+    out: [usize; 2],
+}
+
+const X: [usize; 4] = [2, 3, 9, 9];
+const W: [usize; 4] = [4, 3, 4, 4];
+const SLOPE: f64 = 0.2;
+
+impl Layer {
+    fn new(options: ConvOptions<2>) -> Layer {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let mut values =
+            |n: usize| -> Vec<f32> { (0..n).map(|_| rng.random_range(-1.0f32..1.0)).collect() };
+        let out = [0, 1].map(|d| {
+            let (begin, end) = options.padding[d];
+            (X[2 + d] + begin + end - options.dilation[d] * (W[2 + d] - 1) - 1) / options.stride[d]
+                + 1
+        });
+        let (x, w) = (values(X.iter().product()), values(W.iter().product()));
+        let g = values(X[0] * W[0] * out[0] * out[1]);
+        Layer {
+            x,
+            w,
+            g,
+            options,
+            out,
+        }
+    }
+
+    /// The gradients with respect to `x` and `w` on `kind`.
+    fn gradients(&self, kind: DeviceKind) -> (Vec<f32>, Vec<f32>) {
+        let device = kind.device().unwrap().autodiff();
+        let tensor = |v: &[f32], dims: [usize; 4]| {
+            Tensor::<4>::from_data(TensorData::new(v.to_vec(), dims), &device)
+        };
+        let x = tensor(&self.x, X).require_grad();
+        let w = tensor(&self.w, W).require_grad();
+        let y = leaky_relu(
+            conv2d(x.clone(), w.clone(), None, self.options.clone()),
+            SLOPE,
+        );
+        let g = tensor(&self.g, [X[0], W[0], self.out[0], self.out[1]]);
+        let grads = (y * g).sum().backward();
+        let read = |t: Tensor<4>| t.into_data().try_to_vec::<f32>().unwrap();
+        (read(x.grad(&grads).unwrap()), read(w.grad(&grads).unwrap()))
+    }
+
+    /// The same gradients from the definitions, in f64 loops: the reference no backend shares.
+    fn reference_gradients(&self) -> (Vec<f32>, Vec<f32>) {
+        let (o, s, d) = (&self.options, self.options.stride, self.options.dilation);
+        let xi = |b: usize, c: usize, h: usize, v: usize| ((b * X[1] + c) * X[2] + h) * X[3] + v;
+        let wi = |k: usize, c: usize, i: usize, j: usize| ((k * W[1] + c) * W[2] + i) * W[3] + j;
+        // every (input index, weight index, output index) product of the convolution
+        let mut taps = Vec::new();
+        for (b, k, p, q) in index_grid(X[0], W[0], self.out[0], self.out[1]) {
+            let out = ((b * W[0] + k) * self.out[0] + p) * self.out[1] + q;
+            for (_, c, i, j) in index_grid(1, W[1], W[2], W[3]) {
+                let h = (p * s[0] + i * d[0]) as isize - o.padding[0].0 as isize;
+                let v = (q * s[1] + j * d[1]) as isize - o.padding[1].0 as isize;
+                if h >= 0 && v >= 0 && (h as usize) < X[2] && (v as usize) < X[3] {
+                    taps.push((xi(b, c, h as usize, v as usize), wi(k, c, i, j), out));
+                }
+            }
+        }
+        let mut y = vec![0.0f64; self.g.len()];
+        for &(a, b, out) in &taps {
+            y[out] += f64::from(self.x[a]) * f64::from(self.w[b]);
+        }
+        let dy: Vec<f64> = y
+            .iter()
+            .zip(&self.g)
+            .map(|(y, g)| f64::from(*g) * if *y < 0.0 { SLOPE } else { 1.0 })
+            .collect();
+        let (mut dx, mut dw) = (vec![0.0f64; self.x.len()], vec![0.0f64; self.w.len()]);
+        for &(a, b, out) in &taps {
+            dx[a] += dy[out] * f64::from(self.w[b]);
+            dw[b] += dy[out] * f64::from(self.x[a]);
+        }
+        let f32s = |v: Vec<f64>| v.into_iter().map(|v| v as f32).collect();
+        (f32s(dx), f32s(dw))
+    }
+}
+
+/// Every (a, b, c, d) below the bounds, in row-major order.
+fn index_grid(
+    a: usize,
+    b: usize,
+    c: usize,
+    d: usize,
+) -> impl Iterator<Item = (usize, usize, usize, usize)> {
+    (0..a).flat_map(move |i| {
+        (0..b).flat_map(move |j| (0..c).flat_map(move |k| (0..d).map(move |l| (i, j, k, l))))
+    })
+}
+
+#[test]
+fn every_backend_differentiates_the_encoder_layer_as_its_definition_says() {
+    // the encoder's shapes (stride 1 and 2, padding 1), and asymmetric padding with dilation
+    let cases = [
+        ConvOptions::new([1, 1], [1, 1], [1, 1], 1),
+        ConvOptions::new([2, 2], [1, 1], [1, 1], 1),
+        ConvOptions::new_with_padding([2, 1], [(0, 2), (1, 0)], [1, 2], 1),
+    ];
+    for options in cases {
+        let layer = Layer::new(options.clone());
+        let (x_ref, w_ref) = layer.reference_gradients();
+        for kind in cpu_backends() {
+            let (x, w) = layer.gradients(kind);
+            for (what, got, want) in [("input", &x, &x_ref), ("weight", &w, &w_ref)] {
+                assert_eq!(
+                    got.len(),
+                    want.len(),
+                    "{kind} {options:?}: {what} gradient shape"
+                );
+                let worst = got
+                    .iter()
+                    .zip(want)
+                    .map(|(a, b)| (a - b).abs())
+                    .fold(0.0f32, f32::max);
+                assert!(
+                    worst <= 1e-4,
+                    "{kind} {options:?}: the {what} gradient differs from its definition by {worst}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn leaky_relu_passes_the_gradient_above_zero_and_scales_it_below_on_every_backend() {
+    let x = vec![-2.0f32, -0.5, 0.25, 3.0, -1e-3, 1e-3];
+    let g = vec![1.0f32, -2.0, 0.5, -1.5, 4.0, 2.0];
+    let want: Vec<f32> = x
+        .iter()
+        .zip(&g)
+        .map(|(x, g)| if *x < 0.0 { g * 0.2 } else { *g })
+        .collect();
+    for kind in cpu_backends() {
+        let device = kind.device().unwrap().autodiff();
+        let xt = Tensor::<1>::from_data(TensorData::new(x.clone(), [6]), &device).require_grad();
+        let gt = Tensor::<1>::from_data(TensorData::new(g.clone(), [6]), &device);
+        let y = leaky_relu(xt.clone(), 0.2);
+        let forward = y.clone().into_data().try_to_vec::<f32>().unwrap();
+        let expected: Vec<f32> = x
+            .iter()
+            .map(|x| if *x < 0.0 { x * 0.2 } else { *x })
+            .collect();
+        assert_eq!(forward, expected, "{kind}: leaky ReLU's values");
+        let grads = (y * gt).sum().backward();
+        let got = xt
+            .grad(&grads)
+            .unwrap()
+            .into_data()
+            .try_to_vec::<f32>()
+            .unwrap();
+        assert_eq!(got, want, "{kind}: leaky ReLU's gradient");
     }
 }
