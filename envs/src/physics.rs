@@ -311,26 +311,31 @@ impl Physics {
 
     /// Largest vertex speed (m/s).
     pub fn max_vertex_speed(&self) -> f64 {
-        let qvel = self.data.qvel();
-        self.vertex_dof
-            .iter()
-            .map(|&a| {
-                (qvel[a] * qvel[a] + qvel[a + 1] * qvel[a + 1] + qvel[a + 2] * qvel[a + 2]).sqrt()
-            })
-            .fold(0.0, f64::max)
+        self.vertex_speeds().fold(0.0, f64::max)
+    }
+
+    /// Speed of the `n`-th fastest of the object's vertices (m/s; `n` = 1 is the fastest, as
+    /// [`Physics::max_vertex_speed`]); 0 when the object has fewer than `n` vertices.
+    pub fn nth_fastest_vertex_speed(&self, n: usize) -> f64 {
+        let mut speeds: Vec<f64> = self.vertex_speeds().collect();
+        if n == 0 || n > speeds.len() {
+            return 0.0;
+        }
+        let (_, nth, _) = speeds.select_nth_unstable_by(n - 1, |a, b| b.total_cmp(a));
+        *nth
     }
 
     /// Mean speed of the object's vertices (m/s).
     pub fn mean_vertex_speed(&self) -> f64 {
+        self.vertex_speeds().sum::<f64>() / self.vertex_dof.len().max(1) as f64
+    }
+
+    /// The speed of every vertex of the object (m/s), in vertex order.
+    fn vertex_speeds(&self) -> impl Iterator<Item = f64> + '_ {
         let qvel = self.data.qvel();
-        let sum: f64 = self
-            .vertex_dof
-            .iter()
-            .map(|&a| {
-                (qvel[a] * qvel[a] + qvel[a + 1] * qvel[a + 1] + qvel[a + 2] * qvel[a + 2]).sqrt()
-            })
-            .sum();
-        sum / self.vertex_dof.len().max(1) as f64
+        self.vertex_dof.iter().map(move |&a| {
+            (qvel[a] * qvel[a] + qvel[a + 1] * qvel[a + 1] + qvel[a + 2] * qvel[a + 2]).sqrt()
+        })
     }
 
     /// Whether the simulation has diverged since the last reset or restore: MuJoCo flagged a

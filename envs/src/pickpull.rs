@@ -257,6 +257,7 @@ pub fn settle(physics: &mut Physics, p: &PullParams) {
     let speed = |physics: &Physics| match p.settle_measure {
         SettleMeasure::FastestVertex => physics.max_vertex_speed(),
         SettleMeasure::MeanVertex => physics.mean_vertex_speed(),
+        SettleMeasure::NthFastest(n) => physics.nth_fastest_vertex_speed(n),
     };
     while done < p.settle_max_steps && speed(physics) > p.settle_speed {
         let n = p.settle_check_every.max(1).min(p.settle_max_steps - done);

@@ -23,7 +23,7 @@ impl DynamicsChange {
 }
 
 /// Every candidate change, in the order they are reported.
-pub const CHANGES: [DynamicsChange; 17] = [
+pub const CHANGES: [DynamicsChange; 20] = [
     DynamicsChange {
         name: "tolerance-1e-6",
         description: "CG tolerance 1e-6 instead of 1e-8 (as MuJoCo's own cloth models)",
@@ -88,6 +88,21 @@ pub const CHANGES: [DynamicsChange; 17] = [
             s.pull.settle_measure = SettleMeasure::MeanVertex;
             s.pull.settle_speed = 0.002;
         },
+    },
+    DynamicsChange {
+        name: "settle-3rd-fastest",
+        description: "the settle rule stops when fewer than 3 vertices move faster than 1 cm/s (the 3rd-fastest vertex's speed) instead of none",
+        apply: |s| s.pull.settle_measure = SettleMeasure::NthFastest(3),
+    },
+    DynamicsChange {
+        name: "settle-5th-fastest",
+        description: "the settle rule stops when fewer than 5 vertices move faster than 1 cm/s",
+        apply: |s| s.pull.settle_measure = SettleMeasure::NthFastest(5),
+    },
+    DynamicsChange {
+        name: "settle-9th-fastest",
+        description: "the settle rule stops when fewer than 9 vertices move faster than 1 cm/s",
+        apply: |s| s.pull.settle_measure = SettleMeasure::NthFastest(9),
     },
     DynamicsChange {
         name: "vertex-damping-0.005",
@@ -181,6 +196,18 @@ mod tests {
         change("vertex-damping-0.02").unwrap().apply(&mut damped);
         let (free, slowed) = (fall(SceneKind::Cloth.spec()), fall(damped));
         assert!(slowed < free, "damped {slowed} m/s, free {free} m/s");
+    }
+
+    #[test]
+    fn the_nth_fastest_vertex_orders_the_speeds_of_a_moving_cloth() {
+        let mut p = crate::physics::Physics::new(SceneKind::Cloth.spec()).unwrap();
+        p.displace_vertex(40, [0.0, 0.0, 0.05]);
+        p.step(20);
+        let speeds: Vec<f64> = (1..=81).map(|n| p.nth_fastest_vertex_speed(n)).collect();
+        assert_eq!(speeds[0], p.max_vertex_speed());
+        assert!(speeds[0] > 0.0 && speeds[0] > speeds[80], "{speeds:?}");
+        assert!(speeds.windows(2).all(|w| w[0] >= w[1]), "{speeds:?}");
+        assert_eq!(p.nth_fastest_vertex_speed(82), 0.0);
     }
 
     #[test]

@@ -109,6 +109,10 @@ pub enum SettleMeasure {
     FastestVertex,
     /// The mean speed of the vertices: settling ends when the cloth as a whole has stopped.
     MeanVertex,
+    /// The `n`-th fastest vertex (`n` ≥ 1; 1 is [`SettleMeasure::FastestVertex`]): settling
+    /// ends when fewer than `n` vertices still move faster than the threshold, so a vertex or
+    /// two that slip do not keep it going, while a falling flap (many vertices) does.
+    NthFastest(usize),
 }
 
 fn ten() -> usize {
