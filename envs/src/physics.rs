@@ -299,6 +299,17 @@ impl Physics {
         self.step_time
     }
 
+    /// Sets MuJoCo's timestep (s) from now on; [`SceneSpec::timestep`] is the scene's own.
+    pub fn set_timestep(&mut self, seconds: f64) {
+        // SAFETY: one option value changes, no size or index.
+        unsafe { self.data.model_mut() }.opt_mut().timestep = seconds;
+    }
+
+    /// MuJoCo's timestep now (s).
+    pub fn model_timestep(&self) -> f64 {
+        self.data.model().opt().timestep
+    }
+
     /// Total physics steps taken since construction (for throughput measurements).
     pub fn total_steps(&self) -> u64 {
         self.steps
@@ -448,6 +459,40 @@ impl Physics {
             values: self.data.state(STATE_SPEC).into_vec(),
             scales: self.scales,
         }
+    }
+
+    /// Puts this scene's object where `other`'s is, moving as it moves: positions,
+    /// velocities, the solver's warm start, the gripper, the grasps and the physics scales.
+    /// It compares two dynamics of the same object from one state, also where their full
+    /// states ([`Physics::get_state`]) differ in layout (a flex without edge equality rows
+    /// has one equality fewer). The object's vertices must be the same.
+    pub fn take_motion(&mut self, other: &Physics) -> Result<()> {
+        let (mine, theirs) = (self.data.model().ffi(), other.data.model().ffi());
+        if (mine.nq, mine.nv, self.grasp_eq.len()) != (theirs.nq, theirs.nv, other.grasp_eq.len()) {
+            return Err(EnvError::StateMismatch(format!(
+                "the {} scene has {} positions, {} velocities and {} grasps, the other scene {}, {} and {}",
+                self.spec.kind.name(),
+                mine.nq,
+                mine.nv,
+                self.grasp_eq.len(),
+                theirs.nq,
+                theirs.nv,
+                other.grasp_eq.len()
+            )));
+        }
+        self.set_scales(other.scales);
+        self.data.qpos_mut().copy_from_slice(other.data.qpos());
+        self.data.qvel_mut().copy_from_slice(other.data.qvel());
+        self.data
+            .qacc_warmstart_mut()
+            .copy_from_slice(other.data.qacc_warmstart());
+        self.data.mocap_pos_mut()[0] = other.data.mocap_pos()[0];
+        for (&eq, &their_eq) in self.grasp_eq.iter().zip(&other.grasp_eq) {
+            self.data.eq_active_mut()[eq] = other.data.eq_active()[their_eq];
+        }
+        self.restart_divergence_watch();
+        self.data.forward();
+        Ok(())
     }
 
     /// Restores a state saved by [`Physics::get_state`] on the same scene.

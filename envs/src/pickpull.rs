@@ -18,7 +18,7 @@
 //! within [`PullParams::grasp_radius`] of the pick point, nothing is grasped, no physics step is
 //! taken and the outcome says so. Otherwise a massless gripper point grasps the nearest vertex
 //! (a `connect` constraint), rises by the lift height, travels at that height to above the
-//! midpoint of pick and place, descends on a straight line to the place point at the height it
+//! midpoint of pick and place (or rises while it travels there: [`PullParams::path`]), descends on a straight line to the place point at the height it
 //! grasped at, and releases; it moves in straight segments at
 //! [`PullParams::speed`], one position update per physics step. After the release the scene
 //! settles: physics steps run until every vertex is slower than [`PullParams::settle_speed`]
@@ -32,7 +32,7 @@ use crate::error::{EnvError, Result};
 use crate::obs::Observation;
 use crate::physics::Physics;
 use crate::profile::Phase;
-use crate::scenes::{PullParams, SettleMeasure};
+use crate::scenes::{PullParams, PullPath, SettleMeasure};
 
 /// Names of the six action components, in order.
 pub const COMPONENTS: [&str; 6] = ["u", "v", "d", "dv", "du", "dd"];
@@ -201,7 +201,7 @@ pub fn execute(
 }
 
 /// Grasps vertex `i`, lifts it by `lift`, carries it at that height to above the midpoint
-/// between pick and place, then descends on a straight line to the place point at the height it
+/// between pick and place ([`PullParams::path`]: or rises while it carries), then descends on a straight line to the place point at the height it
 /// was grasped at, releases it and lets the scene settle. The descent during the second half
 /// lays the held part down as it goes, so a fold does not drag the rest of the cloth along (a
 /// path that stays high until above the place point pulls the cloth about 5 cm with it).
@@ -217,11 +217,15 @@ pub fn pull_vertex(physics: &mut Physics, i: usize, place: Vec3, lift: f64) {
     ];
     let down = [place[0], place[1], grasp_at[2]];
     let mut at = grasp_at;
-    for (phase, target) in [
-        (Phase::Lift, up),
-        (Phase::Carry, mid),
-        (Phase::Descend, down),
-    ] {
+    let path = match p.path {
+        PullPath::LiftThenCarry => vec![
+            (Phase::Lift, up),
+            (Phase::Carry, mid),
+            (Phase::Descend, down),
+        ],
+        PullPath::RiseWhileCarrying => vec![(Phase::Carry, mid), (Phase::Descend, down)],
+    };
+    for (phase, target) in path {
         physics.set_phase(phase);
         move_gripper(physics, &mut at, target, p.speed);
     }
@@ -252,18 +256,29 @@ fn move_gripper(physics: &mut Physics, at: &mut Vec3, target: Vec3, speed: f64) 
 
 /// Runs the settle rule described in the module docs.
 pub fn settle(physics: &mut Physics, p: &PullParams) {
-    physics.step(p.settle_min_steps);
-    let mut done = p.settle_min_steps;
+    let scene_dt = physics.spec().timestep;
+    let dt = p.settle_timestep.unwrap_or(scene_dt);
+    // the rule's step counts are at the scene's timestep: the same durations at `dt`
+    let at_dt = |n: usize| ((n as f64 * scene_dt / dt).round() as usize).max(1);
+    let (min_steps, max_steps, every) = (
+        at_dt(p.settle_min_steps),
+        at_dt(p.settle_max_steps),
+        at_dt(p.settle_check_every.max(1)),
+    );
+    physics.set_timestep(dt);
+    physics.step(min_steps);
+    let mut done = min_steps;
     let speed = |physics: &Physics| match p.settle_measure {
         SettleMeasure::FastestVertex => physics.max_vertex_speed(),
         SettleMeasure::MeanVertex => physics.mean_vertex_speed(),
         SettleMeasure::NthFastest(n) => physics.nth_fastest_vertex_speed(n),
     };
-    while done < p.settle_max_steps && speed(physics) > p.settle_speed {
-        let n = p.settle_check_every.max(1).min(p.settle_max_steps - done);
+    while done < max_steps && speed(physics) > p.settle_speed {
+        let n = every.min(max_steps - done);
         physics.step(n);
         done += n;
     }
+    physics.set_timestep(scene_dt);
     physics.sync();
 }
 

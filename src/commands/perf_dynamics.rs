@@ -166,7 +166,10 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
                 // the NaNs of a second divergence
                 continue;
             }
-            v.physics.set_state(&state)?;
+            // the start: the saved state, through the unchanged scene (whose state layout a
+            // variant may not share)
+            env.physics_mut().set_state(&state)?;
+            v.physics.take_motion(env.physics())?;
             if v.nudge {
                 v.physics.displace_vertex(0, [1e-4, 0.0, 0.0]);
             }
@@ -183,7 +186,7 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
             v.pulls += 1;
             v.steps += v.physics.total_steps() - steps;
             let after = v.physics.vertices();
-            env.physics_mut().set_state(&v.physics.get_state())?;
+            env.physics_mut().take_motion(&v.physics)?;
             let seen = env.render(64)?;
             v.physics.step(args.rest_steps);
             v.drift

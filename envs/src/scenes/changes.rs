@@ -3,7 +3,7 @@
 //! agreement with the unchanged scene from the same states and actions) and from which a new
 //! env version takes the changes it keeps.
 
-use super::{Cone, EdgeEquality, Integrator, SceneSpec, SettleMeasure};
+use super::{Cone, EdgeEquality, Integrator, PullPath, SceneSpec, SettleMeasure};
 
 /// One change to a [`SceneSpec`]'s dynamics.
 #[derive(Debug, Clone, Copy)]
@@ -23,7 +23,7 @@ impl DynamicsChange {
 }
 
 /// Every candidate change, in the order they are reported.
-pub const CHANGES: [DynamicsChange; 20] = [
+pub const CHANGES: [DynamicsChange; 28] = [
     DynamicsChange {
         name: "tolerance-1e-6",
         description: "CG tolerance 1e-6 instead of 1e-8 (as MuJoCo's own cloth models)",
@@ -105,6 +105,16 @@ pub const CHANGES: [DynamicsChange; 20] = [
         apply: |s| s.pull.settle_measure = SettleMeasure::NthFastest(9),
     },
     DynamicsChange {
+        name: "settle-8ms",
+        description: "the settle phase steps 8 ms at a time (nothing is grasped then, and the edges' and contacts' 0.02 s time constants allow up to 10 ms); its durations kept in seconds",
+        apply: |s| s.pull.settle_timestep = Some(0.008),
+    },
+    DynamicsChange {
+        name: "settle-10ms",
+        description: "the settle phase steps 10 ms at a time",
+        apply: |s| s.pull.settle_timestep = Some(0.010),
+    },
+    DynamicsChange {
         name: "vertex-damping-0.005",
         description: "damping 0.005 N·s/m on every vertex (like air drag; time constant about 0.6 s for the cloth's 3 g vertices), so a pull's aftermath dies out sooner",
         apply: |s| s.vertex_damping = 0.005,
@@ -134,7 +144,47 @@ pub const CHANGES: [DynamicsChange; 20] = [
         description: "edge equality=\"vert\" instead of one row per edge",
         apply: |s| s.solver.edge_equality = EdgeEquality::Vert,
     },
+    DynamicsChange {
+        name: "discrete",
+        description: "integrator discrete (MuJoCo 3.13+, experimental) instead of implicitfast, without the edge damping it refuses; the edge rows stay",
+        apply: |s| {
+            s.solver.integrator = Integrator::Discrete;
+            s.edge_damping = 0.0;
+        },
+    },
+    DynamicsChange {
+        name: "membrane-100",
+        description: "no edge rows: each triangle a stretch membrane (elastic2d=\"stretch\") of Young modulus x thickness 100 N/m, a force outside the constraint solver, integrated implicitly by the discrete integrator (which refuses edge damping: the membrane's own damping replaces it)",
+        apply: |s| membrane(s, 100),
+    },
+    DynamicsChange {
+        name: "membrane-300",
+        description: "the same membrane at 300 N/m",
+        apply: |s| membrane(s, 300),
+    },
+    DynamicsChange {
+        name: "membrane-1000",
+        description: "the same membrane at 1,000 N/m",
+        apply: |s| membrane(s, 1000),
+    },
+    DynamicsChange {
+        name: "membrane-6000",
+        description: "the same membrane at 6,000 N/m (as MuJoCo's own bag model: Young 3e6 Pa, 2 mm thick)",
+        apply: |s| membrane(s, 6000),
+    },
+    DynamicsChange {
+        name: "rise-while-carrying",
+        description: "the gripper rises while it carries (one straight segment from the grasp to above the midpoint, at the same speed) instead of lifting first",
+        apply: |s| s.pull.path = PullPath::RiseWhileCarrying,
+    },
 ];
+
+/// Replaces the edge rows with a membrane of `stiffness` N/m under the `discrete` integrator.
+fn membrane(s: &mut SceneSpec, stiffness: u32) {
+    s.solver.edge_equality = EdgeEquality::Membrane { stiffness };
+    s.solver.integrator = Integrator::Discrete;
+    s.edge_damping = 0.0;
+}
 
 /// Caps the settle rule at `seconds` (at least its minimum).
 fn settle_cap(s: &mut SceneSpec, seconds: f64) {
@@ -208,6 +258,73 @@ mod tests {
         assert!(speeds[0] > 0.0 && speeds[0] > speeds[80], "{speeds:?}");
         assert!(speeds.windows(2).all(|w| w[0] >= w[1]), "{speeds:?}");
         assert_eq!(p.nth_fastest_vertex_speed(82), 0.0);
+    }
+
+    #[test]
+    fn a_membrane_pulls_a_stretched_cloth_back_without_edge_rows() {
+        // vertex 0's edge to vertex 1 stretched by a centimetre, in the plane of the cloth
+        let edge_after = |change_name: &str| {
+            let mut spec = SceneKind::Cloth.spec();
+            change(change_name).unwrap().apply(&mut spec);
+            let mut p = crate::physics::Physics::new(spec).unwrap();
+            p.displace_vertex(0, [-0.01, 0.0, 0.0]);
+            p.step(100);
+            let v = p.vertices();
+            ((v[0][0] - v[1][0]).powi(2) + (v[0][1] - v[1][1]).powi(2)).sqrt()
+        };
+        let rest = crate::scenes::cloth::SPACING;
+        for name in ["membrane-1000", "membrane-6000"] {
+            let length = edge_after(name);
+            assert!(
+                (length - rest).abs() < 0.004,
+                "{name}: edge {length} m after the stretch, rest {rest} m"
+            );
+        }
+    }
+
+    #[test]
+    fn rising_while_carrying_takes_fewer_steps_for_the_same_pull() {
+        let steps = |path: PullPath| {
+            let mut spec = SceneKind::Cloth.spec();
+            spec.pull.path = path;
+            spec.pull.settle_max_steps = spec.pull.settle_min_steps;
+            let mut p = crate::physics::Physics::new(spec).unwrap();
+            let before = p.total_steps();
+            crate::pickpull::pull_vertex(&mut p, 0, [0.1, 0.1, 0.004], 0.1);
+            (p.total_steps() - before, p.vertices()[0])
+        };
+        let (lift_first, at_a) = steps(PullPath::LiftThenCarry);
+        let (rising, at_b) = steps(PullPath::RiseWhileCarrying);
+        assert!(
+            rising < lift_first,
+            "{rising} steps rising, {lift_first} lifting first"
+        );
+        for at in [at_a, at_b] {
+            let off = ((at[0] - 0.1).powi(2) + (at[1] - 0.1).powi(2)).sqrt();
+            assert!(
+                off < 0.02,
+                "the pulled vertex ended {off} m from the place point"
+            );
+        }
+    }
+
+    #[test]
+    fn a_longer_settle_step_settles_as_long_in_fewer_steps_and_restores_the_timestep() {
+        let mut spec = SceneKind::Cloth.spec();
+        change("timestep-4ms").unwrap().apply(&mut spec);
+        change("settle-8ms").unwrap().apply(&mut spec);
+        let mut p = crate::physics::Physics::new(spec.clone()).unwrap();
+        p.displace_vertex(40, [0.0, 0.0, 0.05]);
+        let before = p.total_steps();
+        crate::pickpull::settle(&mut p, &spec.pull);
+        let steps = p.total_steps() - before;
+        // 0.04 to 0.6 s of settling: 5 to 75 steps of 8 ms (10 to 150 of 4 ms)
+        assert!((5..=75).contains(&steps), "{steps} settle steps");
+        assert_eq!(
+            p.model_timestep(),
+            0.004,
+            "the scene's timestep after the settle"
+        );
     }
 
     #[test]

@@ -8,7 +8,7 @@
 //! a fold along the other diagonal stands up as a tent about 5 cm high; with alternating
 //! diagonals both diagonal folds lie flat (measured: folded area 50.3 % of flat, both ways).
 
-use super::{PullParams, SceneKind, SceneSpec, SettleMeasure, SolverOptions};
+use super::{PullParams, PullPath, SceneKind, SceneSpec, SettleMeasure, SolverOptions};
 
 /// Vertices per side.
 pub const GRID: usize = 9;
@@ -82,6 +82,8 @@ pub fn spec() -> SceneSpec {
             settle_max_steps: 300,
             settle_check_every: 10,
             settle_measure: SettleMeasure::FastestVertex,
+            path: PullPath::LiftThenCarry,
+            settle_timestep: None,
         },
         solver: SolverOptions::default(),
         vertex_damping: 0.0,

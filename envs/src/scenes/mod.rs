@@ -99,6 +99,25 @@ pub struct PullParams {
     /// Which speed the settle rule compares with `settle_speed`.
     #[serde(default)]
     pub settle_measure: SettleMeasure,
+    /// The path of the gripper from the grasp to above the midpoint of pick and place.
+    #[serde(default)]
+    pub path: PullPath,
+    /// The timestep of the settle phase (s), when it differs from the scene's: nothing is
+    /// grasped then, so only the edges' and contacts' time constants bound it. The settle
+    /// rule keeps its durations in seconds.
+    #[serde(default)]
+    pub settle_timestep: Option<f64>,
+}
+
+/// How the gripper gets from the grasp to above the midpoint of pick and place (the descent to
+/// the place point follows in both).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum PullPath {
+    /// Straight up by the lift height, then across at that height (the -v0 path).
+    #[default]
+    LiftThenCarry,
+    /// One straight segment that rises while it carries: shorter, at the same speed.
+    RiseWhileCarrying,
 }
 
 /// The speed the settle rule watches.
@@ -126,6 +145,10 @@ pub enum Integrator {
     ImplicitFast,
     /// `Euler`: semi-implicit Euler; damping implicit only in the joints.
     Euler,
+    /// `discrete` (MuJoCo 3.13+, experimental): steps in the metric M + hD + h²K, so a flex's
+    /// elasticity is implicit; the only integrator that takes [`EdgeEquality::Membrane`] at
+    /// these timesteps (and it refuses edge damping).
+    Discrete,
 }
 
 /// MuJoCo's friction cone (`<option cone>`).
@@ -137,14 +160,54 @@ pub enum Cone {
     Elliptic,
 }
 
-/// How the flex keeps its edges at rest length (`<edge equality>`).
+/// How the flex keeps its edges at rest length: constraint rows of the solver
+/// (`<edge equality>`), or a passive stretch force (`<elasticity elastic2d="stretch">`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum EdgeEquality {
     /// One equality row per edge (`equality="true"`).
     PerEdge,
     /// MuJoCo's vertex-based formulation (`equality="vert"`, fewer rows).
     Vert,
+    /// No edge rows (`equality="false"`): each triangle resists stretch as a linear-elastic
+    /// membrane (MuJoCo's `elastic2d="stretch"`, Poisson ratio 0.3, 1 mm thick) whose Young
+    /// modulus times thickness is `stiffness` N/m. The force is passive, so the solver sees
+    /// only the contacts; the cloth stretches under load by about the load per width over
+    /// `stiffness`. MuJoCo 3.13+ takes it only with [`Integrator::Discrete`] (or explicitly,
+    /// with Euler at a small timestep), and `discrete` refuses edge damping.
+    Membrane {
+        /// Young modulus × thickness (N/m).
+        stiffness: u32,
+    },
 }
+
+impl EdgeEquality {
+    /// The `<edge equality>` value.
+    fn mjcf_equality(self) -> &'static str {
+        match self {
+            EdgeEquality::PerEdge => "true",
+            EdgeEquality::Vert => "vert",
+            EdgeEquality::Membrane { .. } => "false",
+        }
+    }
+
+    /// The `<elasticity>` element of the flex, empty without a membrane.
+    fn mjcf_elasticity(self) -> String {
+        match self {
+            EdgeEquality::Membrane { stiffness } => format!(
+                r#"
+      <elasticity young="{young}" poisson="0.3" thickness="{MEMBRANE_THICKNESS}" damping="{MEMBRANE_DAMPING}" elastic2d="stretch"/>"#,
+                young = f64::from(stiffness) / MEMBRANE_THICKNESS
+            ),
+            _ => String::new(),
+        }
+    }
+}
+
+/// The thickness of the membrane of [`EdgeEquality::Membrane`] (metres).
+const MEMBRANE_THICKNESS: f64 = 0.001;
+/// The membrane's stiffness-proportional (Rayleigh) damping (seconds), in place of the edge
+/// damping that the `discrete` integrator refuses.
+const MEMBRANE_DAMPING: f64 = 0.001;
 
 /// How MuJoCo steps and solves a scene: the `<option>` element and the flex's contact and
 /// edge settings. [`SolverOptions::default`] is what the -v0 scenes use.
@@ -337,7 +400,7 @@ impl SceneSpec {
     <geom name="table" type="plane" size="{table} {table} 0.05" rgba=".18 .545 .341 1" friction="1 0.005 0.001"/>
 {walls}    <body name="gripper" mocap="true" pos="0 0 0.4"/>
     <flexcomp name="{name}" type="direct" dim="{dim}" point="{points}" element="{elements}" radius="{r}" mass="{mass}">
-      <edge equality="{edge}" damping="{damp}"/>
+      <edge equality="{edge}" damping="{damp}"/>{elasticity}
       <contact selfcollide="auto" condim="{condim}" friction="{mu} 0.005 0.001"/>
     </flexcomp>
   </worldbody>
@@ -349,6 +412,7 @@ impl SceneSpec {
             integrator = match self.solver.integrator {
                 Integrator::ImplicitFast => "implicitfast",
                 Integrator::Euler => "Euler",
+                Integrator::Discrete => "discrete",
             },
             cone = match self.solver.cone {
                 Cone::Pyramidal => "pyramidal",
@@ -356,10 +420,8 @@ impl SceneSpec {
             },
             iterations = self.solver.iterations,
             tolerance = self.solver.tolerance,
-            edge = match self.solver.edge_equality {
-                EdgeEquality::PerEdge => "true",
-                EdgeEquality::Vert => "vert",
-            },
+            edge = self.solver.edge_equality.mjcf_equality(),
+            elasticity = self.solver.edge_equality.mjcf_elasticity(),
             condim = self.solver.contact_condim,
             table = TABLE_HALF,
             dim = self.dim,

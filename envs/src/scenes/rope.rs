@@ -2,7 +2,7 @@
 //! `rope_dr.xml` (25 capsules of radius 8 mm, spacing 2 cm), in a 0.6 m walled arena seen from
 //! 0.73 m with a 45° field of view.
 
-use super::{PullParams, SceneKind, SceneSpec, SettleMeasure, SolverOptions};
+use super::{PullParams, PullPath, SceneKind, SceneSpec, SettleMeasure, SolverOptions};
 
 /// Number of rope vertices.
 pub const VERTICES: usize = 26;
@@ -50,6 +50,8 @@ pub fn spec() -> SceneSpec {
             settle_max_steps: 300,
             settle_check_every: 10,
             settle_measure: SettleMeasure::FastestVertex,
+            path: PullPath::LiftThenCarry,
+            settle_timestep: None,
         },
         solver: SolverOptions::default(),
         vertex_damping: 0.0,
