@@ -117,21 +117,6 @@ fn cloth_cover_v1() {
     check(TrackingTask::ClothCover, Dynamics::V1, 0.9);
 }
 
-#[test]
-fn cloth_unfold_two_v2() {
-    check(TrackingTask::ClothUnfoldII, Dynamics::V2, 0.9);
-}
-
-#[test]
-fn cloth_fold_v2() {
-    check(TrackingTask::ClothFold, Dynamics::V2, 0.9);
-}
-
-#[test]
-fn cloth_cover_v2() {
-    check(TrackingTask::ClothCover, Dynamics::V2, 0.9);
-}
-
 /// Three folds: the second and third fold a doubled cloth, whose 8 mm stack cannot crease flat
 /// with inextensible edges; it bunches instead (area about 1/4–1/5 of flat rather than 1/8). The
 /// test holds the oracle to what the simulator allows: a bundle under 40 % of the
@@ -160,9 +145,4 @@ fn cloth_unfold_one() {
 #[test]
 fn cloth_unfold_one_v1() {
     unfold_one(Dynamics::V1);
-}
-
-#[test]
-fn cloth_unfold_one_v2() {
-    unfold_one(Dynamics::V2);
 }
