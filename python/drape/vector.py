@@ -167,15 +167,15 @@ class DrapeVectorEnv(VectorEnv):
             # as Gymnasium's SyncVectorEnv: an ended sub-env was reset within the step, so its
             # obs, info and "goal" are the new episode's reset, and "final_obs"/"final_info"
             # the last step of the old one
-            merged: dict = {}
+            merged_infos = []
             for i, info in enumerate(infos):
                 if finals[i] is not None:
                     info = dict(info, final_obs=finals[i], final_info=final_infos[i])
                     if subgoals[i] is not None:
                         info["subgoals"] = subgoals[i]
                 info["goal"] = goals[i]
-                merged = self._add_info(merged, info, i)
-            return obs, rewards, terminated, truncated, merged
+                merged_infos.append(info)
+            return obs, rewards, terminated, truncated, self._merge(merged_infos)
         return obs, rewards, terminated, truncated, self._infos(infos, goals, subgoals)
 
     def close_extras(self, **kwargs: Any) -> None:
@@ -183,11 +183,33 @@ class DrapeVectorEnv(VectorEnv):
         self._env = None
 
     def _infos(self, infos: list[dict], goals: list, subgoals: list) -> dict:
-        out: dict = {}
         for i, info in enumerate(infos):
             info["goal"] = goals[i]
             if subgoals[i] is not None:
                 info["subgoals"] = subgoals[i]
+        return self._merge(infos)
+
+    def _merge(self, infos: list[dict]) -> dict:
+        """The sub-envs' infos as one Gymnasium vector info. A key that is ``None`` in some
+        sub-env (``grasped_vertex`` when nothing was grasped) gets an object array up front;
+        Gymnasium would otherwise size it by the first sub-env's value and fail on the ``None``."""
+        out = _object_slots(infos, self.num_envs)
+        for i, info in enumerate(infos):
             out = self._add_info(out, info, i)
         return out
+
+
+def _object_slots(infos: list, n: int) -> dict:
+    """Object arrays of length ``n`` for the keys of ``infos`` (dicts, or ``None`` where a
+    sub-env has none) that are ``None`` in some of them, nested as the infos are."""
+    slots: dict = {}
+    for key in {k for info in infos if info for k in info}:
+        values = [info.get(key) for info in infos if info and key in info]
+        if any(isinstance(v, dict) for v in values):
+            inner = _object_slots([v if isinstance(v, dict) else None for v in values], n)
+            if inner:
+                slots[key] = inner
+        elif any(v is None for v in values):
+            slots[key] = np.full(n, None, dtype=object)
+    return slots
 

@@ -163,3 +163,19 @@ def test_rust_vector_env_matches_sync_vector_env_across_episode_boundaries(mode)
             _assert_same(a, b, f"step {t} masked reset obs")
             _assert_same(ia, ib, f"step {t} masked reset info")
     assert boundaries >= 2, "the run must cross at least two episode boundaries"
+
+
+def test_a_step_where_one_sub_env_grasps_and_the_next_does_not_merges_their_infos(rng):
+    # Gymnasium sizes a vector info by the first sub-env's value: an int grasped_vertex first
+    # and a None second used to raise TypeError inside step
+    envs = gym.make_vec(ROPE_ID, num_envs=2)
+    obs, _ = envs.reset(seed=10)
+    first = mask_action({"mask": obs["mask"][0]}, rng)
+    second = first.copy()
+    rows, cols = np.nonzero(obs["mask"][1] == 0)
+    second[0] = (2 * cols[0] + 1) / 64 - 1
+    second[1] = (2 * rows[0] + 1) / 64 - 1
+    _, _, _, _, infos = envs.step(np.stack([first, second]))
+    assert infos["grasped"].tolist() == [True, False]
+    assert isinstance(infos["grasped_vertex"][0], int) and infos["grasped_vertex"][1] is None
+    envs.close()
