@@ -18,12 +18,13 @@
 //! within [`PullParams::grasp_radius`] of the pick point, nothing is grasped, no physics step is
 //! taken and the outcome says so. Otherwise a massless gripper point grasps the nearest vertex
 //! (a `connect` constraint), rises by the lift height, travels at that height to above the
-//! midpoint of pick and place (or rises while it travels there: [`PullParams::path`]), descends on a straight line to the place point at the height it
-//! grasped at, and releases; it moves in straight segments at
-//! [`PullParams::speed`], one position update per physics step. After the release the scene
-//! settles: physics steps run until every vertex is slower than [`PullParams::settle_speed`]
-//! (checked every [`PullParams::settle_check_every`] steps), at least [`PullParams::settle_min_steps`] and at most
-//! [`PullParams::settle_max_steps`].
+//! midpoint of pick and place (or rises while it travels there: [`PullParams::path`]),
+//! descends on a straight line to the place point at the height it grasped at, and releases;
+//! it moves in straight segments at [`PullParams::speed`], one position update per physics
+//! step. After the release the scene settles: physics steps run until every vertex is slower
+//! than [`PullParams::settle_speed`] (checked every [`PullParams::settle_check_every`] steps),
+//! at least [`PullParams::settle_min_steps`] and at most [`PullParams::settle_max_steps`], at
+//! [`PullParams::settle_timestep`] where one is set (the same durations in fewer steps).
 
 use serde::{Deserialize, Serialize};
 
@@ -201,8 +202,9 @@ pub fn execute(
 }
 
 /// Grasps vertex `i`, lifts it by `lift`, carries it at that height to above the midpoint
-/// between pick and place ([`PullParams::path`]: or rises while it carries), then descends on a straight line to the place point at the height it
-/// was grasped at, releases it and lets the scene settle. The descent during the second half
+/// between pick and place (or rises while it carries: [`PullParams::path`]), then descends on
+/// a straight line to the place point at the height it was grasped at, releases it and lets
+/// the scene settle. The descent during the second half
 /// lays the held part down as it goes, so a fold does not drag the rest of the cloth along (a
 /// path that stays high until above the place point pulls the cloth about 5 cm with it).
 pub fn pull_vertex(physics: &mut Physics, i: usize, place: Vec3, lift: f64) {

@@ -310,16 +310,24 @@ mod tests {
 
     #[test]
     fn a_longer_settle_step_settles_as_long_in_fewer_steps_and_restores_the_timestep() {
-        let mut spec = SceneKind::Cloth.spec();
-        change("timestep-4ms").unwrap().apply(&mut spec);
-        change("settle-8ms").unwrap().apply(&mut spec);
-        let mut p = crate::physics::Physics::new(spec.clone()).unwrap();
-        p.displace_vertex(40, [0.0, 0.0, 0.05]);
-        let before = p.total_steps();
-        crate::pickpull::settle(&mut p, &spec.pull);
-        let steps = p.total_steps() - before;
-        // 0.04 to 0.6 s of settling: 5 to 75 steps of 8 ms (10 to 150 of 4 ms)
-        assert!((5..=75).contains(&steps), "{steps} settle steps");
+        // a settle that never finds the cloth at rest runs its full 0.6 s: 150 steps of 4 ms,
+        // 75 of 8 ms
+        let full_settle = |settle_8ms: bool| {
+            let mut spec = SceneKind::Cloth.spec();
+            change("timestep-4ms").unwrap().apply(&mut spec);
+            if settle_8ms {
+                change("settle-8ms").unwrap().apply(&mut spec);
+            }
+            spec.pull.settle_speed = 0.0;
+            let mut p = crate::physics::Physics::new(spec.clone()).unwrap();
+            p.displace_vertex(40, [0.0, 0.0, 0.05]);
+            let before = p.total_steps();
+            crate::pickpull::settle(&mut p, &spec.pull);
+            (p.total_steps() - before, p)
+        };
+        assert_eq!(full_settle(false).0, 150);
+        let (steps, p) = full_settle(true);
+        assert_eq!(steps, 75);
         assert_eq!(
             p.model_timestep(),
             0.004,
