@@ -59,6 +59,21 @@ fn smooth_cloth_x_v1_conforms() {
 }
 
 #[test]
+fn smooth_cloth_v2_conforms() {
+    conform("drape/SmoothCloth-v2");
+}
+
+#[test]
+fn random_cloth_v2_conforms() {
+    conform("drape/RandomCloth-v2");
+}
+
+#[test]
+fn smooth_cloth_x_v2_conforms() {
+    conform("drape/SmoothClothX-v2");
+}
+
+#[test]
 fn every_registered_id_has_a_conformance_test() {
     let src = include_str!("conformance.rs");
     // tracking ids start from oracle demonstrations; drape-oracle's tests check them

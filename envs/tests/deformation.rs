@@ -96,16 +96,18 @@ fn cloth_folds_along_the_other_diagonal_too() {
     fold((0, 8), (8, 0));
 }
 
-/// The fidelity gate of the faster cloth: its corner-to-corner folds cover 0.50 ± 0.02 of the
-/// flat area in two layers, like the v0 cloth's.
+/// The fidelity gate of the faster cloths: their corner-to-corner folds cover 0.50 ± 0.02 of
+/// the flat area in two layers, like the v0 cloth's.
 #[test]
-fn the_v1_cloth_folds_along_both_diagonals() {
-    for (from, to) in [((0, 0), (8, 8)), ((0, 8), (8, 0))] {
-        let ratio = fold_in(flat_env_at(SceneKind::Cloth, Dynamics::V1), from, to);
-        assert!(
-            (ratio - 0.5).abs() <= 0.02,
-            "v1: the fold covers {ratio:.3} of the flat area, not 0.50 ± 0.02"
-        );
+fn the_v1_and_v2_cloths_fold_along_both_diagonals() {
+    for dynamics in [Dynamics::V1, Dynamics::V2] {
+        for (from, to) in [((0, 0), (8, 8)), ((0, 8), (8, 0))] {
+            let ratio = fold_in(flat_env_at(SceneKind::Cloth, dynamics), from, to);
+            assert!(
+                (ratio - 0.5).abs() <= 0.02,
+                "{dynamics}: the fold covers {ratio:.3} of the flat area, not 0.50 ± 0.02"
+            );
+        }
     }
 }
 

@@ -66,3 +66,9 @@ fn cloth_survives_a_long_random_run() {
 fn v1_cloth_survives_a_long_random_run() {
     long_run("drape/RandomCloth-v1", "DRAPE_CLOTH_ACTIONS");
 }
+
+#[test]
+#[ignore = "slow: run with --ignored"]
+fn v2_cloth_survives_a_long_random_run() {
+    long_run("drape/RandomCloth-v2", "DRAPE_CLOTH_ACTIONS");
+}

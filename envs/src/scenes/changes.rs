@@ -23,7 +23,7 @@ impl DynamicsChange {
 }
 
 /// Every candidate change, in the order they are reported.
-pub const CHANGES: [DynamicsChange; 28] = [
+pub const CHANGES: [DynamicsChange; 31] = [
     DynamicsChange {
         name: "tolerance-1e-6",
         description: "CG tolerance 1e-6 instead of 1e-8 (as MuJoCo's own cloth models)",
@@ -42,14 +42,22 @@ pub const CHANGES: [DynamicsChange; 28] = [
     DynamicsChange {
         name: "timestep-4ms",
         description: "timestep 4 ms instead of 2 ms (solref time constants stay >= 2 x timestep); the settle rule keeps its durations in seconds",
-        apply: |s| {
-            let k = 0.004 / s.timestep;
-            s.timestep = 0.004;
-            let p = &mut s.pull;
-            p.settle_min_steps = ((p.settle_min_steps as f64 / k).round() as usize).max(1);
-            p.settle_max_steps = ((p.settle_max_steps as f64 / k).round() as usize).max(1);
-            p.settle_check_every = ((p.settle_check_every as f64 / k).round() as usize).max(1);
-        },
+        apply: |s| set_timestep(s, 0.004),
+    },
+    DynamicsChange {
+        name: "timestep-5ms",
+        description: "timestep 5 ms (the grasp's 0.01 s time constant is then exactly 2 x timestep); the settle rule keeps its durations in seconds",
+        apply: |s| set_timestep(s, 0.005),
+    },
+    DynamicsChange {
+        name: "timestep-8ms",
+        description: "timestep 8 ms (the edges' and contacts' 0.02 s time constants allow up to 10 ms; the grasp's needs grasp-0.02s); the settle rule keeps its durations in seconds",
+        apply: |s| set_timestep(s, 0.008),
+    },
+    DynamicsChange {
+        name: "grasp-0.02s",
+        description: "the grasp's connect constraint with a 0.02 s time constant instead of 0.01 s (as the edges and contacts), so it allows steps up to 10 ms",
+        apply: |s| s.pull.grasp_timeconst = 0.02,
     },
     DynamicsChange {
         name: "settle-check-every-step",
@@ -186,6 +194,17 @@ fn membrane(s: &mut SceneSpec, stiffness: u32) {
     s.edge_damping = 0.0;
 }
 
+/// Sets the scene's timestep to `dt` and rescales the settle rule's step counts so that its
+/// durations stay the same in seconds.
+fn set_timestep(s: &mut SceneSpec, dt: f64) {
+    let k = dt / s.timestep;
+    s.timestep = dt;
+    let p = &mut s.pull;
+    p.settle_min_steps = ((p.settle_min_steps as f64 / k).round() as usize).max(1);
+    p.settle_max_steps = ((p.settle_max_steps as f64 / k).round() as usize).max(1);
+    p.settle_check_every = ((p.settle_check_every as f64 / k).round() as usize).max(1);
+}
+
 /// Caps the settle rule at `seconds` (at least its minimum).
 fn settle_cap(s: &mut SceneSpec, seconds: f64) {
     s.pull.settle_max_steps =
@@ -232,6 +251,26 @@ mod tests {
             assert_ne!(s, base, "{} changes nothing", c.name);
             crate::physics::Physics::new(s).unwrap_or_else(|e| panic!("{}: {e}", c.name));
         }
+    }
+
+    #[test]
+    fn the_grasp_time_constant_reaches_the_model() {
+        let grasp = |spec: &SceneSpec| {
+            spec.to_mjcf()
+                .lines()
+                .filter(|l| l.contains("<connect name=\"grasp_"))
+                .map(|l| l.contains("solref=\"0.02 1\""))
+                .collect::<Vec<_>>()
+        };
+        let base = SceneKind::Cloth.spec();
+        let mut soft = base.clone();
+        change("grasp-0.02s").unwrap().apply(&mut soft);
+        assert_eq!(grasp(&base).len(), base.n_vertices());
+        assert!(
+            grasp(&base).iter().all(|&s| !s),
+            "v0 keeps the 0.01 s grasp"
+        );
+        assert!(grasp(&soft).iter().all(|&s| s), "every grasp at 0.02 s");
     }
 
     #[test]

@@ -24,17 +24,22 @@ pub enum Dynamics {
     /// seconds); about 2× the pick-pulls per second of v0 with the same folds
     /// (docs/performance.md).
     V1,
+    /// Cloth only: v1 with the settle phase stepped 8 ms at a time (nothing is grasped then;
+    /// its durations kept in seconds); about 1.4× the pick-pulls per second of v1 with the
+    /// same folds (docs/performance.md).
+    V2,
 }
 
 impl Dynamics {
     /// Every version, oldest first.
-    pub const ALL: [Dynamics; 2] = [Dynamics::V0, Dynamics::V1];
+    pub const ALL: [Dynamics; 3] = [Dynamics::V0, Dynamics::V1, Dynamics::V2];
 
     /// The version number, as in `-v1`.
     pub fn number(self) -> u32 {
         match self {
             Dynamics::V0 => 0,
             Dynamics::V1 => 1,
+            Dynamics::V2 => 2,
         }
     }
 
@@ -43,6 +48,7 @@ impl Dynamics {
         match self {
             Dynamics::V0 => "the reference dynamics (2 ms steps)",
             Dynamics::V1 => "the faster cloth (CG tolerance 1e-6, 4 ms steps)",
+            Dynamics::V2 => "the faster cloth settling in 8 ms steps (v1 + settle-8ms)",
         }
     }
 
@@ -52,7 +58,10 @@ impl Dynamics {
         match (self, scene) {
             (Dynamics::V0, _) => Some(&[]),
             (Dynamics::V1, SceneKind::Cloth) => Some(&["tolerance-1e-6", "timestep-4ms"]),
-            (Dynamics::V1, SceneKind::Rope) => None,
+            (Dynamics::V2, SceneKind::Cloth) => {
+                Some(&["tolerance-1e-6", "timestep-4ms", "settle-8ms"])
+            }
+            (Dynamics::V1 | Dynamics::V2, SceneKind::Rope) => None,
         }
     }
 
@@ -152,6 +161,16 @@ mod tests {
         assert_eq!((v1.timestep, v1.solver.tolerance), (0.004, 1e-6));
         assert_eq!(v1.pull.settle_max_steps, 150, "0.6 s of 4 ms steps");
         assert!(!Dynamics::V1.exists_for(SceneKind::Rope));
+        let v2 = Dynamics::V2.scene(SceneKind::Cloth);
+        assert_eq!(
+            (v2.timestep, v2.pull.settle_timestep),
+            (0.004, Some(0.008)),
+            "4 ms steps, 8 ms while settling"
+        );
+        let mut v2_without_settle = v2.clone();
+        v2_without_settle.pull.settle_timestep = None;
+        assert_eq!(v2_without_settle, v1, "v2 is v1 but for the settle step");
+        assert!(!Dynamics::V2.exists_for(SceneKind::Rope));
     }
 
     #[test]
@@ -173,6 +192,6 @@ mod tests {
         assert_eq!("v1".parse::<Dynamics>(), Ok(Dynamics::V1));
         assert_eq!("0".parse::<Dynamics>(), Ok(Dynamics::V0));
         let e = "v7".parse::<Dynamics>().unwrap_err();
-        assert!(e.contains("'v7'") && e.contains("v0, v1"), "{e}");
+        assert!(e.contains("'v7'") && e.contains("v0, v1, v2"), "{e}");
     }
 }

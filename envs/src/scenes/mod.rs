@@ -107,6 +107,16 @@ pub struct PullParams {
     /// rule keeps its durations in seconds.
     #[serde(default)]
     pub settle_timestep: Option<f64>,
+    /// The time constant of the grasp's connect constraint (s; its `solref`): how stiffly the
+    /// grasped vertex follows the gripper. MuJoCo's modelling guide keeps it at least twice the
+    /// timestep, so it bounds the step of the moving phases.
+    #[serde(default = "grasp_timeconst")]
+    pub grasp_timeconst: f64,
+}
+
+/// The grasp's time constant of every scene before it was a parameter (s).
+fn grasp_timeconst() -> f64 {
+    0.01
 }
 
 /// How the gripper gets from the grasp to above the midpoint of pick and place (the descent to
@@ -389,7 +399,8 @@ impl SceneSpec {
         for i in 0..self.n_vertices() {
             let _ = writeln!(
                 grasps,
-                r#"    <connect name="grasp_{i}" body1="{name}_{i}" body2="gripper" anchor="0 0 0" active="false" solref="0.01 1"/>"#
+                r#"    <connect name="grasp_{i}" body1="{name}_{i}" body2="gripper" anchor="0 0 0" active="false" solref="{} 1"/>"#,
+                self.pull.grasp_timeconst
             );
         }
         format!(

@@ -52,6 +52,7 @@ pub fn spec() -> SceneSpec {
             settle_measure: SettleMeasure::FastestVertex,
             path: PullPath::LiftThenCarry,
             settle_timestep: None,
+            grasp_timeconst: 0.01,
         },
         solver: SolverOptions::default(),
         vertex_damping: 0.0,
