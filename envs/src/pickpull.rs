@@ -33,7 +33,7 @@ use crate::error::{EnvError, Result};
 use crate::obs::Observation;
 use crate::physics::Physics;
 use crate::profile::Phase;
-use crate::scenes::{PullParams, PullPath, SettleMeasure};
+use crate::scenes::{PullParams, PullPath, SettleMeasure, steps_lasting};
 
 /// Names of the six action components, in order.
 pub const COMPONENTS: [&str; 6] = ["u", "v", "d", "dv", "du", "dd"];
@@ -261,7 +261,7 @@ pub fn settle(physics: &mut Physics, p: &PullParams) {
     let scene_dt = physics.spec().timestep;
     let dt = p.settle_timestep.unwrap_or(scene_dt);
     // the rule's step counts are at the scene's timestep: the same durations at `dt`
-    let at_dt = |n: usize| ((n as f64 * scene_dt / dt).round() as usize).max(1);
+    let at_dt = |n: usize| steps_lasting(n, scene_dt, dt);
     let (min_steps, max_steps, every) = (
         at_dt(p.settle_min_steps),
         at_dt(p.settle_max_steps),

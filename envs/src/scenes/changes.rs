@@ -3,7 +3,7 @@
 //! agreement with the unchanged scene from the same states and actions) and from which a new
 //! env version takes the changes it keeps.
 
-use super::{Cone, EdgeEquality, Integrator, PullPath, SceneSpec, SettleMeasure};
+use super::{Cone, EdgeEquality, Integrator, PullPath, SceneSpec, SettleMeasure, steps_lasting};
 
 /// One change to a [`SceneSpec`]'s dynamics.
 #[derive(Debug, Clone, Copy)]
@@ -197,12 +197,11 @@ fn membrane(s: &mut SceneSpec, stiffness: u32) {
 /// Sets the scene's timestep to `dt` and rescales the settle rule's step counts so that its
 /// durations stay the same in seconds.
 fn set_timestep(s: &mut SceneSpec, dt: f64) {
-    let k = dt / s.timestep;
+    let (from, p) = (s.timestep, &mut s.pull);
+    p.settle_min_steps = steps_lasting(p.settle_min_steps, from, dt);
+    p.settle_max_steps = steps_lasting(p.settle_max_steps, from, dt);
+    p.settle_check_every = steps_lasting(p.settle_check_every, from, dt);
     s.timestep = dt;
-    let p = &mut s.pull;
-    p.settle_min_steps = ((p.settle_min_steps as f64 / k).round() as usize).max(1);
-    p.settle_max_steps = ((p.settle_max_steps as f64 / k).round() as usize).max(1);
-    p.settle_check_every = ((p.settle_check_every as f64 / k).round() as usize).max(1);
 }
 
 /// Caps the settle rule at `seconds` (at least its minimum).

@@ -159,7 +159,15 @@ mod tests {
         assert_eq!(Dynamics::V0.scene(SceneKind::Rope), SceneKind::Rope.spec());
         let v1 = Dynamics::V1.scene(SceneKind::Cloth);
         assert_eq!((v1.timestep, v1.solver.tolerance), (0.004, 1e-6));
-        assert_eq!(v1.pull.settle_max_steps, 150, "0.6 s of 4 ms steps");
+        assert_eq!(
+            (
+                v1.pull.settle_min_steps,
+                v1.pull.settle_max_steps,
+                v1.pull.settle_check_every
+            ),
+            (10, 150, 5),
+            "0.04 s, 0.6 s and 0.02 s of 4 ms steps"
+        );
         assert!(!Dynamics::V1.exists_for(SceneKind::Rope));
         let v2 = Dynamics::V2.scene(SceneKind::Cloth);
         assert_eq!(

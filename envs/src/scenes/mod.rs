@@ -148,6 +148,12 @@ fn ten() -> usize {
     10
 }
 
+/// How many steps of `to_dt` last as long as `steps` steps of `from_dt` (rounded, at least
+/// one): how the settle rule keeps its durations in seconds at another timestep.
+pub fn steps_lasting(steps: usize, from_dt: f64, to_dt: f64) -> usize {
+    ((steps as f64 * from_dt / to_dt).round() as usize).max(1)
+}
+
 /// MuJoCo's integrator (`<option integrator>`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Integrator {
