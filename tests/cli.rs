@@ -303,6 +303,41 @@ fn bench_then_leaderboard_write_records_gifs_tables_and_the_page() {
     );
     // a real browser shows every plot with its text and decodes every GIF
     browser::assert_page_renders(&board);
+    // paired against mpc:8: random on the same two starts of every task, and an agent that
+    // did not run is refused with the ones that did
+    let paired = run_ok(
+        &[
+            "leaderboard",
+            dir.to_str().unwrap(),
+            "--against",
+            "mpc:8",
+            "--out",
+        ],
+        &dir.join("paired"),
+    );
+    assert!(paired.contains("## Paired against mpc:8"), "{paired}");
+    let rows: Vec<&str> = paired
+        .lines()
+        .filter(|l| l.starts_with("| drape/") && l.contains(" | random | "))
+        .filter(|l| l.ends_with(" pp | 2 |"))
+        .collect();
+    assert_eq!(rows.len(), 4, "one row per task: {paired}");
+    let refused = drape()
+        .args([
+            "leaderboard",
+            dir.to_str().unwrap(),
+            "--against",
+            "cem:8",
+            "--out",
+        ])
+        .arg(dir.join("never"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        !refused.status.success() && err.contains("cem:8") && err.contains("mpc:8, random"),
+        "{err}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -739,6 +774,51 @@ fn perf_stability_checks_every_pull_and_resumes_from_its_episodes_file() {
     let err = String::from_utf8_lossy(&refused.stderr);
     assert!(
         !refused.status.success() && err.contains("tracking task"),
+        "{err}"
+    );
+    // a candidate on top of the version is played with its changes, under its own label
+    let steps = |line: &str| {
+        let v: serde_json::Value = serde_json::from_str(line).unwrap();
+        (
+            v["env"].as_str().unwrap().to_string(),
+            v["physics_steps"].as_u64().unwrap(),
+        )
+    };
+    let mut candidate = args(&dir.join("capped.jsonl"));
+    candidate.extend(["--changes".into(), "settle-cap-0.2s".into()]);
+    let capped = drape().args(&candidate).output().unwrap();
+    let text = String::from_utf8_lossy(&capped.stdout);
+    assert!(
+        capped.status.success(),
+        "{text}{}",
+        String::from_utf8_lossy(&capped.stderr)
+    );
+    assert!(
+        text.contains("drape/SmoothCloth-v1+settle-cap-0.2s: 1 episodes"),
+        "{text}"
+    );
+    let (label, capped_steps) = steps(&std::fs::read_to_string(dir.join("capped.jsonl")).unwrap());
+    let (_, plain_steps) = steps(lines.trim());
+    assert_eq!(label, "drape/SmoothCloth-v1+settle-cap-0.2s");
+    assert!(
+        capped_steps < plain_steps * 4 / 5,
+        "the cap settles in fewer steps: {capped_steps} vs {plain_steps}"
+    );
+    // the plain env's file refuses the candidate, and an unknown change names the known ones
+    let mut mixed = args(&out);
+    mixed.extend(["--changes".into(), "settle-cap-0.2s".into()]);
+    let refused = drape().args(&mixed).output().unwrap();
+    let err = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        !refused.status.success() && err.contains("not drape/SmoothCloth-v1+settle-cap-0.2s"),
+        "{err}"
+    );
+    let mut unknown = args(&dir.join("unknown.jsonl"));
+    unknown.extend(["--changes".into(), "faster".into()]);
+    let refused = drape().args(&unknown).output().unwrap();
+    let err = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        !refused.status.success() && err.contains("'faster'") && err.contains("timestep-4ms"),
         "{err}"
     );
     std::fs::remove_dir_all(&dir).unwrap();

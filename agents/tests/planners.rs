@@ -397,3 +397,57 @@ fn a_hold_margin_makes_only_pulls_predicted_to_gain_more_than_it() {
         .to_string();
     assert!(err.contains("one per model"), "{err}");
 }
+
+#[test]
+fn small_candidate_pulls_make_the_fine_correction_uniform_ones_hold_on() {
+    // the goal is one pixel away: a pull of about 0.06, which 50 uniform candidates never hit
+    let (obs, goal) = (blob(30, 30), blob(30, 31));
+    let [dv, du] = optimal(&obs, &goal);
+    let config = MpcConfig {
+        candidates: 50,
+        horizon: 1,
+    };
+    let act = |small: f32, seed: u64| {
+        let mut a = MpcAgent::new(Box::new(Centroid { scale: 1.0 }), config)
+            .unwrap()
+            .with_small_pulls(small)
+            .unwrap();
+        a.reset(&EpisodeContext::single(goal.clone(), 20, seed))
+            .unwrap();
+        a.act(&obs).unwrap()
+    };
+    // about one in seven draws of 50 uniform candidates has one near enough to beat holding
+    let uniform_holds = (0..10).filter(|&seed| act(0.0, seed).trace.stay).count();
+    assert!(
+        uniform_holds >= 7,
+        "uniform candidates held in {uniform_holds} of 10"
+    );
+    for seed in 0..10 {
+        let d = act(0.8, seed);
+        assert!(!d.trace.stay, "seed {seed}: {:?}", d.trace);
+        let a = d.action.0;
+        assert!(
+            (a[3] - dv).abs() < 0.05 && (a[4] - du).abs() < 0.05,
+            "seed {seed}: {a:?} vs ({dv}, {du})"
+        );
+        let (cost, hold) = (d.trace.cost.unwrap(), d.trace.hold_cost.unwrap());
+        assert!(cost < 0.5 * hold, "seed {seed}: {cost} vs hold {hold}");
+    }
+    // the share is in the record's search settings only when set
+    let agent = |small: f32| {
+        MpcAgent::new(Box::new(Centroid { scale: 1.0 }), config)
+            .unwrap()
+            .with_small_pulls(small)
+    };
+    assert_eq!(
+        agent(0.3).unwrap().config()["search"]["small_pulls"],
+        0.3f32
+    );
+    assert!(
+        agent(0.0).unwrap().config()["search"]
+            .get("small_pulls")
+            .is_none()
+    );
+    let err = agent(2.0).err().unwrap().to_string();
+    assert!(err.contains("between 0 and 1"), "{err}");
+}

@@ -1,7 +1,7 @@
 //! Agents as named on the command line and in result records. Every agent `drape bench` can
 //! run is one row of [`AGENTS`] (its name, what its spec takes, a line of help and the function
 //! that builds it); parsing, printing, the error messages and `drape bench --help` all read that
-//! table. A spec is `NAME[=EPS][:K,…][/zero=MODE][/hold=F]`:
+//! table. A spec is `NAME[=EPS][:K,…][/zero=MODE][/hold=F][/small=S]`:
 //!
 //! - `:K` picks the shipped model of latent size K for the task's scene (`mpc:8`), a hybrid
 //!   takes several, coarse first (`hybrid-prox:8,32`);
@@ -11,8 +11,10 @@
 //! - the latent planners take `/zero=MODE`, how the zero action is scored ([`ZeroAction`]):
 //!   `exact` (the default, written without the suffix), `model` (the thesis's Algorithm 2) or
 //!   `relative`, e.g. `mpc:8/zero=model`;
-//! - and `/hold=F`, a hold margin of F median one-action steps ([`AgentSpec::hold`]), e.g.
-//!   `mpc:8/hold=1`.
+//! - `/hold=F`, a hold margin of F median one-action steps ([`AgentSpec::hold`]), e.g.
+//!   `mpc:8/hold=1`;
+//! - and `/small=S`, the share S of candidate pulls drawn small ([`AgentSpec::small`]), e.g.
+//!   `mpc:8/small=0.3`.
 //!
 //! Adding an agent: write it in `drape-agents` (one file implementing
 //! [`Agent`]), then add its row to [`AGENTS`] with a build
@@ -173,6 +175,9 @@ pub struct AgentSpec {
     /// (`latent_scale.json`): it pulls only when a pull's predicted cost beats the hold's by
     /// more than that (0: the lower cost wins; 0 for the other agents).
     pub hold: f32,
+    /// A latent planner's share of candidate pulls shrunk to a tenth of their length, so fine
+    /// corrections are proposed (0: every pull uniform, the thesis; 0 for the other agents).
+    pub small: f32,
 }
 
 /// Every agent spelling, for messages: `random, mpc:K, … or oracle (…/zero=…)`.
@@ -182,7 +187,7 @@ pub fn agent_spellings() -> String {
     let planners: Vec<&str> = AGENTS.iter().filter(|a| a.zero).map(|a| a.name).collect();
     let modes: Vec<&str> = ZeroAction::ALL.iter().map(|z| z.name()).collect();
     format!(
-        "{} or {last} (the latent planners {} take /zero={} and /hold=F)",
+        "{} or {last} (the latent planners {} take /zero={}, /hold=F and /small=S)",
         rest.join(", "),
         planners.join(", "),
         modes.join("|")
@@ -197,7 +202,7 @@ pub fn agents_help() -> String {
         out.push_str(&format!("  {:width$}  {}\n", a.usage, a.help));
     }
     out.push_str(
-        "The latent planners take /zero=MODE, how the zero action (leave the object alone) is scored: exact (default: the\nhold with the exact latent), model (the thesis: {0}^6 through the forward model), relative (every prediction as\nz + f(z,u) - f(z,0)), e.g. mpc:8/zero=model. They also take /hold=F: pull only when a pull's predicted cost beats\nthe hold's by more than F median one-action steps of the model (latent_scale.json; default 0), e.g. mpc:8/hold=1.",
+        "The latent planners take /zero=MODE, how the zero action (leave the object alone) is scored: exact (default: the\nhold with the exact latent), model (the thesis: {0}^6 through the forward model), relative (every prediction as\nz + f(z,u) - f(z,0)), e.g. mpc:8/zero=model. They also take /hold=F: pull only when a pull's predicted cost beats\nthe hold's by more than F median one-action steps of the model (latent_scale.json; default 0), e.g. mpc:8/hold=1,\nand /small=S: draw a share S (0 to 1) of the candidate pulls a tenth as long, so fine corrections are proposed\n(default 0: every pull uniform, as the thesis), e.g. mpc:8/small=0.3. Options combine: mpc:8/hold=1/small=0.3.",
     );
     out
 }
@@ -211,7 +216,7 @@ impl std::str::FromStr for AgentSpec {
         };
         let mut options = text.split('/');
         let spec_text = options.next().unwrap_or_default();
-        let (mut zero, mut hold) = (None, None);
+        let (mut zero, mut hold, mut small) = (None, None, None);
         for option in options {
             match option.split_once('=') {
                 Some(("zero", mode)) if zero.is_none() => {
@@ -225,9 +230,20 @@ impl std::str::FromStr for AgentSpec {
                         || bad("/hold=F takes a number ≥ 0 (the margin in median one-action steps)"),
                     )?);
                 }
+                Some(("small", share)) if small.is_none() => {
+                    small = Some(
+                        share
+                            .parse::<f32>()
+                            .ok()
+                            .filter(|s| (0.0..=1.0).contains(s))
+                            .ok_or_else(|| {
+                                bad("/small=S takes a share between 0 and 1 (of the candidate pulls)")
+                            })?,
+                    );
+                }
                 _ => {
                     return Err(bad(&format!(
-                        "'/{option}' is not an option (each once: /zero=MODE, /hold=F)"
+                        "'/{option}' is not an option (each once: /zero=MODE, /hold=F, /small=S)"
                     )));
                 }
             }
@@ -261,9 +277,9 @@ impl std::str::FromStr for AgentSpec {
         if epsilon.is_some() && !kind.epsilon {
             return Err(bad(&format!("{name} takes no =EPS")));
         }
-        if (zero.is_some() || hold.is_some()) && !kind.zero {
+        if (zero.is_some() || hold.is_some() || small.is_some()) && !kind.zero {
             return Err(bad(
-                "only the latent planners (mpc, cem, hybrid-…) take /zero=MODE and /hold=F",
+                "only the latent planners (mpc, cem, hybrid-…) take /zero=MODE, /hold=F and /small=S",
             ));
         }
         let ks = match (kind.models, ks) {
@@ -289,6 +305,7 @@ impl std::str::FromStr for AgentSpec {
             epsilon,
             zero: zero.unwrap_or_default(),
             hold: hold.unwrap_or(0.0),
+            small: small.unwrap_or(0.0),
         })
     }
 }
@@ -309,6 +326,9 @@ impl fmt::Display for AgentSpec {
         }
         if self.hold > 0.0 {
             write!(f, "/hold={}", self.hold)?;
+        }
+        if self.small > 0.0 {
+            write!(f, "/small={}", self.small)?;
         }
         Ok(())
     }
@@ -401,7 +421,8 @@ fn build_mpc(spec: &AgentSpec, task: &EnvSpec, context: &AgentContext) -> Result
     Ok(Box::new(
         MpcAgent::new(model, MpcConfig::default())?
             .with_zero(spec.zero)
-            .with_hold_margin(spec.hold_margins(task, context)?)?,
+            .with_hold_margin(spec.hold_margins(task, context)?)?
+            .with_small_pulls(spec.small)?,
     ))
 }
 
@@ -410,7 +431,8 @@ fn build_cem(spec: &AgentSpec, task: &EnvSpec, context: &AgentContext) -> Result
     Ok(Box::new(
         CemAgent::new(model, CemConfig::default())?
             .with_zero(spec.zero)
-            .with_hold_margin(spec.hold_margins(task, context)?)?,
+            .with_hold_margin(spec.hold_margins(task, context)?)?
+            .with_small_pulls(spec.small)?,
     ))
 }
 
@@ -442,7 +464,8 @@ fn build_hybrid(
     Ok(Box::new(
         HybridAgent::new(models, config)?
             .with_zero(spec.zero)
-            .with_hold_margin(spec.hold_margins(task, context)?)?,
+            .with_hold_margin(spec.hold_margins(task, context)?)?
+            .with_small_pulls(spec.small)?,
     ))
 }
 
@@ -550,6 +573,8 @@ mod tests {
             "mpc:8/hold=1",
             "cem:8/zero=relative/hold=0.5",
             "hybrid-prox:8,32/hold=2",
+            "mpc:8/small=0.3",
+            "cem:8/hold=1/small=1",
         ] {
             let spec: AgentSpec = text.parse().unwrap();
             assert_eq!(spec.to_string(), text);
@@ -582,6 +607,13 @@ mod tests {
             "mpc:8/hold=0".parse::<AgentSpec>().unwrap().to_string(),
             "mpc:8"
         );
+        let small: AgentSpec = "mpc:8/small=0.25/zero=model".parse().unwrap();
+        assert_eq!((small.small, small.zero), (0.25, ZeroAction::Model));
+        assert_eq!(small.to_string(), "mpc:8/zero=model/small=0.25");
+        assert_eq!(
+            "mpc:8/small=0".parse::<AgentSpec>().unwrap().to_string(),
+            "mpc:8"
+        );
     }
 
     #[test]
@@ -600,6 +632,11 @@ mod tests {
             "mpc:8/hold=-1",
             "mpc:8/hold=x",
             "mpc:8/hold=1/hold=2",
+            "mpc:8/small=1.5",
+            "mpc:8/small=-0.1",
+            "mpc:8/small=x",
+            "random/small=0.3",
+            "mpc:8/small=0.1/small=0.2",
             "mpc:8/greedy=1",
             "latent-cem",
             "mpc=3:8",

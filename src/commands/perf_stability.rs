@@ -2,7 +2,9 @@
 //! short task (random picks on the mask, uniform pulls, the task's horizon, then a reset), and
 //! after every pick-pull: did the simulation diverge, and does a layer of the cloth pass
 //! through another ([`drape_envs::layers`])? One JSON line per finished episode goes to
-//! `--out`, so an interrupted run resumes where it stopped.
+//! `--out`, so an interrupted run resumes where it stopped. `--changes` plays a candidate
+//! version: the env's dynamics with measured changes on top (as `drape perf dynamics` names
+//! them), so a candidate's stability is known before it is registered.
 
 use std::collections::BTreeSet;
 use std::io::Write;
@@ -14,6 +16,7 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use drape_envs::layers::{LAYER_HOPS, crossing_vertices, crossings_with, hop_distances};
+use drape_envs::scenes::changes::parse_combination;
 use drape_envs::{Env, EnvConfig, ManipulationEnv, PickPullSpace};
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
@@ -22,7 +25,8 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Args)]
 #[command(after_help = "Examples:
   drape perf stability --env drape/SmoothCloth-v1 --actions 10000 --out out/perf/stability-v1.jsonl
-  drape perf stability --env drape/SmoothCloth-v0 --actions 500 --out out/perf/stability-v0.jsonl")]
+  drape perf stability --env drape/SmoothCloth-v0 --actions 500 --out out/perf/stability-v0.jsonl
+  drape perf stability --env drape/SmoothCloth-v2 --changes iterations-20 --actions 4000 --out out/perf/stability-v2-it20.jsonl")]
 pub struct PerfStabilityArgs {
     /// A short task with random starts (see `drape envs`); its episodes are played.
     #[arg(long, default_value = "drape/SmoothCloth-v1")]
@@ -36,6 +40,11 @@ pub struct PerfStabilityArgs {
     /// Base seed: episode i resets with seed + i and draws its actions from stream seed + i.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// Candidate dynamics changes on top of the env's version, joined with '+' (the names of
+    /// `drape perf dynamics --help`), e.g. timestep-5ms+iterations-20; the episodes are
+    /// recorded under the env id with the changes appended.
+    #[arg(long)]
+    pub changes: Option<String>,
     /// The episodes file (JSON lines); episodes already in it are not played again.
     #[arg(long)]
     pub out: PathBuf,
@@ -46,7 +55,7 @@ pub struct PerfStabilityArgs {
 pub struct EpisodeReport {
     /// Episode index (its reset seed is the base seed plus this).
     pub episode: usize,
-    /// The env id.
+    /// The env id, with `+change` for each candidate change played on top of it.
     pub env: String,
     /// Pick-pulls played (the horizon, or fewer if the episode terminated).
     pub actions: usize,
@@ -80,9 +89,17 @@ pub fn run(args: &PerfStabilityArgs) -> Result<()> {
     if args.actions == 0 || args.workers == 0 {
         bail!("--actions and --workers must be at least 1");
     }
+    let mut scene = spec.task.scene_spec();
+    let mut label = args.env.clone();
+    if let Some(text) = &args.changes {
+        for c in parse_combination(text).map_err(anyhow::Error::msg)? {
+            c.apply(&mut scene);
+            label = format!("{label}+{}", c.name);
+        }
+    }
     let horizon = spec.task.horizon;
     let episodes = args.actions.div_ceil(horizon);
-    let done = read_done(&args.out, &args.env)?;
+    let done = read_done(&args.out, &label)?;
     if let Some(dir) = args.out.parent() {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     }
@@ -93,8 +110,7 @@ pub fn run(args: &PerfStabilityArgs) -> Result<()> {
         .with_context(|| format!("opening {}", args.out.display()))?;
     let todo: Vec<usize> = (0..episodes).filter(|e| !done.contains(e)).collect();
     println!(
-        "{}: {episodes} episodes of {horizon} pick-pulls; {} already in {}, {} to play on {} workers",
-        args.env,
+        "{label}: {episodes} episodes of {horizon} pick-pulls; {} already in {}, {} to play on {} workers",
         episodes - todo.len(),
         args.out.display(),
         todo.len(),
@@ -107,8 +123,7 @@ pub fn run(args: &PerfStabilityArgs) -> Result<()> {
         )
         .expect("a valid template"),
     );
-    bar.set_message(args.env.clone());
-    let scene = spec.task.scene_spec();
+    bar.set_message(label.clone());
     let triangles = scene.triangles();
     let mesh = Mesh {
         hops: hop_distances(scene.n_vertices(), &triangles),
@@ -120,12 +135,13 @@ pub fn run(args: &PerfStabilityArgs) -> Result<()> {
         let handles: Vec<_> = (0..args.workers.min(todo.len().max(1)))
             .map(|_| {
                 s.spawn(|| -> Result<()> {
-                    let mut env = ManipulationEnv::new(
+                    let mut env = ManipulationEnv::with_scene(
                         spec.task.clone(),
                         EnvConfig {
                             max_episode_steps: None,
                             ..EnvConfig::default()
                         },
+                        scene.clone(),
                     )?
                     .with_spec(spec.clone());
                     loop {
@@ -133,9 +149,8 @@ pub fn run(args: &PerfStabilityArgs) -> Result<()> {
                         let Some(&episode) = todo.get(i) else {
                             return Ok(());
                         };
-                        let report = play(
-                            &mut env, &mesh, &args.env, episode, args.seed, horizon, &bar,
-                        )?;
+                        let report =
+                            play(&mut env, &mesh, &label, episode, args.seed, horizon, &bar)?;
                         let mut line = serde_json::to_string(&report)?;
                         line.push('\n');
                         let mut f = writer.lock().expect("writer lock");
@@ -151,7 +166,7 @@ pub fn run(args: &PerfStabilityArgs) -> Result<()> {
         Ok(())
     })?;
     bar.finish_and_clear();
-    summarise(&args.out, &args.env)
+    summarise(&args.out, &label)
 }
 
 /// The object's triangles and the hop distances between its vertices, computed once.

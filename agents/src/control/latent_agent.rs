@@ -107,6 +107,15 @@ impl LatentAgent {
         Ok(self)
     }
 
+    /// The same agent drawing a share `small_pulls` (0 to 1) of its first round's candidates
+    /// as small pulls ([`SearchConfig::small_pulls`]; default 0).
+    pub fn with_small_pulls(mut self, small_pulls: f32) -> Result<Self> {
+        let search = self.search.with_small_pulls(small_pulls);
+        search.validate()?;
+        self.search = search;
+        Ok(self)
+    }
+
     /// The agent's name.
     pub fn name(&self) -> String {
         self.name.clone()
@@ -313,6 +322,12 @@ macro_rules! delegate_latent_agent {
             /// [`LatentAgent::with_hold_margin`](crate::control::LatentAgent::with_hold_margin)).
             pub fn with_hold_margin(self, margins: Vec<f32>) -> $crate::control::Result<Self> {
                 Ok(Self(self.0.with_hold_margin(margins)?))
+            }
+
+            /// The same agent with a share of small candidate pulls (see
+            /// [`LatentAgent::with_small_pulls`](crate::control::LatentAgent::with_small_pulls)).
+            pub fn with_small_pulls(self, small_pulls: f32) -> $crate::control::Result<Self> {
+                Ok(Self(self.0.with_small_pulls(small_pulls)?))
             }
         }
 

@@ -52,7 +52,7 @@ pub use latent::{CfmLatent, LatentModel};
 pub use latent_agent::LatentAgent;
 pub use mpc::{MpcAgent, MpcConfig};
 pub use oracle::OracleAgent;
-pub use picks::MaskPicks;
+pub use picks::{MaskPicks, SMALL_PULL_SCALE, shrink_to_small_pull};
 pub use random::RandomAgent;
 pub use search::SearchConfig;
 pub use selector::{Criterion, ModeSelector};

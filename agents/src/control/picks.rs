@@ -4,6 +4,17 @@
 use drape_envs::{Observation, PickPull};
 use rand::Rng;
 
+/// A pull shrunk to this fraction of its length is a "small pull" (the datasets'
+/// `--small-pulls`, the planners' small candidates).
+pub const SMALL_PULL_SCALE: f32 = 0.1;
+
+/// Shrinks the pull of the action encoding `action` (its Δv, Δu; the pick and the height stay)
+/// to a small pull.
+pub fn shrink_to_small_pull(action: &mut [f32; 6]) {
+    action[3] *= SMALL_PULL_SCALE;
+    action[4] *= SMALL_PULL_SCALE;
+}
+
 /// The object pixels of one observation, ready for sampling and snapping picks.
 #[derive(Debug, Clone)]
 pub struct MaskPicks {
@@ -57,6 +68,17 @@ impl MaskPicks {
         let mut a: [f32; 6] = std::array::from_fn(|_| rng.random_range(-1.0..=1.0));
         (a[0], a[1]) = (u, v);
         PickPull(a)
+    }
+
+    /// A planner's candidate: [`sample_action`](Self::sample_action), shrunk to a small pull
+    /// with probability `small_share`. The extra draw is made only when `small_share > 0`, so
+    /// planners without small candidates keep their random streams.
+    pub fn sample_candidate<R: Rng + ?Sized>(&self, rng: &mut R, small_share: f32) -> PickPull {
+        let mut action = self.sample_action(rng);
+        if small_share > 0.0 && rng.random::<f32>() < small_share {
+            shrink_to_small_pull(&mut action.0);
+        }
+        action
     }
 
     /// The object pixel nearest to `(u, v)` (unchanged if no object is in view).

@@ -25,6 +25,16 @@ pub struct SearchConfig {
     pub horizon: usize,
     /// Smallest standard deviation of a refitted Gaussian, so the search keeps exploring.
     pub min_std: f32,
+    /// Share of the first round's candidate actions whose pull is shrunk to a small pull
+    /// ([`SMALL_PULL_SCALE`](super::SMALL_PULL_SCALE) of its length), so fine corrections are
+    /// proposed: a uniform pull is shorter than a tenth of its range in about 1 % of draws.
+    /// 0 (the default) draws every pull uniformly, as the thesis does; left out of records then.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub small_pulls: f32,
+}
+
+fn is_zero(x: &f32) -> bool {
+    *x == 0.0
 }
 
 impl SearchConfig {
@@ -36,6 +46,7 @@ impl SearchConfig {
             iterations: 1,
             horizon,
             min_std: 0.05,
+            small_pulls: 0.0,
         }
     }
 
@@ -47,6 +58,15 @@ impl SearchConfig {
             iterations,
             horizon,
             min_std: 0.05,
+            small_pulls: 0.0,
+        }
+    }
+
+    /// The same search with a share `small_pulls` of small candidate pulls.
+    pub fn with_small_pulls(self, small_pulls: f32) -> Self {
+        Self {
+            small_pulls,
+            ..self
         }
     }
 
@@ -67,6 +87,9 @@ impl SearchConfig {
         }
         if !(self.min_std.is_finite() && self.min_std > 0.0) {
             return bad("min_std must be a positive number");
+        }
+        if !(0.0..=1.0).contains(&self.small_pulls) {
+            return bad("the share of small pulls must be between 0 and 1");
         }
         Ok(())
     }
@@ -100,7 +123,9 @@ where
     let mut gaussian: Option<(Vec<f32>, Vec<f32>)> = None;
     for _ in 0..config.iterations {
         let actions: Vec<[f32; 6]> = match &gaussian {
-            None => (0..n * h).map(|_| picks.sample_action(rng).0).collect(),
+            None => (0..n * h)
+                .map(|_| picks.sample_candidate(rng, config.small_pulls).0)
+                .collect(),
             Some((mean, std)) => (0..n)
                 .flat_map(|_| sample_sequence(mean, std, picks, rng))
                 .collect(),
@@ -167,6 +192,7 @@ fn fit(elites: &[&[[f32; 6]]], min_std: f32) -> (Vec<f32>, Vec<f32>) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::control::SMALL_PULL_SCALE;
     use drape_envs::Observation;
     use rand::SeedableRng;
 
@@ -240,9 +266,64 @@ mod tests {
             SearchConfig::shooting(0, 1),
             SearchConfig::shooting(10, 0),
             SearchConfig::cem(10, 11, 2, 1),
+            SearchConfig::shooting(10, 1).with_small_pulls(1.5),
+            SearchConfig::shooting(10, 1).with_small_pulls(f32::NAN),
         ] {
             let err = search(&config, &picks, &mut rng, reach([0.0, 0.0], 1)).unwrap_err();
             assert!(matches!(err, AgentError::Config(_)), "{err}");
         }
+    }
+
+    /// Every candidate action of one shooting round.
+    fn candidates(config: &SearchConfig, seed: u64) -> Vec<[f32; 6]> {
+        let mut seen = Vec::new();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        search(config, &everywhere(), &mut rng, |actions| {
+            seen.extend_from_slice(actions);
+            Ok(vec![0.0; actions.len()])
+        })
+        .unwrap();
+        seen
+    }
+
+    #[test]
+    fn without_small_pulls_the_candidates_are_the_uniform_draws() {
+        let picks = everywhere();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        let uniform: Vec<[f32; 6]> = (0..50).map(|_| picks.sample_action(&mut rng).0).collect();
+        assert_eq!(candidates(&SearchConfig::shooting(50, 1), 5), uniform);
+    }
+
+    #[test]
+    fn small_pulls_come_in_the_share_asked_for_and_keep_pick_and_height() {
+        let pull = |a: &[f32; 6]| a[3].abs().max(a[4].abs());
+        let all = candidates(&SearchConfig::shooting(400, 1).with_small_pulls(1.0), 9);
+        assert!(all.iter().all(|a| pull(a) <= SMALL_PULL_SCALE), "{all:?}");
+        assert!(
+            all.iter().any(|a| a[2].abs() > 0.5),
+            "the height is not shrunk"
+        );
+        let half = candidates(&SearchConfig::shooting(400, 1).with_small_pulls(0.5), 9);
+        let small = half.iter().filter(|a| pull(a) <= SMALL_PULL_SCALE).count();
+        // 200 expected, plus about 1 % of the uniform ones; ± 4 sd
+        assert!((160..=245).contains(&small), "{small} of 400 small");
+    }
+
+    #[test]
+    fn small_pulls_find_fine_corrections_the_uniform_draws_miss() {
+        let picks = everywhere();
+        let target = [0.03, -0.02];
+        let (mut uniform, mut mixed) = (0.0, 0.0);
+        for seed in 0..20 {
+            let run = |config: SearchConfig| {
+                let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+                search(&config, &picks, &mut rng, reach(target, 1))
+                    .unwrap()
+                    .cost
+            };
+            uniform += run(SearchConfig::shooting(100, 1));
+            mixed += run(SearchConfig::shooting(100, 1).with_small_pulls(0.3));
+        }
+        assert!(mixed < uniform * 0.2, "mixed {mixed} vs uniform {uniform}");
     }
 }

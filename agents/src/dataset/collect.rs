@@ -37,6 +37,7 @@ use super::manifest::{
 };
 use super::npy::{self, DType};
 use super::part::Part;
+use crate::control::shrink_to_small_pull;
 use crate::progress::Progress;
 
 /// Most episodes thrown away per trajectory before the collection gives up.
@@ -336,9 +337,6 @@ fn demo_tasks(config: &CollectConfig) -> Vec<TrackingTask> {
 /// Mixed into an episode's seed to draw whether it starts flat.
 const FLAT_START_STREAM: u64 = 0xF1A7_57A2_7000_0001;
 
-/// A pull shrunk to this fraction is a "small pull".
-pub const SMALL_PULL_SCALE: f32 = 0.1;
-
 /// Runs the episodes of shard `shard`. `envs` are the worker's environments, made on first use.
 fn collect_shard(
     config: &CollectConfig,
@@ -407,8 +405,7 @@ fn random_action(config: &CollectConfig, obs: &Observation, rng: &mut ChaCha8Rng
     };
     // drawn only when asked for, so datasets without small pulls keep their streams
     if config.small_pull_share > 0.0 && rng.random::<f64>() < config.small_pull_share {
-        action.0[3] *= SMALL_PULL_SCALE;
-        action.0[4] *= SMALL_PULL_SCALE;
+        shrink_to_small_pull(&mut action.0);
     }
     action
 }

@@ -4,6 +4,7 @@
 //! episode per agent, the hybrids' model-switching histograms) and the runs' rollout GIFs.
 
 mod html;
+mod paired;
 mod plots;
 mod stats;
 mod tables;
@@ -15,6 +16,7 @@ use crate::error::{BenchError, Result};
 use crate::record::{TrialKey, TrialRecord};
 use crate::runner::read_records;
 
+pub use paired::{Paired, pair_against};
 pub use stats::{Summary, summarise};
 pub use tables::{to_csv, to_markdown};
 
@@ -115,6 +117,9 @@ pub struct Leaderboard {
     pub provenance: Vec<String>,
     /// Every (task, agent) with trials both in the simulator and on a cell.
     pub sim_vs_real: Vec<SimVsReal>,
+    /// Every agent against a baseline on the same starts (empty unless asked for with
+    /// [`pair_against`]).
+    pub paired: Vec<Paired>,
 }
 
 /// Reads every `*.jsonl` (or gzipped `*.jsonl.gz`) file in `dirs` (or the files themselves)
@@ -224,6 +229,7 @@ pub fn rank(records: &[TrialRecord], duplicates: usize) -> Leaderboard {
         duplicates,
         provenance,
         sim_vs_real,
+        paired: Vec::new(),
     }
 }
 
@@ -321,11 +327,17 @@ pub fn write(board: &Leaderboard, sources: &[PathBuf], out: &Path) -> Result<Str
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
     use crate::record::{Backend, CellRun, FORMAT_VERSION, Provenance, Timing};
 
-    fn record(agent: &str, trial: usize, start: f64, end: f64, cell: Option<&str>) -> TrialRecord {
+    pub(super) fn record(
+        agent: &str,
+        trial: usize,
+        start: f64,
+        end: f64,
+        cell: Option<&str>,
+    ) -> TrialRecord {
         TrialRecord {
             format: FORMAT_VERSION,
             suite: "robot".into(),

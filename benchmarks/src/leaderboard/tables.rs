@@ -98,6 +98,39 @@ pub fn to_markdown(board: &Leaderboard) -> String {
         }
         let _ = writeln!(md);
     }
+    if let Some(first) = board.paired.first() {
+        let _ = writeln!(
+            md,
+            "## Paired against {}\n\nEach agent's final IoU minus {}'s on the same starts (the same trial and env seed), mean ± 95 % CI over the starts both ran; a CI that excludes 0 tells the two apart. held: its share of actions left alone minus the baseline's.\n",
+            first.baseline, first.baseline
+        );
+        let _ = writeln!(
+            md,
+            "| task | agent | − {}, paired | held | starts |",
+            first.baseline
+        );
+        let _ = writeln!(md, "|---|---|---:|---:|---:|");
+        for p in &board.paired {
+            let task = match &p.cell {
+                None => p.task.clone(),
+                Some(c) => format!("{} (cell {c})", p.task),
+            };
+            let d = &p.difference;
+            let diff = if d.ci95.is_finite() {
+                format!("{:+.3} ± {:.3}", d.mean, d.ci95)
+            } else {
+                format!("{:+.3}", d.mean)
+            };
+            let _ = writeln!(
+                md,
+                "| {task} | {} | {diff} | {:+.0} pp | {} |",
+                p.agent,
+                p.stay_difference * 100.0,
+                d.n
+            );
+        }
+        let _ = writeln!(md);
+    }
     if !board.provenance.is_empty() {
         let _ = writeln!(md, "Records from: {}.", board.provenance.join("; "));
     }
