@@ -727,13 +727,23 @@ fn perf_stability_checks_every_pull_and_resumes_from_its_episodes_file() {
             o.display().to_string(),
         ]
     };
-    let first = drape().args(args(&out)).output().unwrap();
-    let text = String::from_utf8_lossy(&first.stdout);
-    assert!(
-        first.status.success(),
-        "{text}{}",
-        String::from_utf8_lossy(&first.stderr)
-    );
+    // what a run prints, which must succeed; and what a refused one says
+    let ok = |args: &[String]| {
+        let run = drape().args(args).output().unwrap();
+        let text = String::from_utf8_lossy(&run.stdout).into_owned();
+        assert!(
+            run.status.success(),
+            "{text}{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        text
+    };
+    let refused = |args: &[String]| {
+        let run = drape().args(args).output().unwrap();
+        assert!(!run.status.success(), "{args:?} ran");
+        String::from_utf8_lossy(&run.stderr).into_owned()
+    };
+    let text = ok(&args(&out));
     assert!(
         text.contains("1 episodes, 40 pick-pulls; diverged in 0 episodes"),
         "{text}"
@@ -749,8 +759,7 @@ fn perf_stability_checks_every_pull_and_resumes_from_its_episodes_file() {
         (Some(0), Some(40))
     );
     // a second run finds the episode done and plays nothing
-    let again = drape().args(args(&out)).output().unwrap();
-    let text = String::from_utf8_lossy(&again.stdout);
+    let text = ok(&args(&out));
     assert!(
         text.contains("1 already in") && text.contains("0 to play"),
         "{text}"
@@ -763,19 +772,14 @@ fn perf_stability_checks_every_pull_and_resumes_from_its_episodes_file() {
     // the file of another env is refused, and so is a tracking task
     let mut other = args(&out);
     other[3] = "drape/SmoothCloth-v0".into();
-    let refused = drape().args(&other).output().unwrap();
-    let err = String::from_utf8_lossy(&refused.stderr);
+    let err = refused(&other);
     assert!(
-        !refused.status.success() && err.contains("holds episodes of drape/SmoothCloth-v1"),
+        err.contains("holds episodes of drape/SmoothCloth-v1"),
         "{err}"
     );
     other[3] = "drape/ClothFold-v1".into();
-    let refused = drape().args(&other).output().unwrap();
-    let err = String::from_utf8_lossy(&refused.stderr);
-    assert!(
-        !refused.status.success() && err.contains("tracking task"),
-        "{err}"
-    );
+    let err = refused(&other);
+    assert!(err.contains("tracking task"), "{err}");
     // a candidate on top of the version is played with its changes, under its own label
     let steps = |line: &str| {
         let v: serde_json::Value = serde_json::from_str(line).unwrap();
@@ -784,15 +788,12 @@ fn perf_stability_checks_every_pull_and_resumes_from_its_episodes_file() {
             v["physics_steps"].as_u64().unwrap(),
         )
     };
-    let mut candidate = args(&dir.join("capped.jsonl"));
-    candidate.extend(["--changes".into(), "settle-cap-0.2s".into()]);
-    let capped = drape().args(&candidate).output().unwrap();
-    let text = String::from_utf8_lossy(&capped.stdout);
-    assert!(
-        capped.status.success(),
-        "{text}{}",
-        String::from_utf8_lossy(&capped.stderr)
-    );
+    let with_changes = |file: &str, changes: &str| {
+        let mut a = args(&dir.join(file));
+        a.extend(["--changes".into(), changes.into()]);
+        a
+    };
+    let text = ok(&with_changes("capped.jsonl", "settle-cap-0.2s"));
     assert!(
         text.contains("drape/SmoothCloth-v1+settle-cap-0.2s: 1 episodes"),
         "{text}"
@@ -805,20 +806,14 @@ fn perf_stability_checks_every_pull_and_resumes_from_its_episodes_file() {
         "the cap settles in fewer steps: {capped_steps} vs {plain_steps}"
     );
     // the plain env's file refuses the candidate, and an unknown change names the known ones
-    let mut mixed = args(&out);
-    mixed.extend(["--changes".into(), "settle-cap-0.2s".into()]);
-    let refused = drape().args(&mixed).output().unwrap();
-    let err = String::from_utf8_lossy(&refused.stderr);
+    let err = refused(&with_changes("v1.jsonl", "settle-cap-0.2s"));
     assert!(
-        !refused.status.success() && err.contains("not drape/SmoothCloth-v1+settle-cap-0.2s"),
+        err.contains("not drape/SmoothCloth-v1+settle-cap-0.2s"),
         "{err}"
     );
-    let mut unknown = args(&dir.join("unknown.jsonl"));
-    unknown.extend(["--changes".into(), "faster".into()]);
-    let refused = drape().args(&unknown).output().unwrap();
-    let err = String::from_utf8_lossy(&refused.stderr);
+    let err = refused(&with_changes("unknown.jsonl", "faster"));
     assert!(
-        !refused.status.success() && err.contains("'faster'") && err.contains("timestep-4ms"),
+        err.contains("'faster'") && err.contains("timestep-4ms"),
         "{err}"
     );
     std::fs::remove_dir_all(&dir).unwrap();

@@ -46,7 +46,7 @@ impl Suite {
                 "a few minutes on two cores: random vs latent MPC vs the hybrid on one rope and one cloth task",
                 cross(
                     &tasks("quick"),
-                    &pick(&["random", "mpc:8", "hybrid-prox:8,32"]),
+                    &pick(&["random", "mpc:8", "mpc:8/small=0.3", "hybrid-prox:8,32"]),
                 ),
             ),
             "short" => (
@@ -56,6 +56,7 @@ impl Suite {
                     &pick(&[
                         "random",
                         "mpc:8",
+                        "mpc:8/small=0.3",
                         "cem:8",
                         "hybrid-prox:8,32",
                         "hybrid-conv:8,32",
@@ -66,7 +67,14 @@ impl Suite {
                 "the multi-stage tracking tasks along the oracle's sub-goals",
                 cross(
                     &tasks("tracking"),
-                    &pick(&["random", "mpc:8", "mpc:32", "hybrid-prox:8,32", "oracle"]),
+                    &pick(&[
+                        "random",
+                        "mpc:8",
+                        "mpc:8/small=0.3",
+                        "mpc:32",
+                        "hybrid-prox:8,32",
+                        "oracle",
+                    ]),
                 ),
             ),
             "thesis" => (
@@ -163,6 +171,14 @@ mod tests {
         };
         assert!(has("short", "hybrid-prox:8,32") && has("short", "hybrid-conv:8,32"));
         assert!(has("tracking", "hybrid-prox:8,32"));
+        // the planner with small candidate pulls runs beside the thesis's in the drape suites
+        for suite in ["quick", "short", "tracking"] {
+            assert!(
+                has(suite, "mpc:8") && has(suite, "mpc:8/small=0.3"),
+                "{suite}"
+            );
+        }
+        assert!(!has("thesis", "mpc:8/small=0.3"));
         assert!(has("thesis", "hybrid-prox=8:8,32") && has("thesis", "hybrid-conv=1:8,64"));
         assert!(has("thesis", "hybrid-prox=4:32,64") && !has("thesis", "hybrid-prox:8,32"));
         let custom = Suite::named("short", Some(&specs(&["random"]))).unwrap();

@@ -166,10 +166,14 @@ pub fn load(dirs: &[PathBuf]) -> Result<(Vec<TrialRecord>, usize)> {
     Ok((seen.into_values().collect(), duplicates))
 }
 
-/// Ranks `records` (already merged).
-pub fn rank(records: &[TrialRecord], duplicates: usize) -> Leaderboard {
-    let mut by_task: BTreeMap<(&str, Option<&str>), BTreeMap<&str, Vec<&TrialRecord>>> =
-        BTreeMap::new();
+/// The trials of each (task, cell) and agent: what one board's entries, and one paired
+/// comparison, are made of.
+type ByTaskAndAgent<'a> =
+    BTreeMap<(&'a str, Option<&'a str>), BTreeMap<&'a str, Vec<&'a TrialRecord>>>;
+
+/// `records` grouped by task and robot cell (`None`: the simulator), then by agent.
+fn by_task_and_agent(records: &[TrialRecord]) -> ByTaskAndAgent<'_> {
+    let mut by_task = ByTaskAndAgent::new();
     for r in records {
         by_task
             .entry((&r.task, r.cell.as_ref().map(|c| c.name.as_str())))
@@ -178,6 +182,12 @@ pub fn rank(records: &[TrialRecord], duplicates: usize) -> Leaderboard {
             .or_default()
             .push(r);
     }
+    by_task
+}
+
+/// Ranks `records` (already merged).
+pub fn rank(records: &[TrialRecord], duplicates: usize) -> Leaderboard {
+    let by_task = by_task_and_agent(records);
     let order = |t: &str| {
         drape_envs::registry()
             .iter()

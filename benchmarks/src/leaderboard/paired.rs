@@ -29,6 +29,10 @@ pub struct Paired {
 /// Where a trial started: its trial index and env seed (the same for every agent of a run).
 type Start = (usize, u64);
 
+fn start(r: &TrialRecord) -> Start {
+    (r.trial, r.env_seed)
+}
+
 /// Every agent against `baseline` on every task where both ran the same starts. An agent
 /// name that has no trials in `records` is an error naming the agents that do.
 pub fn pair_against(records: &[TrialRecord], baseline: &str) -> Result<Vec<Paired>> {
@@ -41,25 +45,16 @@ pub fn pair_against(records: &[TrialRecord], baseline: &str) -> Result<Vec<Paire
             agents.join(", ")
         )));
     }
-    type Trials<'a> = BTreeMap<Start, &'a TrialRecord>;
-    let mut by_task: BTreeMap<(&str, Option<&str>), BTreeMap<&str, Trials>> = BTreeMap::new();
-    for r in records {
-        by_task
-            .entry((&r.task, r.cell.as_ref().map(|c| c.name.as_str())))
-            .or_default()
-            .entry(&r.agent)
-            .or_default()
-            .insert((r.trial, r.env_seed), r);
-    }
     let mut pairs = Vec::new();
-    for ((task, cell), agents) in &by_task {
+    for ((task, cell), agents) in &super::by_task_and_agent(records) {
         let Some(base) = agents.get(baseline) else {
             continue;
         };
+        let base: BTreeMap<Start, &TrialRecord> = base.iter().map(|r| (start(r), *r)).collect();
         for (agent, trials) in agents.iter().filter(|(a, _)| **a != baseline) {
             let both: Vec<(&TrialRecord, &TrialRecord)> = trials
                 .iter()
-                .filter_map(|(start, r)| base.get(start).map(|b| (*r, *b)))
+                .filter_map(|r| base.get(&start(r)).map(|b| (*r, *b)))
                 .collect();
             if both.is_empty() {
                 continue;
