@@ -299,8 +299,6 @@ fn entry(agent: &str, rs: &[&TrialRecord]) -> Entry {
             }
         }
     }
-    let actions: usize = rs.iter().map(|r| r.steps.len()).sum();
-    let stays = rs.iter().flat_map(|r| &r.steps).filter(|s| s.stay).count();
     Entry {
         agent: agent.to_string(),
         privileged: rs.iter().any(|r| r.privileged),
@@ -312,11 +310,21 @@ fn entry(agent: &str, rs: &[&TrialRecord]) -> Entry {
                 .map(|r| r.final_iou - r.start_iou)
                 .collect::<Vec<_>>(),
         ),
-        stay_fraction: stays as f64 / actions.max(1) as f64,
+        stay_fraction: stay_share(rs.iter().copied()),
         iou_curve,
         switching,
         latent_sizes,
     }
+}
+
+/// The share of the actions of `trials` in which the agent left the object alone.
+fn stay_share<'a>(trials: impl Iterator<Item = &'a TrialRecord>) -> f64 {
+    let (mut stays, mut actions) = (0usize, 0usize);
+    for r in trials {
+        stays += r.steps.iter().filter(|s| s.stay).count();
+        actions += r.steps.len();
+    }
+    stays as f64 / actions.max(1) as f64
 }
 
 /// Writes `leaderboard.md`, `leaderboard.csv`, `index.html`, the plots and copies of the

@@ -63,22 +63,14 @@ pub fn pair_against(records: &[TrialRecord], baseline: &str) -> Result<Vec<Paire
                 .iter()
                 .map(|(r, b)| r.final_iou - b.final_iou)
                 .collect();
-            let stays = |rs: &mut dyn Iterator<Item = &TrialRecord>| {
-                let (mut stay, mut all) = (0usize, 0usize);
-                for r in rs {
-                    stay += r.steps.iter().filter(|s| s.stay).count();
-                    all += r.steps.len();
-                }
-                stay as f64 / all.max(1) as f64
-            };
             pairs.push(Paired {
                 task: task.to_string(),
                 cell: cell.map(str::to_string),
                 agent: agent.to_string(),
                 baseline: baseline.to_string(),
                 difference: summarise(&diffs),
-                stay_difference: stays(&mut both.iter().map(|(r, _)| *r))
-                    - stays(&mut both.iter().map(|(_, b)| *b)),
+                stay_difference: super::stay_share(both.iter().map(|(r, _)| *r))
+                    - super::stay_share(both.iter().map(|(_, b)| *b)),
             });
         }
     }
