@@ -712,6 +712,68 @@ fn perf_dynamics_compares_a_change_with_the_unchanged_cloth_from_the_same_states
 }
 
 #[test]
+fn perf_env_measures_every_version_in_interleaved_rounds_against_its_v0() {
+    let json = std::env::temp_dir().join(format!("drape-perf-env-{}.json", std::process::id()));
+    let out = run_ok(
+        &[
+            "perf",
+            "env",
+            "--actions",
+            "3",
+            "--rounds",
+            "2",
+            "--renders",
+            "1",
+            "--raw-steps",
+            "10",
+            "--json",
+        ],
+        &json,
+    );
+    assert!(out.contains("in 2 rounds"), "{out}");
+    let rows: Vec<serde_json::Value> =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    std::fs::remove_file(&json).unwrap();
+    let names: Vec<String> = rows
+        .iter()
+        .map(|r| {
+            format!(
+                "{}-{}",
+                r["scene"].as_str().unwrap(),
+                r["dynamics"].as_str().unwrap()
+            )
+        })
+        .collect();
+    let cloth_versions =
+        drape_envs::scenes::Dynamics::of_scene(drape_envs::scenes::SceneKind::Cloth);
+    assert_eq!(names.len(), 1 + cloth_versions.len(), "{names:?}");
+    assert_eq!(names[0], "rope-v0");
+    for (row, name) in rows.iter().zip(&names) {
+        assert_eq!(row["rounds"], 2, "{name}");
+        let ratio = row["pulls_per_s_vs_v0"].as_f64().unwrap();
+        if name.ends_with("-v0") {
+            assert_eq!(ratio, 1.0, "{name} is its own baseline");
+        } else {
+            assert!(ratio > 0.0, "{name}: {ratio}");
+        }
+        assert!(
+            row["physics_steps_per_pull"].as_f64().unwrap() > 0.0,
+            "{name}"
+        );
+    }
+    let out = drape()
+        .args(["perf", "env", "--actions", "3", "--rounds", "4"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--rounds 4") && err.contains("at most --actions"),
+        "{err}"
+    );
+}
+
+#[test]
 fn perf_stability_checks_every_pull_and_resumes_from_its_episodes_file() {
     let dir = std::env::temp_dir().join(format!("drape-stability-{}", std::process::id()));
     let out = dir.join("v1.jsonl");

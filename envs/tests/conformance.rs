@@ -74,6 +74,21 @@ fn smooth_cloth_x_v2_conforms() {
 }
 
 #[test]
+fn smooth_cloth_v3_conforms() {
+    conform("drape/SmoothCloth-v3");
+}
+
+#[test]
+fn random_cloth_v3_conforms() {
+    conform("drape/RandomCloth-v3");
+}
+
+#[test]
+fn smooth_cloth_x_v3_conforms() {
+    conform("drape/SmoothClothX-v3");
+}
+
+#[test]
 fn every_registered_id_has_a_conformance_test() {
     let src = include_str!("conformance.rs");
     // tracking ids start from oracle demonstrations; drape-oracle's tests check them

@@ -72,3 +72,9 @@ fn v1_cloth_survives_a_long_random_run() {
 fn v2_cloth_survives_a_long_random_run() {
     long_run("drape/RandomCloth-v2", "DRAPE_CLOTH_ACTIONS");
 }
+
+#[test]
+#[ignore = "slow: run with --ignored"]
+fn v3_cloth_survives_a_long_random_run() {
+    long_run("drape/RandomCloth-v3", "DRAPE_CLOTH_ACTIONS");
+}

@@ -28,11 +28,15 @@ pub enum Dynamics {
     /// its durations kept in seconds); about 1.4× the pick-pulls per second of v1 with the
     /// same folds (docs/performance.md).
     V2,
+    /// Cloth only: v2 with 5 ms moving steps instead of 4 ms (the grasp's 0.01 s time
+    /// constant is then exactly 2 × the step); about 1.1× the pick-pulls per second of v2 with
+    /// the same folds and no layer crossing in 10,000 random pulls (docs/performance.md).
+    V3,
 }
 
 impl Dynamics {
     /// Every version, oldest first.
-    pub const ALL: [Dynamics; 3] = [Dynamics::V0, Dynamics::V1, Dynamics::V2];
+    pub const ALL: [Dynamics; 4] = [Dynamics::V0, Dynamics::V1, Dynamics::V2, Dynamics::V3];
 
     /// The version number, as in `-v1`.
     pub fn number(self) -> u32 {
@@ -40,6 +44,7 @@ impl Dynamics {
             Dynamics::V0 => 0,
             Dynamics::V1 => 1,
             Dynamics::V2 => 2,
+            Dynamics::V3 => 3,
         }
     }
 
@@ -49,6 +54,7 @@ impl Dynamics {
             Dynamics::V0 => "the reference dynamics (2 ms steps)",
             Dynamics::V1 => "the faster cloth (CG tolerance 1e-6, 4 ms steps)",
             Dynamics::V2 => "the faster cloth settling in 8 ms steps (v1 + settle-8ms)",
+            Dynamics::V3 => "v2 moving in 5 ms steps (tolerance-1e-6, timestep-5ms, settle-8ms)",
         }
     }
 
@@ -61,7 +67,10 @@ impl Dynamics {
             (Dynamics::V2, SceneKind::Cloth) => {
                 Some(&["tolerance-1e-6", "timestep-4ms", "settle-8ms"])
             }
-            (Dynamics::V1 | Dynamics::V2, SceneKind::Rope) => None,
+            (Dynamics::V3, SceneKind::Cloth) => {
+                Some(&["tolerance-1e-6", "timestep-5ms", "settle-8ms"])
+            }
+            (Dynamics::V1 | Dynamics::V2 | Dynamics::V3, SceneKind::Rope) => None,
         }
     }
 
@@ -182,6 +191,28 @@ mod tests {
     }
 
     #[test]
+    fn v3_is_v2_but_for_the_moving_timestep() {
+        let v3 = Dynamics::V3.scene(SceneKind::Cloth);
+        assert_eq!(
+            (v3.timestep, v3.solver.tolerance, v3.pull.settle_timestep),
+            (0.005, 1e-6, Some(0.008)),
+            "5 ms steps, 8 ms while settling"
+        );
+        assert!(
+            v3.pull.grasp_timeconst >= 2.0 * v3.timestep,
+            "the grasp's time constant stays at least 2 x the step"
+        );
+        let v2 = Dynamics::V2.scene(SceneKind::Cloth);
+        let mut v2_at_5ms = v2.clone();
+        crate::scenes::changes::change("timestep-5ms")
+            .expect("known")
+            .apply(&mut v2_at_5ms);
+        assert_eq!(v3, v2_at_5ms, "v3 is v2 but for the moving timestep");
+        assert_ne!(v3, v2);
+        assert!(!Dynamics::V3.exists_for(SceneKind::Rope));
+    }
+
+    #[test]
     fn a_rope_task_on_v1_is_an_error_that_names_the_versions() {
         use crate::tasks::{Goal, Start, TaskSpec};
         let task =
@@ -200,6 +231,6 @@ mod tests {
         assert_eq!("v1".parse::<Dynamics>(), Ok(Dynamics::V1));
         assert_eq!("0".parse::<Dynamics>(), Ok(Dynamics::V0));
         let e = "v7".parse::<Dynamics>().unwrap_err();
-        assert!(e.contains("'v7'") && e.contains("v0, v1, v2"), "{e}");
+        assert!(e.contains("'v7'") && e.contains("v0, v1, v2, v3"), "{e}");
     }
 }
