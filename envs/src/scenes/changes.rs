@@ -23,11 +23,16 @@ impl DynamicsChange {
 }
 
 /// Every candidate change, in the order they are reported.
-pub const CHANGES: [DynamicsChange; 31] = [
+pub const CHANGES: [DynamicsChange; 33] = [
     DynamicsChange {
         name: "tolerance-1e-6",
         description: "CG tolerance 1e-6 instead of 1e-8 (as MuJoCo's own cloth models)",
         apply: |s| s.solver.tolerance = 1e-6,
+    },
+    DynamicsChange {
+        name: "iterations-25",
+        description: "at most 25 CG iterations per step instead of 30",
+        apply: |s| s.solver.iterations = 25,
     },
     DynamicsChange {
         name: "iterations-20",
@@ -116,6 +121,11 @@ pub const CHANGES: [DynamicsChange; 31] = [
         name: "settle-8ms",
         description: "the settle phase steps 8 ms at a time (nothing is grasped then, and the edges' and contacts' 0.02 s time constants allow up to 10 ms); its durations kept in seconds",
         apply: |s| s.pull.settle_timestep = Some(0.008),
+    },
+    DynamicsChange {
+        name: "settle-9ms",
+        description: "the settle phase steps 9 ms at a time",
+        apply: |s| s.pull.settle_timestep = Some(0.009),
     },
     DynamicsChange {
         name: "settle-10ms",
