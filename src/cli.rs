@@ -68,7 +68,7 @@ pub enum Command {
 #[derive(Debug, Subcommand)]
 pub enum PerfCommand {
     /// Pick-pulls/s, physics steps/s, env overhead over raw mj_step and 64x64 render time, for
-    /// the rope and for every version of the cloth's dynamics (v0 to v3) side by side, on one core.
+    /// the rope and for every version of the cloth's dynamics (v0 to v4) side by side, on one core.
     Env(commands::perf::PerfEnvArgs),
     /// Training samples/s and single-image encode latency of the contrastive forward model on
     /// random inputs.

@@ -109,7 +109,7 @@ fn versions(name: &str, task: TaskSpec, description: &str) -> Vec<EnvSpec> {
 
 /// Every registered environment, in a stable order: the short-horizon tasks, then the tracking
 /// tasks, each once per dynamics version of its scene (`-v0` for every task, `-v1` to
-/// `-v3` for the cloth tasks).
+/// `-v4` for the cloth tasks).
 pub fn registry() -> Vec<EnvSpec> {
     let short = SHORT_TASKS.iter().flat_map(|t| {
         versions(
@@ -141,7 +141,7 @@ pub fn spec(id: &str) -> Result<EnvSpec> {
 }
 
 /// The id of the task registered as `id` on `dynamics` where its scene has that version (the
-/// cloth tasks have v1 to v3, the rope tasks only v0); otherwise `id` itself.
+/// cloth tasks have v1 to v4, the rope tasks only v0); otherwise `id` itself.
 pub fn on_dynamics(id: &str, dynamics: Dynamics) -> Result<String> {
     let spec = spec(id)?;
     Ok(if dynamics.exists_for(spec.task.scene) {
@@ -266,7 +266,7 @@ mod tests {
             .filter(|s| s.task.scene == SceneKind::Cloth)
             .count();
         assert_eq!(v1.len(), cloth_v0);
-        for later in [Dynamics::V2, Dynamics::V3] {
+        for later in [Dynamics::V2, Dynamics::V3, Dynamics::V4] {
             assert_eq!(ids(later).count(), cloth_v0, "{later}");
             assert!(ids(later).all(|s| s.task.scene == SceneKind::Cloth));
         }

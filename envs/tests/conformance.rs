@@ -89,6 +89,21 @@ fn smooth_cloth_x_v3_conforms() {
 }
 
 #[test]
+fn smooth_cloth_v4_conforms() {
+    conform("drape/SmoothCloth-v4");
+}
+
+#[test]
+fn random_cloth_v4_conforms() {
+    conform("drape/RandomCloth-v4");
+}
+
+#[test]
+fn smooth_cloth_x_v4_conforms() {
+    conform("drape/SmoothClothX-v4");
+}
+
+#[test]
 fn every_registered_id_has_a_conformance_test() {
     let src = include_str!("conformance.rs");
     // tracking ids start from oracle demonstrations; drape-oracle's tests check them

@@ -56,6 +56,11 @@ fn no_layer_of_the_v3_cloth_passes_through_another_in_40_random_pulls() {
 }
 
 #[test]
+fn no_layer_of_the_v4_cloth_passes_through_another_in_40_random_pulls() {
+    no_layer_passes_through_another(Dynamics::V4, 40);
+}
+
+#[test]
 fn no_layer_of_the_v0_cloth_passes_through_another_in_20_random_pulls() {
     no_layer_passes_through_another(Dynamics::V0, 20);
 }

@@ -78,3 +78,9 @@ fn v2_cloth_survives_a_long_random_run() {
 fn v3_cloth_survives_a_long_random_run() {
     long_run("drape/RandomCloth-v3", "DRAPE_CLOTH_ACTIONS");
 }
+
+#[test]
+#[ignore = "slow: run with --ignored"]
+fn v4_cloth_survives_a_long_random_run() {
+    long_run("drape/RandomCloth-v4", "DRAPE_CLOTH_ACTIONS");
+}

@@ -147,14 +147,29 @@ fn cloth_cover_v3() {
     check(TrackingTask::ClothCover, Dynamics::V3, 0.9);
 }
 
+#[test]
+fn cloth_unfold_two_v4() {
+    check(TrackingTask::ClothUnfoldII, Dynamics::V4, 0.9);
+}
+
+#[test]
+fn cloth_fold_v4() {
+    check(TrackingTask::ClothFold, Dynamics::V4, 0.9);
+}
+
+#[test]
+fn cloth_cover_v4() {
+    check(TrackingTask::ClothCover, Dynamics::V4, 0.9);
+}
+
 /// Three folds: the second and third fold a doubled cloth, whose 8 mm stack cannot crease flat
 /// with inextensible edges; it bunches instead (area about 1/4–1/5 of flat rather than 1/8), and
 /// the third fold often spreads the bundle as much as it shrinks it (over 20 seeds the two-fold
 /// sub-goal averages 0.30, 0.29 and 0.28 of the flat area on v0, v1 and v2, the starts 0.26,
-/// 0.28 and 0.28, and 0.29 on v3). Which seed bunches most is chaotic, so the test holds the
-/// oracle to what the simulator allows as a distribution: every start a bundle smaller than
-/// one fold makes (the corner-to-corner triangle averages 0.44–0.46 of flat), and on average
-/// at least as compact as two folds; the README reports the strict 1/8 criterion.
+/// 0.28 and 0.28, 0.29 on v3 and 0.28 on v4). Which seed bunches most is chaotic, so the test
+/// holds the oracle to what the simulator allows as a distribution: every start a bundle
+/// smaller than one fold makes (the corner-to-corner triangle averages 0.44–0.46 of flat), and
+/// on average at least as compact as two folds; the README reports the strict 1/8 criterion.
 fn unfold_one(dynamics: Dynamics) {
     /// Largest start area of any seed, relative to flat: under one fold's.
     const MAX_AREA: f64 = 0.45;
@@ -200,4 +215,9 @@ fn cloth_unfold_one_v2() {
 #[test]
 fn cloth_unfold_one_v3() {
     unfold_one(Dynamics::V3);
+}
+
+#[test]
+fn cloth_unfold_one_v4() {
+    unfold_one(Dynamics::V4);
 }

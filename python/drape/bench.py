@@ -138,7 +138,7 @@ def run(
     per trial to ``out/results-python.jsonl`` (skipping trials already there). Returns the file.
 
     ``tasks`` (short names such as ``"SmoothCloth"``) narrows the suite; ``max_actions`` cuts
-    episodes short, as ``drape bench --max-actions`` does; ``dynamics`` (``"v0"`` to ``"v3"``;
+    episodes short, as ``drape bench --max-actions`` does; ``dynamics`` (``"v0"`` to ``"v4"``;
     default :data:`DYNAMICS`) picks the cloth's version, as ``drape bench --dynamics`` does.
     """
     if suite not in SUITES:

@@ -32,11 +32,21 @@ pub enum Dynamics {
     /// constant is then exactly 2 × the step); about 1.1× the pick-pulls per second of v2 with
     /// the same folds and no layer crossing in 10,000 random pulls (docs/performance.md).
     V3,
+    /// Cloth only: v3 with at most 25 CG iterations per step instead of 30; about 1.03× the
+    /// pick-pulls per second of v3 with the same folds and no layer crossing in 10,000 random
+    /// pulls (docs/performance.md).
+    V4,
 }
 
 impl Dynamics {
     /// Every version, oldest first.
-    pub const ALL: [Dynamics; 4] = [Dynamics::V0, Dynamics::V1, Dynamics::V2, Dynamics::V3];
+    pub const ALL: [Dynamics; 5] = [
+        Dynamics::V0,
+        Dynamics::V1,
+        Dynamics::V2,
+        Dynamics::V3,
+        Dynamics::V4,
+    ];
 
     /// The version number, as in `-v1`.
     pub fn number(self) -> u32 {
@@ -45,6 +55,7 @@ impl Dynamics {
             Dynamics::V1 => 1,
             Dynamics::V2 => 2,
             Dynamics::V3 => 3,
+            Dynamics::V4 => 4,
         }
     }
 
@@ -55,6 +66,7 @@ impl Dynamics {
             Dynamics::V1 => "the faster cloth (CG tolerance 1e-6, 4 ms steps)",
             Dynamics::V2 => "the faster cloth settling in 8 ms steps (v1 + settle-8ms)",
             Dynamics::V3 => "v2 moving in 5 ms steps (tolerance-1e-6, timestep-5ms, settle-8ms)",
+            Dynamics::V4 => "v3 with at most 25 CG iterations (v3 + iterations-25)",
         }
     }
 
@@ -70,7 +82,13 @@ impl Dynamics {
             (Dynamics::V3, SceneKind::Cloth) => {
                 Some(&["tolerance-1e-6", "timestep-5ms", "settle-8ms"])
             }
-            (Dynamics::V1 | Dynamics::V2 | Dynamics::V3, SceneKind::Rope) => None,
+            (Dynamics::V4, SceneKind::Cloth) => Some(&[
+                "tolerance-1e-6",
+                "timestep-5ms",
+                "settle-8ms",
+                "iterations-25",
+            ]),
+            (Dynamics::V1 | Dynamics::V2 | Dynamics::V3 | Dynamics::V4, SceneKind::Rope) => None,
         }
     }
 
@@ -213,6 +231,20 @@ mod tests {
     }
 
     #[test]
+    fn v4_is_v3_but_for_the_iteration_cap() {
+        let v4 = Dynamics::V4.scene(SceneKind::Cloth);
+        assert_eq!(v4.solver.iterations, 25);
+        let mut v4_at_30 = v4.clone();
+        v4_at_30.solver.iterations = Dynamics::V3.scene(SceneKind::Cloth).solver.iterations;
+        assert_eq!(v4_at_30, Dynamics::V3.scene(SceneKind::Cloth));
+        assert_eq!(
+            v4_at_30.solver.iterations, 30,
+            "v3 keeps v0's 30 iterations"
+        );
+        assert!(!Dynamics::V4.exists_for(SceneKind::Rope));
+    }
+
+    #[test]
     fn a_rope_task_on_v1_is_an_error_that_names_the_versions() {
         use crate::tasks::{Goal, Start, TaskSpec};
         let task =
@@ -231,6 +263,9 @@ mod tests {
         assert_eq!("v1".parse::<Dynamics>(), Ok(Dynamics::V1));
         assert_eq!("0".parse::<Dynamics>(), Ok(Dynamics::V0));
         let e = "v7".parse::<Dynamics>().unwrap_err();
-        assert!(e.contains("'v7'") && e.contains("v0, v1, v2, v3"), "{e}");
+        assert!(
+            e.contains("'v7'") && e.contains("v0, v1, v2, v3, v4"),
+            "{e}"
+        );
     }
 }
