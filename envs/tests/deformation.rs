@@ -100,7 +100,10 @@ fn cloth_folds_along_the_other_diagonal_too() {
 /// the flat area in two layers, like the v0 cloth's.
 #[test]
 fn the_faster_cloths_fold_along_both_diagonals() {
-    for dynamics in [Dynamics::V1, Dynamics::V2, Dynamics::V3, Dynamics::V4] {
+    let faster = Dynamics::of_scene(SceneKind::Cloth)
+        .into_iter()
+        .filter(|d| *d != Dynamics::V0);
+    for dynamics in faster {
         for (from, to) in [((0, 0), (8, 8)), ((0, 8), (8, 0))] {
             let ratio = fold_in(flat_env_at(SceneKind::Cloth, dynamics), from, to);
             assert!(

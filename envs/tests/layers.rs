@@ -40,24 +40,15 @@ fn no_layer_passes_through_another(dynamics: Dynamics, pulls: usize) {
     );
 }
 
+/// Every faster cloth version, so a version is checked as soon as it is registered.
 #[test]
-fn no_layer_of_the_v1_cloth_passes_through_another_in_40_random_pulls() {
-    no_layer_passes_through_another(Dynamics::V1, 40);
-}
-
-#[test]
-fn no_layer_of_the_v2_cloth_passes_through_another_in_40_random_pulls() {
-    no_layer_passes_through_another(Dynamics::V2, 40);
-}
-
-#[test]
-fn no_layer_of_the_v3_cloth_passes_through_another_in_40_random_pulls() {
-    no_layer_passes_through_another(Dynamics::V3, 40);
-}
-
-#[test]
-fn no_layer_of_the_v4_cloth_passes_through_another_in_40_random_pulls() {
-    no_layer_passes_through_another(Dynamics::V4, 40);
+fn no_layer_of_any_faster_cloth_passes_through_another_in_40_random_pulls() {
+    for dynamics in Dynamics::of_scene(SceneKind::Cloth)
+        .into_iter()
+        .filter(|d| *d != Dynamics::V0)
+    {
+        no_layer_passes_through_another(dynamics, 40);
+    }
 }
 
 #[test]

@@ -2,7 +2,7 @@
 //! sub-goals differ from each other, and the last sub-goal is the task's target.
 
 use drape_envs::metrics::iou;
-use drape_envs::scenes::Dynamics;
+use drape_envs::scenes::{Dynamics, SceneKind};
 use drape_envs::tasks::{Direction, TrackingTask};
 use drape_envs::{EnvConfig, Observation};
 use drape_oracle::check::{DISTINCT_IOU, judge};
@@ -102,66 +102,6 @@ fn cloth_cover() {
     check(TrackingTask::ClothCover, Dynamics::V0, 0.9);
 }
 
-#[test]
-fn cloth_unfold_two_v1() {
-    check(TrackingTask::ClothUnfoldII, Dynamics::V1, 0.9);
-}
-
-#[test]
-fn cloth_fold_v1() {
-    check(TrackingTask::ClothFold, Dynamics::V1, 0.9);
-}
-
-#[test]
-fn cloth_cover_v1() {
-    check(TrackingTask::ClothCover, Dynamics::V1, 0.9);
-}
-
-#[test]
-fn cloth_unfold_two_v2() {
-    check(TrackingTask::ClothUnfoldII, Dynamics::V2, 0.9);
-}
-
-#[test]
-fn cloth_fold_v2() {
-    check(TrackingTask::ClothFold, Dynamics::V2, 0.9);
-}
-
-#[test]
-fn cloth_cover_v2() {
-    check(TrackingTask::ClothCover, Dynamics::V2, 0.9);
-}
-
-#[test]
-fn cloth_unfold_two_v3() {
-    check(TrackingTask::ClothUnfoldII, Dynamics::V3, 0.9);
-}
-
-#[test]
-fn cloth_fold_v3() {
-    check(TrackingTask::ClothFold, Dynamics::V3, 0.9);
-}
-
-#[test]
-fn cloth_cover_v3() {
-    check(TrackingTask::ClothCover, Dynamics::V3, 0.9);
-}
-
-#[test]
-fn cloth_unfold_two_v4() {
-    check(TrackingTask::ClothUnfoldII, Dynamics::V4, 0.9);
-}
-
-#[test]
-fn cloth_fold_v4() {
-    check(TrackingTask::ClothFold, Dynamics::V4, 0.9);
-}
-
-#[test]
-fn cloth_cover_v4() {
-    check(TrackingTask::ClothCover, Dynamics::V4, 0.9);
-}
-
 /// Three folds: the second and third fold a doubled cloth, whose 8 mm stack cannot crease flat
 /// with inextensible edges; it bunches instead (area about 1/4–1/5 of flat rather than 1/8), and
 /// the third fold often spreads the bundle as much as it shrinks it (over 20 seeds the two-fold
@@ -202,22 +142,30 @@ fn cloth_unfold_one() {
     unfold_one(Dynamics::V0);
 }
 
-#[test]
-fn cloth_unfold_one_v1() {
-    unfold_one(Dynamics::V1);
+/// The cloth versions after v0, oldest first: every tracking task is checked on each as soon as
+/// it is registered.
+fn faster_cloths() -> impl Iterator<Item = Dynamics> {
+    Dynamics::of_scene(SceneKind::Cloth)
+        .into_iter()
+        .filter(|d| *d != Dynamics::V0)
 }
 
 #[test]
-fn cloth_unfold_one_v2() {
-    unfold_one(Dynamics::V2);
+fn cloth_unfold_two_on_the_faster_cloths() {
+    faster_cloths().for_each(|d| check(TrackingTask::ClothUnfoldII, d, 0.9));
 }
 
 #[test]
-fn cloth_unfold_one_v3() {
-    unfold_one(Dynamics::V3);
+fn cloth_fold_on_the_faster_cloths() {
+    faster_cloths().for_each(|d| check(TrackingTask::ClothFold, d, 0.9));
 }
 
 #[test]
-fn cloth_unfold_one_v4() {
-    unfold_one(Dynamics::V4);
+fn cloth_cover_on_the_faster_cloths() {
+    faster_cloths().for_each(|d| check(TrackingTask::ClothCover, d, 0.9));
+}
+
+#[test]
+fn cloth_unfold_one_on_the_faster_cloths() {
+    faster_cloths().for_each(unfold_one);
 }
