@@ -19,6 +19,16 @@ fn run_ok(args: &[&str], path: &std::path::Path) -> String {
     String::from_utf8(out.stdout).unwrap()
 }
 
+/// Runs `drape` with `args`, asserts that it fails and returns what it wrote to stderr.
+fn refused(args: &[&str]) -> String {
+    let out = drape().args(args).output().unwrap();
+    assert!(
+        !out.status.success(),
+        "drape {args:?} should have been refused"
+    );
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
 #[test]
 fn envs_lists_every_registered_id() {
     let out = drape().arg("envs").output().unwrap();
@@ -90,18 +100,13 @@ fn rollout_writes_gif_strip_and_summary() {
 
 #[test]
 fn a_misspelt_env_id_fails_and_lists_the_ids() {
-    let out = drape()
-        .args([
-            "rollout",
-            "--env",
-            "drape/FlatenRope-v0",
-            "--out",
-            "/tmp/drape-never",
-        ])
-        .output()
-        .unwrap();
-    assert!(!out.status.success());
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = refused(&[
+        "rollout",
+        "--env",
+        "drape/FlatenRope-v0",
+        "--out",
+        "/tmp/drape-never",
+    ]);
     assert!(
         err.contains("unknown environment id") && err.contains("drape/FlattenRope-v0"),
         "{err}"
@@ -343,12 +348,7 @@ fn bench_then_leaderboard_write_records_gifs_tables_and_the_page() {
 
 #[test]
 fn bench_refuses_an_unknown_agent_and_says_what_is_allowed() {
-    let out = drape()
-        .args(["bench", "--agents", "greedy", "--out", "/tmp/never-written"])
-        .output()
-        .unwrap();
-    assert!(!out.status.success());
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = refused(&["bench", "--agents", "greedy", "--out", "/tmp/never-written"]);
     assert!(err.contains("greedy") && err.contains("mpc:K"), "{err}");
 }
 
@@ -689,22 +689,12 @@ fn perf_dynamics_compares_a_change_with_the_unchanged_cloth_from_the_same_states
         assert!(v["physics_steps_per_pull"].as_f64().unwrap() > 20.0);
     }
     std::fs::remove_file(&json).unwrap();
-    let out = drape()
-        .args(["perf", "dynamics", "--variants", "tolerance-1e-6+faster"])
-        .output()
-        .unwrap();
-    assert!(!out.status.success());
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = refused(&["perf", "dynamics", "--variants", "tolerance-1e-6+faster"]);
     assert!(
         err.contains("'faster'") && err.contains("timestep-4ms"),
         "{err}"
     );
-    let out = drape()
-        .args(["perf", "dynamics", "--scene", "ropes"])
-        .output()
-        .unwrap();
-    assert!(!out.status.success());
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = refused(&["perf", "dynamics", "--scene", "ropes"]);
     assert!(
         err.contains("'ropes'") && err.contains("rope or cloth"),
         "{err}"
@@ -761,12 +751,7 @@ fn perf_env_measures_every_version_in_interleaved_rounds_against_its_v0() {
             "{name}"
         );
     }
-    let out = drape()
-        .args(["perf", "env", "--actions", "3", "--rounds", "4"])
-        .output()
-        .unwrap();
-    assert!(!out.status.success());
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = refused(&["perf", "env", "--actions", "3", "--rounds", "4"]);
     assert!(
         err.contains("--rounds 4") && err.contains("at most --actions"),
         "{err}"
