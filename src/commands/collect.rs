@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use anyhow::Result;
 use clap::Args;
+use drape_agents::dataset::balance::{balanced_shard_size, busy_share, shard_lens};
 use drape_agents::dataset::{CollectConfig, Part, Scene, collect_part, merge};
 use drape_envs::scenes::Dynamics;
 
@@ -65,7 +66,10 @@ pub struct CollectArgs {
     /// Observation size in pixels.
     #[arg(long, default_value_t = 64)]
     pub image_size: usize,
-    /// Trajectories per shard file.
+    /// Trajectories per shard file. Each shard has its own seed, so the size is part of the
+    /// dataset. The workers take whole shards: with few trajectories pick a size that splits
+    /// them evenly (50 trajectories on 2 workers: 25), or one worker finishes alone; collect
+    /// says so when it happens.
     #[arg(long, default_value_t = 32)]
     pub shard_size: usize,
     /// Output folder; an unfinished collection there with the same settings is resumed.
@@ -88,6 +92,9 @@ pub fn run(args: &CollectArgs) -> Result<()> {
         hard_negatives: args.hard_negatives,
         ..CollectConfig::new(args.scene, args.samples, args.seed)
     };
+    if args.part.is_whole() {
+        warn_of_idle_workers(config.trajectories(), args.shard_size, args.workers);
+    }
     let start = std::time::Instant::now();
     let report = collect_part(&config, &args.out, args.part, args.workers, &Bar::new())?;
     let m = &report.manifest;
@@ -114,6 +121,18 @@ pub fn run(args: &CollectArgs) -> Result<()> {
         );
     }
     Ok(())
+}
+
+/// Says on stderr when the shards leave a worker waiting (a timing of such a run understates
+/// the collector) and which `--shard-size` would balance them.
+fn warn_of_idle_workers(trajectories: usize, shard_size: usize, workers: usize) {
+    if let Some(size) = balanced_shard_size(trajectories, shard_size, workers) {
+        let busy = busy_share(&shard_lens(trajectories, shard_size), workers);
+        eprintln!(
+            "note: {trajectories} trajectories in shards of {shard_size} keep the {workers} workers busy only {:.0} % of the time (the last shard runs alone); `--shard-size {size}` would balance them, but gives other trajectories for the same seed",
+            100.0 * busy
+        );
+    }
 }
 
 /// Options of `drape collect-merge`.

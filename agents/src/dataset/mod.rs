@@ -8,6 +8,7 @@
 //! (`neg_rgb`, `neg_depth`, `neg_mask`, `neg_actions`). A dataset can be collected in parts on
 //! several machines ([`collect_part`], [`Part`]) and joined with [`merge()`].
 
+pub mod balance;
 pub mod collect;
 pub mod error;
 pub mod manifest;
