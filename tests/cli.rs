@@ -865,3 +865,105 @@ fn perf_stability_checks_every_pull_and_resumes_from_its_episodes_file() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn collect_says_when_its_shards_leave_a_worker_waiting() {
+    let dir = std::env::temp_dir().join(format!("drape-collect-shards-{}", std::process::id()));
+    let collect = |shard_size: &str, out: &std::path::Path| {
+        let out = drape()
+            .args([
+                "collect",
+                "--scene",
+                "rope",
+                "--samples",
+                "33",
+                "--traj-len",
+                "2",
+                "--workers",
+                "2",
+                "--seed",
+                "1",
+                "--shard-size",
+                shard_size,
+                "--out",
+            ])
+            .arg(out)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "collect failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        (
+            String::from_utf8(out.stdout).unwrap(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    };
+    // 11 trajectories in shards of 8 and 3: one worker collects 8 while the other waits
+    let (stdout, stderr) = collect("8", &dir.join("uneven"));
+    assert!(stdout.contains("11 trajectories"), "{stdout}");
+    assert!(
+        stderr.contains("busy only 69 %") && stderr.contains("`--shard-size 6`"),
+        "no note of the waiting worker: {stderr}"
+    );
+    // shards of 6 and 5 are as even as 11 gets: no note
+    let (_, stderr) = collect("6", &dir.join("even"));
+    assert!(!stderr.contains("--shard-size"), "{stderr}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn leaderboard_pairs_each_agent_with_itself_in_another_run() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let records = |set: &str| root.join("docs/records").join(set);
+    let out = std::env::temp_dir().join(format!("drape-against-run-{}", std::process::id()));
+    // mpc:8 on FlattenRope with the same model from the same 30 starts, in two runs made days
+    // apart: the paired difference is exactly 0 (bit-identical episodes)
+    let md = drape()
+        .arg("leaderboard")
+        .arg(records("2026-12-20-small-pulls"))
+        .arg("--against-run")
+        .arg(records("2026-12-18-rope22k"))
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        md.status.success(),
+        "{}",
+        String::from_utf8_lossy(&md.stderr)
+    );
+    let md = String::from_utf8(md.stdout).unwrap();
+    assert!(
+        md.contains("## Paired against the same agents in")
+            && md.contains("| drape/FlattenRope-v0 | mpc:8 | +0.000 ± 0.000 | +0 pp | 30 |"),
+        "{md}"
+    );
+    // runs that share no agent on a task are refused with what each holds
+    let err = refused(&[
+        "leaderboard",
+        records("2026-12-15-smoothcloth").to_str().unwrap(),
+        "--against-run",
+        records("2026-12-18-rope22k").to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        err.contains("no agent ran the same task") && err.contains("that run holds"),
+        "{err}"
+    );
+    // one baseline at a time
+    let err = refused(&[
+        "leaderboard",
+        records("2026-12-18-rope22k").to_str().unwrap(),
+        "--against",
+        "mpc:8",
+        "--against-run",
+        records("2026-12-18-rope22k").to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(err.contains("cannot be used with"), "{err}");
+    std::fs::remove_dir_all(&out).ok();
+}

@@ -12,6 +12,7 @@ use drape_bench::leaderboard;
 #[command(after_help = "Examples:
   drape leaderboard out/shard-0 out/shard-1 --out out/leaderboard
   drape leaderboard out/short --against mpc:8 --out out/short/leaderboard
+  drape leaderboard out/new-models --against-run out/old-models --out out/new-models/leaderboard
 Each folder is a `drape bench --out` folder (all its *.jsonl files are read) or a results file.
 A trial found in several places is counted once.")]
 pub struct LeaderboardArgs {
@@ -23,8 +24,14 @@ pub struct LeaderboardArgs {
     pub out: PathBuf,
     /// Also compare every agent with this one (an agent spec as the records name it, e.g.
     /// mpc:8) on the same starts: the paired difference of final IoU with its 95 % CI.
-    #[arg(long, value_name = "AGENT")]
+    #[arg(long, value_name = "AGENT", conflicts_with = "against_run")]
     pub against: Option<String>,
+    /// Also compare every agent with the same agent in another run's results (a folder or
+    /// file, e.g. the same suite with other models; repeat the option to merge several) on the
+    /// same starts: the paired difference of final IoU with its 95 % CI. Only agents and tasks
+    /// in both are compared.
+    #[arg(long, value_name = "RESULTS")]
+    pub against_run: Vec<PathBuf>,
 }
 
 /// Builds the leaderboard and prints it.
@@ -38,6 +45,20 @@ pub fn run(args: &LeaderboardArgs) -> Result<()> {
     let mut board = leaderboard::rank(&records, duplicates);
     if let Some(baseline) = &args.against {
         board.paired = leaderboard::pair_against(&records, baseline)?;
+    }
+    if !args.against_run.is_empty() {
+        let label: Vec<String> = args
+            .against_run
+            .iter()
+            .map(|p| p.display().to_string())
+            .collect();
+        let label = label.join(" + ");
+        let (base, _) = leaderboard::load(&args.against_run)?;
+        anyhow::ensure!(
+            !base.is_empty(),
+            "--against-run {label}: no trial records there; give `drape bench --out` folders or their results files"
+        );
+        board.paired = leaderboard::pair_runs(&records, &base, &label)?;
     }
     let md = leaderboard::write(&board, &args.results, &args.out)?;
     println!("{md}");

@@ -16,7 +16,7 @@ use crate::error::{BenchError, Result};
 use crate::record::{TrialKey, TrialRecord};
 use crate::runner::read_records;
 
-pub use paired::{Paired, pair_against};
+pub use paired::{Baseline, Paired, pair_against, pair_runs};
 pub use stats::{Summary, summarise};
 pub use tables::{to_csv, to_markdown};
 
@@ -118,7 +118,7 @@ pub struct Leaderboard {
     /// Every (task, agent) with trials both in the simulator and on a cell.
     pub sim_vs_real: Vec<SimVsReal>,
     /// Every agent against a baseline on the same starts (empty unless asked for with
-    /// [`pair_against`]).
+    /// [`pair_against`] or [`pair_runs`]).
     pub paired: Vec<Paired>,
 }
 

@@ -2,7 +2,7 @@
 
 use std::fmt::Write as _;
 
-use super::{Entry, Leaderboard};
+use super::{Baseline, Entry, Leaderboard};
 
 /// Column names of a task's table (after rank and agent).
 pub(super) const COLUMNS: [&str; 8] = [
@@ -99,16 +99,22 @@ pub fn to_markdown(board: &Leaderboard) -> String {
         let _ = writeln!(md);
     }
     if let Some(first) = board.paired.first() {
+        let (title, minus) = match &first.baseline {
+            Baseline::Agent(a) => (a.clone(), format!("{a}'s")),
+            Baseline::Run(r) => (
+                format!("the same agents in {r}"),
+                format!("the same agent's in {r}"),
+            ),
+        };
         let _ = writeln!(
             md,
-            "## Paired against {}\n\nEach agent's final IoU minus {}'s on the same starts (the same trial and env seed), mean ± 95 % CI over the starts both ran; a CI that excludes 0 tells the two apart. held: its share of actions left alone minus the baseline's.\n",
-            first.baseline, first.baseline
+            "## Paired against {title}\n\nEach agent's final IoU minus {minus} on the same starts (the same trial and env seed), mean ± 95 % CI over the starts both ran; a CI that excludes 0 tells the two apart. held: its share of actions left alone minus the baseline's.\n"
         );
-        let _ = writeln!(
-            md,
-            "| task | agent | − {}, paired | held | starts |",
-            first.baseline
-        );
+        let column = match &first.baseline {
+            Baseline::Agent(a) => format!("− {a}"),
+            Baseline::Run(_) => "− the same agent there".to_string(),
+        };
+        let _ = writeln!(md, "| task | agent | {column}, paired | held | starts |");
         let _ = writeln!(md, "|---|---|---:|---:|---:|");
         for p in &board.paired {
             let task = match &p.cell {
