@@ -10,13 +10,21 @@ fn drape() -> Command {
 
 /// Runs `drape` with `args` and `path` appended, asserts success and returns its stdout.
 fn run_ok(args: &[&str], path: &std::path::Path) -> String {
+    run_ok_with_stderr(args, path).0
+}
+
+/// [`run_ok`], returning what it wrote to stderr too (notes and progress).
+fn run_ok_with_stderr(args: &[&str], path: &std::path::Path) -> (String, String) {
     let out = drape().args(args).arg(path).output().unwrap();
     assert!(
         out.status.success(),
         "drape {args:?} failed: {}",
         String::from_utf8_lossy(&out.stderr)
     );
-    String::from_utf8(out.stdout).unwrap()
+    (
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
 }
 
 /// Runs `drape` with `args`, asserts that it fails and returns what it wrote to stderr.
@@ -870,8 +878,8 @@ fn perf_stability_checks_every_pull_and_resumes_from_its_episodes_file() {
 fn collect_says_when_its_shards_leave_a_worker_waiting() {
     let dir = std::env::temp_dir().join(format!("drape-collect-shards-{}", std::process::id()));
     let collect = |shard_size: &str, out: &std::path::Path| {
-        let out = drape()
-            .args([
+        run_ok_with_stderr(
+            &[
                 "collect",
                 "--scene",
                 "rope",
@@ -886,18 +894,8 @@ fn collect_says_when_its_shards_leave_a_worker_waiting() {
                 "--shard-size",
                 shard_size,
                 "--out",
-            ])
-            .arg(out)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "collect failed: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        (
-            String::from_utf8(out.stdout).unwrap(),
-            String::from_utf8_lossy(&out.stderr).into_owned(),
+            ],
+            out,
         )
     };
     // 11 trajectories in shards of 8 and 3: one worker collects 8 while the other waits
@@ -920,21 +918,20 @@ fn leaderboard_pairs_each_agent_with_itself_in_another_run() {
     let out = std::env::temp_dir().join(format!("drape-against-run-{}", std::process::id()));
     // mpc:8 on FlattenRope with the same model from the same 30 starts, in two runs made days
     // apart: the paired difference is exactly 0 (bit-identical episodes)
-    let md = drape()
-        .arg("leaderboard")
-        .arg(records("2026-12-20-small-pulls"))
-        .arg("--against-run")
-        .arg(records("2026-12-18-rope22k"))
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(
-        md.status.success(),
-        "{}",
-        String::from_utf8_lossy(&md.stderr)
+    let (small, rope22k) = (
+        records("2026-12-20-small-pulls"),
+        records("2026-12-18-rope22k"),
     );
-    let md = String::from_utf8(md.stdout).unwrap();
+    let md = run_ok(
+        &[
+            "leaderboard",
+            small.to_str().unwrap(),
+            "--against-run",
+            rope22k.to_str().unwrap(),
+            "--out",
+        ],
+        &out,
+    );
     assert!(
         md.contains("## Paired against the same agents in")
             && md.contains("| drape/FlattenRope-v0 | mpc:8 | +0.000 ± 0.000 | +0 pp | 30 |"),
@@ -945,7 +942,7 @@ fn leaderboard_pairs_each_agent_with_itself_in_another_run() {
         "leaderboard",
         records("2026-12-15-smoothcloth").to_str().unwrap(),
         "--against-run",
-        records("2026-12-18-rope22k").to_str().unwrap(),
+        rope22k.to_str().unwrap(),
         "--out",
         out.to_str().unwrap(),
     ]);
@@ -956,11 +953,11 @@ fn leaderboard_pairs_each_agent_with_itself_in_another_run() {
     // one baseline at a time
     let err = refused(&[
         "leaderboard",
-        records("2026-12-18-rope22k").to_str().unwrap(),
+        rope22k.to_str().unwrap(),
         "--against",
         "mpc:8",
         "--against-run",
-        records("2026-12-18-rope22k").to_str().unwrap(),
+        rope22k.to_str().unwrap(),
         "--out",
         out.to_str().unwrap(),
     ]);
