@@ -1,6 +1,6 @@
 //! How evenly a collection's shards keep its workers busy.
 //!
-//! [`collect`](super::collect) hands the shards out in order, each worker taking the next one
+//! [`collect`](super::collect()) hands the shards out in order, each worker taking the next one
 //! when it is free. When the shards do not split evenly over the workers (50 trajectories in
 //! shards of 32 on two workers: one worker collects 32 while the other finishes its 18 and
 //! waits), the run takes longer than its work needs, and a samples-per-second figure measured
