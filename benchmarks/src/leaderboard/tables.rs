@@ -99,21 +99,19 @@ pub fn to_markdown(board: &Leaderboard) -> String {
         let _ = writeln!(md);
     }
     if let Some(first) = board.paired.first() {
-        let (title, minus) = match &first.baseline {
-            Baseline::Agent(a) => (a.clone(), format!("{a}'s")),
+        // the heading, whose IoU is subtracted, and the difference column's name
+        let (title, minus, column) = match &first.baseline {
+            Baseline::Agent(a) => (a.clone(), format!("{a}'s"), format!("− {a}")),
             Baseline::Run(r) => (
                 format!("the same agents in {r}"),
                 format!("the same agent's in {r}"),
+                "− the same agent there".to_string(),
             ),
         };
         let _ = writeln!(
             md,
             "## Paired against {title}\n\nEach agent's final IoU minus {minus} on the same starts (the same trial and env seed), mean ± 95 % CI over the starts both ran; a CI that excludes 0 tells the two apart. held: its share of actions left alone minus the baseline's.\n"
         );
-        let column = match &first.baseline {
-            Baseline::Agent(a) => format!("− {a}"),
-            Baseline::Run(_) => "− the same agent there".to_string(),
-        };
         let _ = writeln!(md, "| task | agent | {column}, paired | held | starts |");
         let _ = writeln!(md, "|---|---|---:|---:|---:|");
         for p in &board.paired {
