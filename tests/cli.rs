@@ -875,6 +875,51 @@ fn perf_stability_checks_every_pull_and_resumes_from_its_episodes_file() {
 }
 
 #[test]
+fn bench_names_a_model_that_meets_other_dynamics_than_it_was_trained_on() {
+    let dir = std::env::temp_dir().join(format!("drape-bench-dynamics-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let models = concat!(env!("CARGO_MANIFEST_DIR"), "/models");
+    // no shipped cloth model is trained on the -v0 reference cloth
+    let (_, stderr) = run_ok_with_stderr(
+        &[
+            "bench",
+            "--suite",
+            "quick",
+            "--tasks",
+            "SmoothCloth",
+            "--agents",
+            "mpc:8",
+            "--dynamics",
+            "v0",
+            "--trials",
+            "1",
+            "--max-actions",
+            "1",
+            "--gifs",
+            "0",
+            "--workers",
+            "1",
+            "--models",
+            models,
+            "--out",
+        ],
+        &dir,
+    );
+    let notes: Vec<&str> = stderr.lines().filter(|l| l.starts_with("note: ")).collect();
+    assert_eq!(notes.len(), 1, "{stderr}");
+    assert!(
+        notes[0].contains("cloth-k8-c4 was trained on v")
+            && notes[0].contains("plans here on v0 tasks such as drape/SmoothCloth-v0")
+            && notes[0].contains("give --dynamics v"),
+        "{}",
+        notes[0]
+    );
+    // it ran all the same: the note informs, it does not refuse a transfer experiment
+    assert!(dir.join("results.jsonl").is_file());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn collect_says_when_its_shards_leave_a_worker_waiting() {
     let dir = std::env::temp_dir().join(format!("drape-collect-shards-{}", std::process::id()));
     let collect = |shard_size: &str, out: &std::path::Path| {

@@ -1,6 +1,7 @@
 //! The drape benchmark: [`suite`]s of tasks with their default agents, [`spec`] (agents named
 //! on the command line, e.g. `mpc:8` or `hybrid-prox:8,32`), the parallel, resumable,
-//! shardable [`runner`] writing one [`record`] per trial, [`cell`] (the same trials and records
+//! shardable [`runner`] writing one [`record`] per trial, [`model_dynamics`] (which models
+//! meet tasks on other dynamics than they were trained on), [`cell`] (the same trials and records
 //! on a robot cell), and the [`leaderboard`] that merges and ranks them, sim and real side by
 //! side.
 #![deny(missing_docs)]
@@ -8,6 +9,7 @@
 pub mod cell;
 pub mod error;
 pub mod leaderboard;
+pub mod model_dynamics;
 pub mod record;
 pub mod runner;
 pub mod spec;

@@ -132,6 +132,9 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         max_actions: args.max_actions,
         frames_for_trials: args.gifs,
     };
+    for note in drape_bench::model_dynamics::dynamics_mismatches(&options.suite, &options.agents) {
+        eprintln!("note: {note}");
+    }
     let bar = super::progress_bar::Bar::new();
     let summary = drape_bench::run(&options, |r, done, total| {
         if done == 1 {

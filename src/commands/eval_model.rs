@@ -9,6 +9,7 @@ use drape_agents::control::{CfmLatent, LatentModel};
 use drape_agents::diagnostics::{
     Correlation, PlanSet, PlanSetConfig, PlanningReport, TaskReport, planning_report,
 };
+use drape_agents::train::checkpoint::training_data;
 use drape_agents::train::{DeviceKind, EvalReport, Metrics, eval_model};
 use drape_envs::EnvConfig;
 use drape_envs::scenes::Dynamics;
@@ -98,24 +99,13 @@ pub fn print_metrics(m: &Metrics, batch: usize) {
 /// The scene a checkpoint was trained on and its dynamics version (its `dataset.json`; v0
 /// where it names none, as every dataset before versions existed).
 fn scene_of(model: &Path) -> Result<(String, Dynamics)> {
-    let path = model.join("dataset.json");
-    let text = std::fs::read_to_string(&path).with_context(|| {
+    let data = training_data(model).with_context(|| {
         format!(
             "{} has no readable dataset.json, so its scene is unknown; give --plan-tasks",
             model.display()
         )
     })?;
-    let json: serde_json::Value =
-        serde_json::from_str(&text).with_context(|| format!("{} is not JSON", path.display()))?;
-    let scene = json["scene"]
-        .as_str()
-        .map(str::to_string)
-        .with_context(|| format!("{} names no scene; give --plan-tasks", path.display()))?;
-    let dynamics = match json["dynamics"].as_str() {
-        Some(d) => d.parse().map_err(anyhow::Error::msg)?,
-        None => Dynamics::V0,
-    };
-    Ok((scene, dynamics))
+    Ok((data.scene.kind().name().to_string(), data.dynamics))
 }
 
 /// The default plan tasks of a scene on the dynamics its model was trained on, from the

@@ -50,6 +50,13 @@ pub mod files {
     pub const PLOT: &str = "curves.png";
 }
 
+/// The collection settings of the data the model in `dir` was trained on (its `dataset.json`):
+/// its scene and the version of that scene's dynamics among them, so a model can be matched
+/// with the tasks it was trained for without loading its weights.
+pub fn training_data(dir: &Path) -> Result<CollectConfig, TrainError> {
+    read_json(&dir.join(files::DATASET))
+}
+
 /// Progress of a run (`state.json`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub struct RunState {
@@ -146,7 +153,7 @@ impl TrainedModel {
     /// Reads the model in `dir` onto `device` (in inference mode).
     pub fn load(dir: &Path, device: &Device) -> Result<Self, TrainError> {
         let config: TrainConfig = read_json(&dir.join(files::CONFIG))?;
-        let dataset: CollectConfig = read_json(&dir.join(files::DATASET))?;
+        let dataset = training_data(dir)?;
         let state: RunState = read_json(&dir.join(files::STATE))?;
         config.validate()?;
         let cfm = load_module(Cfm::new(&config.model, device), &dir.join(files::CFM))?;
