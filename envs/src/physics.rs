@@ -310,6 +310,12 @@ impl Physics {
         self.data.model().opt().timestep
     }
 
+    /// The compiled model's `ccd_tolerance` (for the tests of the scene changes).
+    #[cfg(test)]
+    pub(crate) fn ccd_tolerance(&self) -> f64 {
+        self.data.model().opt().ccd_tolerance
+    }
+
     /// Total physics steps taken since construction (for throughput measurements).
     pub fn total_steps(&self) -> u64 {
         self.steps

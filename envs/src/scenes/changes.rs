@@ -3,7 +3,10 @@
 //! agreement with the unchanged scene from the same states and actions) and from which a new
 //! env version takes the changes it keeps.
 
-use super::{Cone, EdgeEquality, Integrator, PullPath, SceneSpec, SettleMeasure, steps_lasting};
+use super::{
+    Cone, EdgeEquality, Integrator, PullPath, SceneSpec, SelfCollision, SettleMeasure,
+    steps_lasting,
+};
 
 /// One change to a [`SceneSpec`]'s dynamics.
 #[derive(Debug, Clone, Copy)]
@@ -23,7 +26,7 @@ impl DynamicsChange {
 }
 
 /// Every candidate change, in the order they are reported.
-pub const CHANGES: [DynamicsChange; 33] = [
+pub const CHANGES: [DynamicsChange; 38] = [
     DynamicsChange {
         name: "tolerance-1e-6",
         description: "CG tolerance 1e-6 instead of 1e-8 (as MuJoCo's own cloth models)",
@@ -191,6 +194,31 @@ pub const CHANGES: [DynamicsChange; 33] = [
         apply: |s| membrane(s, 6000),
     },
     DynamicsChange {
+        name: "ccd-tolerance-1e-4",
+        description: "the convex collision search that finds the flex's element contacts stops at 0.1 mm (ccd_tolerance 1e-4) instead of MuJoCo's 1e-6",
+        apply: |s| s.solver.ccd_tolerance = 1e-4,
+    },
+    DynamicsChange {
+        name: "ccd-tolerance-1e-3",
+        description: "the same search stopping at 1 mm (ccd_tolerance 1e-3)",
+        apply: |s| s.solver.ccd_tolerance = 1e-3,
+    },
+    DynamicsChange {
+        name: "selfcollide-bvh",
+        description: "the flex's self-collision pairs from a bounding-volume hierarchy (selfcollide=\"bvh\") instead of MuJoCo's automatic choice: the same contacts, found another way",
+        apply: |s| s.solver.self_collision = SelfCollision::Bvh,
+    },
+    DynamicsChange {
+        name: "selfcollide-sap",
+        description: "the flex's self-collision pairs by sweep-and-prune (selfcollide=\"sap\") instead of MuJoCo's automatic choice",
+        apply: |s| s.solver.self_collision = SelfCollision::Sap,
+    },
+    DynamicsChange {
+        name: "selfcollide-narrow",
+        description: "no midphase for the flex's self-collisions (selfcollide=\"narrow\"): every pair of elements without a shared vertex goes to the narrowphase",
+        apply: |s| s.solver.self_collision = SelfCollision::Narrow,
+    },
+    DynamicsChange {
         name: "rise-while-carrying",
         description: "the gripper rises while it carries (one straight segment from the grasp to above the midpoint, at the same speed) instead of lifting first",
         apply: |s| s.pull.path = PullPath::RiseWhileCarrying,
@@ -260,6 +288,37 @@ mod tests {
             assert_ne!(s, base, "{} changes nothing", c.name);
             crate::physics::Physics::new(s).unwrap_or_else(|e| panic!("{}: {e}", c.name));
         }
+    }
+
+    #[test]
+    fn the_collision_options_reach_the_model() {
+        let base = SceneKind::Cloth.spec();
+        let ccd = |name: Option<&str>| {
+            let mut s = base.clone();
+            if let Some(n) = name {
+                change(n).unwrap().apply(&mut s);
+            }
+            crate::physics::Physics::new(s).unwrap().ccd_tolerance()
+        };
+        assert_eq!(ccd(None), 1e-6, "v0 keeps MuJoCo's default");
+        assert_eq!(ccd(Some("ccd-tolerance-1e-4")), 1e-4);
+        assert_eq!(ccd(Some("ccd-tolerance-1e-3")), 1e-3);
+        let selfcollide = |name: Option<&str>| {
+            let mut s = base.clone();
+            if let Some(n) = name {
+                change(n).unwrap().apply(&mut s);
+            }
+            let mjcf = s.to_mjcf();
+            let line = mjcf
+                .lines()
+                .find(|l| l.contains("<contact selfcollide="))
+                .unwrap();
+            line.split('"').nth(1).unwrap().to_string()
+        };
+        assert_eq!(selfcollide(None), "auto");
+        assert_eq!(selfcollide(Some("selfcollide-bvh")), "bvh");
+        assert_eq!(selfcollide(Some("selfcollide-sap")), "sap");
+        assert_eq!(selfcollide(Some("selfcollide-narrow")), "narrow");
     }
 
     #[test]

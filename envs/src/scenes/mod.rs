@@ -219,6 +219,35 @@ impl EdgeEquality {
     }
 }
 
+/// How the flex finds the pairs of its own elements that may touch (`<contact selfcollide>`):
+/// MuJoCo's midphase for one flex's self-collisions. Every mode finds the same contacts; they
+/// differ in the cost of finding them.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum SelfCollision {
+    /// `auto`: MuJoCo chooses between a bounding-volume hierarchy and sweep-and-prune.
+    #[default]
+    Auto,
+    /// `bvh`: a bounding-volume hierarchy over the elements.
+    Bvh,
+    /// `sap`: sweep-and-prune along the axis of largest spread.
+    Sap,
+    /// `narrow`: no midphase; every pair of elements that share no vertex goes to the
+    /// narrowphase.
+    Narrow,
+}
+
+impl SelfCollision {
+    /// The `<contact selfcollide>` value.
+    fn mjcf(self) -> &'static str {
+        match self {
+            SelfCollision::Auto => "auto",
+            SelfCollision::Bvh => "bvh",
+            SelfCollision::Sap => "sap",
+            SelfCollision::Narrow => "narrow",
+        }
+    }
+}
+
 /// The thickness of the membrane of [`EdgeEquality::Membrane`] (metres).
 const MEMBRANE_THICKNESS: f64 = 0.001;
 /// The membrane's stiffness-proportional (Rayleigh) damping (seconds), in place of the edge
@@ -237,10 +266,22 @@ pub struct SolverOptions {
     pub tolerance: f64,
     /// CG's iteration cap.
     pub iterations: usize,
+    /// The tolerance of the convex collision search (`<option ccd_tolerance>`, MuJoCo's
+    /// default 1e-6) that finds the flex's element contacts.
+    #[serde(default = "default_ccd_tolerance")]
+    pub ccd_tolerance: f64,
     /// Contact dimensionality of the flex (3: sliding friction; 1: frictionless).
     pub contact_condim: u8,
     /// The edge constraint.
     pub edge_equality: EdgeEquality,
+    /// The midphase of the flex's self-collisions.
+    #[serde(default)]
+    pub self_collision: SelfCollision,
+}
+
+/// MuJoCo's default `ccd_tolerance`.
+fn default_ccd_tolerance() -> f64 {
+    1e-6
 }
 
 impl Default for SolverOptions {
@@ -250,8 +291,10 @@ impl Default for SolverOptions {
             cone: Cone::Pyramidal,
             tolerance: 1e-8,
             iterations: 30,
+            ccd_tolerance: default_ccd_tolerance(),
             contact_condim: 3,
             edge_equality: EdgeEquality::PerEdge,
+            self_collision: SelfCollision::Auto,
         }
     }
 }
@@ -411,14 +454,14 @@ impl SceneSpec {
         }
         format!(
             r#"<mujoco model="drape_{name}">
-  <option timestep="{ts}" integrator="{integrator}" cone="{cone}" solver="CG" iterations="{iterations}" tolerance="{tolerance:e}"/>
+  <option timestep="{ts}" integrator="{integrator}" cone="{cone}" solver="CG" iterations="{iterations}" tolerance="{tolerance:e}" ccd_tolerance="{ccd_tolerance:e}"/>
   <size memory="32M"/>
   <worldbody>
     <geom name="table" type="plane" size="{table} {table} 0.05" rgba=".18 .545 .341 1" friction="1 0.005 0.001"/>
 {walls}    <body name="gripper" mocap="true" pos="0 0 0.4"/>
     <flexcomp name="{name}" type="direct" dim="{dim}" point="{points}" element="{elements}" radius="{r}" mass="{mass}">
       <edge equality="{edge}" damping="{damp}"/>{elasticity}
-      <contact selfcollide="auto" condim="{condim}" friction="{mu} 0.005 0.001"/>
+      <contact selfcollide="{selfcollide}" condim="{condim}" friction="{mu} 0.005 0.001"/>
     </flexcomp>
   </worldbody>
   <equality>
@@ -437,9 +480,11 @@ impl SceneSpec {
             },
             iterations = self.solver.iterations,
             tolerance = self.solver.tolerance,
+            ccd_tolerance = self.solver.ccd_tolerance,
             edge = self.solver.edge_equality.mjcf_equality(),
             elasticity = self.solver.edge_equality.mjcf_elasticity(),
             condim = self.solver.contact_condim,
+            selfcollide = self.solver.self_collision.mjcf(),
             table = TABLE_HALF,
             dim = self.dim,
             elements = elements.join(" "),
