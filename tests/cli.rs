@@ -710,6 +710,55 @@ fn perf_dynamics_compares_a_change_with_the_unchanged_cloth_from_the_same_states
 }
 
 #[test]
+fn perf_dynamics_resets_make_every_variants_starts_from_the_same_draws() {
+    let json = std::env::temp_dir().join(format!("drape-perf-resets-{}.json", std::process::id()));
+    run_ok(
+        &[
+            "perf",
+            "dynamics",
+            "--states",
+            "0",
+            "--resets",
+            "2",
+            "--variants",
+            "reset-settle-last",
+            "--json",
+        ],
+        &json,
+    );
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    std::fs::remove_file(&json).unwrap();
+    // no pulls were asked for: only the resets of v0 and the change (no chaos floor)
+    assert_eq!(report["variants"].as_array().unwrap().len(), 0, "{report}");
+    let rows = report["reset_variants"].as_array().unwrap();
+    assert_eq!(rows.len(), 2, "{report}");
+    assert_eq!(rows[0]["mean_mask_iou_to_v0_start"], 1.0);
+    assert_eq!(rows[0]["start_iou_minus_v0_mean"], 0.0);
+    assert_eq!(rows[1]["variant"], "reset-settle-last");
+    for r in rows {
+        let starts = r["start_iou"].as_array().unwrap();
+        assert_eq!(starts.len(), 2, "{report}");
+        // a crumpled start covers part of the flat cloth, never none or all of it
+        assert!(
+            starts
+                .iter()
+                .all(|x| (0.05..0.99).contains(&x.as_f64().unwrap())),
+            "{report}"
+        );
+    }
+    let steps = |r: &serde_json::Value| r["physics_steps_per_reset"].as_f64().unwrap();
+    assert!(steps(&rows[1]) < steps(&rows[0]), "{report}");
+    let err = refused(&["perf", "dynamics", "--scene", "rope", "--resets", "3"]);
+    assert!(
+        err.contains("--scene cloth") && err.contains("--resets 0"),
+        "{err}"
+    );
+    let err = refused(&["perf", "dynamics", "--states", "0"]);
+    assert!(err.contains("--states 0 --resets 0"), "{err}");
+}
+
+#[test]
 fn perf_env_measures_every_version_in_interleaved_rounds_against_its_v0() {
     let json = std::env::temp_dir().join(format!("drape-perf-env-{}.json", std::process::id()));
     let out = run_ok(

@@ -208,6 +208,14 @@ pub fn execute(
 /// lays the held part down as it goes, so a fold does not drag the rest of the cloth along (a
 /// path that stays high until above the place point pulls the cloth about 5 cm with it).
 pub fn pull_vertex(physics: &mut Physics, i: usize, place: Vec3, lift: f64) {
+    carry_vertex(physics, i, place, lift);
+    physics.set_phase(Phase::Settle);
+    let p = physics.spec().pull.clone();
+    settle(physics, &p);
+}
+
+/// [`pull_vertex`] up to the release, without the settle: the scene is left moving.
+pub fn carry_vertex(physics: &mut Physics, i: usize, place: Vec3, lift: f64) {
     let p = physics.spec().pull.clone();
     let grasp_at = physics.vertices()[i];
     physics.grasp(i);
@@ -232,8 +240,6 @@ pub fn pull_vertex(physics: &mut Physics, i: usize, place: Vec3, lift: f64) {
         move_gripper(physics, &mut at, target, p.speed);
     }
     physics.release();
-    physics.set_phase(Phase::Settle);
-    settle(physics, &p);
 }
 
 /// Moves the gripper from `at` to `target` in a straight line at `speed`, one physics step per

@@ -12,6 +12,7 @@ pub mod perf_model;
 pub mod perf_model_profile;
 pub mod perf_planner;
 pub mod perf_profile;
+pub mod perf_resets;
 pub mod perf_stability;
 pub mod perf_vector;
 pub mod progress_bar;

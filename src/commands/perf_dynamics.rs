@@ -42,6 +42,12 @@ pub struct PerfDynamicsArgs {
     /// v0 and the fold covers the flat area's share v0's does, ± 0.02. 0 skips it.
     #[arg(long, default_value_t = 8)]
     pub fold_seeds: u64,
+    /// Cloth only: also make this many random starts (seeds 0, 1, …) with every variant,
+    /// timed, and compare them with the unchanged scene's: start IoU to the flat cloth,
+    /// mask IoU to the unchanged start from the same seed, starts with a layer through
+    /// another. 0 skips it; with --states 0 only the resets are measured.
+    #[arg(long, default_value_t = 0)]
+    pub resets: usize,
     /// Write the results as JSON to this file too.
     #[arg(long)]
     pub json: Option<std::path::PathBuf>,
@@ -97,8 +103,14 @@ fn mean(xs: &[f64]) -> f64 {
 /// Runs the comparison and prints one row per variant.
 pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
     let scene = args.scene;
-    if args.states == 0 {
-        bail!("--states 0 measures nothing; give at least 1");
+    if args.states == 0 && args.resets == 0 {
+        bail!("--states 0 --resets 0 measures nothing; give at least 1 of either");
+    }
+    if args.resets > 0 && scene != SceneKind::Cloth {
+        bail!(
+            "--resets measures the cloth's random start (crumpling pulls); the {} scene's start is made by forces, so use --scene cloth or --resets 0",
+            scene.name()
+        );
     }
     let combos: Vec<Vec<&'static DynamicsChange>> = match &args.variants {
         Some(list) => list
@@ -203,6 +215,19 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
         bar.inc(1);
     }
     bar.finish_and_clear();
+    let resets = if args.resets > 0 {
+        let specs: Vec<_> = variants
+            .iter()
+            .filter(|v| !v.nudge)
+            .map(|v| (v.name.clone(), v.spec.clone()))
+            .collect();
+        Some(super::perf_resets::measure(&specs, &mut env, args.resets)?)
+    } else {
+        None
+    };
+    if args.states == 0 {
+        return write_json(args, Vec::new(), resets);
+    }
     // the two-pull fold: v0's outcome per seed, then which variants fold the same way
     let folds: Vec<Option<usize>> = if scene == SceneKind::Cloth && args.fold_seeds > 0 {
         let v0: Vec<(usize, f64)> = (0..args.fold_seeds)
@@ -288,15 +313,26 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
         "dist: mean vertex distance to the unchanged scene's outcome; mask IoU: of the 64x64 masks; drift: largest vertex motion over {} more steps after the pull (at rest: < 2 mm); the chaos floor is how far outcomes part when only the start differs by 0.1 mm; folds: seeds of the oracle's two-pull ClothFold that fold as on v0 (as many pulls, area share within {FOLD_AREA_TOLERANCE})",
         args.rest_steps
     );
+    write_json(args, rows, resets)
+}
+
+/// Writes the pulls' rows and the resets' (if measured) to `--json`, if given.
+fn write_json(
+    args: &PerfDynamicsArgs,
+    rows: Vec<serde_json::Value>,
+    resets: Option<Vec<serde_json::Value>>,
+) -> Result<()> {
     if let Some(path) = &args.json {
         std::fs::write(
             path,
             serde_json::to_string_pretty(&json!({
-                "scene": scene.name(),
+                "scene": args.scene.name(),
                 "states": args.states,
                 "rest_steps": args.rest_steps,
                 "fold_seeds": args.fold_seeds,
                 "variants": rows,
+                "resets": args.resets,
+                "reset_variants": resets,
             }))?,
         )?;
     }

@@ -4,7 +4,7 @@
 //! env version takes the changes it keeps.
 
 use super::{
-    Cone, EdgeEquality, Integrator, PullPath, SceneSpec, SelfCollision, SettleMeasure,
+    Cone, EdgeEquality, Integrator, PullPath, ResetSettle, SceneSpec, SelfCollision, SettleMeasure,
     steps_lasting,
 };
 
@@ -26,7 +26,7 @@ impl DynamicsChange {
 }
 
 /// Every candidate change, in the order they are reported.
-pub const CHANGES: [DynamicsChange; 38] = [
+pub const CHANGES: [DynamicsChange; 39] = [
     DynamicsChange {
         name: "tolerance-1e-6",
         description: "CG tolerance 1e-6 instead of 1e-8 (as MuJoCo's own cloth models)",
@@ -223,6 +223,11 @@ pub const CHANGES: [DynamicsChange; 38] = [
         description: "the gripper rises while it carries (one straight segment from the grasp to above the midpoint, at the same speed) instead of lifting first",
         apply: |s| s.pull.path = PullPath::RiseWhileCarrying,
     },
+    DynamicsChange {
+        name: "reset-settle-last",
+        description: "the cloth's random start settles only after the last of its two crumpling pulls (the second grasps the cloth as the first released it) instead of after each: a cheaper reset, another start distribution",
+        apply: |s| s.reset_settle = ResetSettle::LastPull,
+    },
 ];
 
 /// Replaces the edge rows with a membrane of `stiffness` N/m under the `discrete` integrator.
@@ -413,6 +418,32 @@ mod tests {
                 "the pulled vertex ended {off} m from the place point"
             );
         }
+    }
+
+    #[test]
+    fn settling_only_after_the_last_reset_pull_makes_the_same_pulls_in_fewer_steps() {
+        let reset = |settle_last: bool| {
+            let mut spec = SceneKind::Cloth.spec();
+            if settle_last {
+                change("reset-settle-last").unwrap().apply(&mut spec);
+            }
+            let mut p = crate::physics::Physics::new(spec).unwrap();
+            let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(3);
+            let before = p.total_steps();
+            crate::tasks::initial::randomize(&mut p, &mut rng);
+            let draws: u64 = rand::Rng::random(&mut rng);
+            (p.total_steps() - before, draws)
+        };
+        let (every, draws_every) = reset(false);
+        let (last, draws_last) = reset(true);
+        assert!(
+            last < every,
+            "{last} steps settling once, {every} settling after each pull"
+        );
+        assert_eq!(
+            draws_every, draws_last,
+            "both draw the same pulls from the same stream"
+        );
     }
 
     #[test]

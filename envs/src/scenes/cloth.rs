@@ -8,7 +8,9 @@
 //! a fold along the other diagonal stands up as a tent about 5 cm high; with alternating
 //! diagonals both diagonal folds lie flat (measured: folded area 50.3 % of flat, both ways).
 
-use super::{PullParams, PullPath, SceneKind, SceneSpec, SettleMeasure, SolverOptions};
+use super::{
+    PullParams, PullPath, ResetSettle, SceneKind, SceneSpec, SettleMeasure, SolverOptions,
+};
 
 /// Vertices per side.
 pub const GRID: usize = 9;
@@ -89,5 +91,6 @@ pub fn spec() -> SceneSpec {
         solver: SolverOptions::default(),
         vertex_damping: 0.0,
         obstacle: None,
+        reset_settle: ResetSettle::EveryPull,
     }
 }

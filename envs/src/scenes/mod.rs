@@ -144,6 +144,18 @@ pub enum SettleMeasure {
     NthFastest(usize),
 }
 
+/// Which of the reset's crumpling pulls end with the settle rule (the cloth's random start is
+/// made by grasp-pulls: [`crate::tasks::initial`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ResetSettle {
+    /// Every pull settles before the next one is drawn (every released version).
+    #[default]
+    EveryPull,
+    /// Only the last pull settles: the next pull grasps the cloth as the previous one released
+    /// it, still moving. Fewer physics steps per reset; another start distribution.
+    LastPull,
+}
+
 fn ten() -> usize {
     10
 }
@@ -342,6 +354,9 @@ pub struct SceneSpec {
     /// A rigid box on the table, if the task has one.
     #[serde(default)]
     pub obstacle: Option<Obstacle>,
+    /// Which of the random start's crumpling pulls settle (cloth only).
+    #[serde(default)]
+    pub reset_settle: ResetSettle,
 }
 
 /// Half side of the square table plane (metres).

@@ -2,7 +2,9 @@
 //! `rope_dr.xml` (25 capsules of radius 8 mm, spacing 2 cm), in a 0.6 m walled arena seen from
 //! 0.73 m with a 45° field of view.
 
-use super::{PullParams, PullPath, SceneKind, SceneSpec, SettleMeasure, SolverOptions};
+use super::{
+    PullParams, PullPath, ResetSettle, SceneKind, SceneSpec, SettleMeasure, SolverOptions,
+};
 
 /// Number of rope vertices.
 pub const VERTICES: usize = 26;
@@ -57,5 +59,6 @@ pub fn spec() -> SceneSpec {
         solver: SolverOptions::default(),
         vertex_damping: 0.0,
         obstacle: None,
+        reset_settle: ResetSettle::EveryPull,
     }
 }

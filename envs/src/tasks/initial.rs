@@ -5,13 +5,14 @@
 //! - Cloth: two random grasp-and-pull actions of random vertices by the gripper (displacement
 //!   `U(-γ/2, γ/2)` per axis, random lift, inside the workspace), then settling. The original pushed the
 //!   corners with forces for 2.6 s, which mostly slid the cloth; pulls give real folds and
-//!   crumples in a third of the simulated time.
+//!   crumples in a third of the simulated time. Each pull settles before the next is drawn
+//!   unless the scene's [`ResetSettle`] says only the last one does.
 
 use rand::Rng;
 
 use crate::physics::Physics;
 use crate::pickpull;
-use crate::scenes::SceneKind;
+use crate::scenes::{ResetSettle, SceneKind};
 
 /// Physics steps the perturbing forces act on the rope.
 pub const ROPE_PUSH_STEPS: usize = 130;
@@ -40,7 +41,8 @@ pub fn randomize<R: Rng + ?Sized>(physics: &mut Physics, rng: &mut R) {
         }
         SceneKind::Cloth => {
             let p = physics.spec().pull.clone();
-            for _ in 0..CLOTH_PULLS {
+            let settle_each = physics.spec().reset_settle == ResetSettle::EveryPull;
+            for k in 0..CLOTH_PULLS {
                 let i = rng.random_range(0..n);
                 let from = physics.vertices()[i];
                 let lift = rng.random_range(p.lift_min..=p.lift_max);
@@ -50,8 +52,12 @@ pub fn randomize<R: Rng + ?Sized>(physics: &mut Physics, rng: &mut R) {
                     (from[1] + 0.5 * p.gamma * rng.random_range(-1.0..=1.0)).clamp(-w, w),
                     from[2],
                 ];
-                // each pull ends with the settle rule
-                pickpull::pull_vertex(physics, i, to, lift);
+                // each pull ends with the settle rule, or only the last one
+                if settle_each || k + 1 == CLOTH_PULLS {
+                    pickpull::pull_vertex(physics, i, to, lift);
+                } else {
+                    pickpull::carry_vertex(physics, i, to, lift);
+                }
             }
         }
     }
