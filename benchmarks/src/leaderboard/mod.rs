@@ -6,6 +6,7 @@
 mod html;
 mod paired;
 mod plots;
+mod stages;
 mod stats;
 mod tables;
 
@@ -17,6 +18,7 @@ use crate::record::{TrialKey, TrialRecord};
 use crate::runner::read_records;
 
 pub use paired::{Baseline, Paired, pair_against, pair_runs};
+pub use stages::Stage;
 pub use stats::{Summary, summarise};
 pub use tables::{to_csv, to_markdown};
 
@@ -46,6 +48,8 @@ pub struct Entry {
     pub switching: Vec<[usize; 10]>,
     /// Latent sizes of the models, by index.
     pub latent_sizes: Vec<usize>,
+    /// A tracking task's sub-goals, stage by stage (empty on short-horizon tasks).
+    pub stages: Vec<Stage>,
 }
 
 /// The ranked agents of one task on one backend, best first.
@@ -314,6 +318,7 @@ fn entry(agent: &str, rs: &[&TrialRecord]) -> Entry {
         iou_curve,
         switching,
         latent_sizes,
+        stages: stages::stages(rs),
     }
 }
 

@@ -79,6 +79,7 @@ pub fn to_markdown(board: &Leaderboard) -> String {
         }
         let _ = writeln!(md);
     }
+    md.push_str(&super::stages::to_markdown(board));
     if !board.sim_vs_real.is_empty() {
         let _ = writeln!(
             md,
