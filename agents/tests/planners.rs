@@ -3,8 +3,8 @@
 //! is the pull that lands the centroid on the goal's.
 
 use drape_agents::control::{
-    Agent, CemAgent, CemConfig, Criterion, EpisodeContext, HybridAgent, HybridConfig, LatentModel,
-    MpcAgent, MpcConfig, Result, ZeroAction, squared_distance,
+    Agent, Aim, CemAgent, CemConfig, Criterion, EpisodeContext, HybridAgent, HybridConfig,
+    LatentModel, MpcAgent, MpcConfig, Result, ZeroAction, squared_distance,
 };
 use drape_envs::Observation;
 
@@ -242,6 +242,80 @@ fn stages_advance_with_the_budget() {
         .map(|_| agent.act(&obs).unwrap().trace.stage)
         .collect();
     assert_eq!(stages, [0, 0, 1, 1, 1]);
+}
+
+#[test]
+fn the_aim_chooses_the_sub_goal_planned_for() {
+    // three sub-goals on a diagonal, each within one pull of the start; the blob starts on
+    // the first
+    let goals = vec![blob(20, 20), blob(26, 26), blob(32, 32)];
+    let obs = blob(20, 20);
+    let run = |aim: Aim, reach: f32, observations: &[Observation]| {
+        let mut agent = MpcAgent::new(Box::new(Centroid { scale: 1.0 }), MpcConfig::default())
+            .unwrap()
+            .with_aim(aim, reach)
+            .unwrap();
+        agent
+            .reset(&EpisodeContext {
+                subgoals: goals.clone(),
+                stage_budget: 10,
+                seed: 3,
+            })
+            .unwrap();
+        observations
+            .iter()
+            .map(|o| agent.act(o).unwrap())
+            .collect::<Vec<_>>()
+    };
+    let pulls_toward = |d: &drape_agents::control::Decision, from: &Observation, goal| {
+        let [dv, du] = optimal(from, goal);
+        !d.trace.stay && (d.action.0[3] - dv).abs() < 0.1 && (d.action.0[4] - du).abs() < 0.1
+    };
+    // the schedule: stage 0's sub-goal is reached, so it holds
+    let stage = run(Aim::Stage, 0.0, std::slice::from_ref(&obs));
+    assert!(stage[0].trace.stay, "{:?}", stage[0].trace);
+    // the final goal from the first step
+    let last = run(Aim::Final, 0.0, std::slice::from_ref(&obs));
+    assert!(
+        pulls_toward(&last[0], &obs, &goals[2]),
+        "{:?}",
+        last[0].action
+    );
+    assert_eq!(last[0].trace.stage, 0, "the trace keeps the task's stage");
+    // ahead: sub-goal 0 is within reach, so it plans for sub-goal 1 at once ...
+    let ahead = run(
+        Aim::Ahead,
+        1e-3,
+        &[obs.clone(), goals[1].clone(), obs.clone()],
+    );
+    assert!(
+        pulls_toward(&ahead[0], &obs, &goals[1]),
+        "{:?}",
+        ahead[0].action
+    );
+    // ... on sub-goal 1 for the last one, and pushed back to the start it does not go back
+    assert!(
+        pulls_toward(&ahead[1], &goals[1], &goals[2]),
+        "{:?}",
+        ahead[1].action
+    );
+    assert!(
+        pulls_toward(&ahead[2], &obs, &goals[2]),
+        "{:?}",
+        ahead[2].action
+    );
+    // off the sub-goal (by a pixel) with no reach radius it follows the schedule
+    let near = blob(21, 21);
+    let unreached = run(Aim::Ahead, 0.0, std::slice::from_ref(&near));
+    let to_first = squared_distance(&centroid(&near), &centroid(&goals[0]));
+    assert_eq!(unreached[0].trace.distance, Some(to_first));
+    let err = MpcAgent::new(Box::new(Centroid { scale: 1.0 }), MpcConfig::default())
+        .unwrap()
+        .with_aim(Aim::Ahead, f32::NAN)
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(err.contains("reach radius"), "{err}");
 }
 
 #[test]

@@ -1,7 +1,7 @@
 //! Agents as named on the command line and in result records. Every agent `drape bench` can
 //! run is one row of [`AGENTS`] (its name, what its spec takes, a line of help and the function
 //! that builds it); parsing, printing, the error messages and `drape bench --help` all read that
-//! table. A spec is `NAME[=EPS][:K,…][/zero=MODE][/hold=F][/small=S]`:
+//! table. A spec is `NAME[=EPS][:K,…][/zero=MODE][/hold=F][/small=S][/aim=AIM]`:
 //!
 //! - `:K` picks the shipped model of latent size K for the task's scene (`mpc:8`), a hybrid
 //!   takes several, coarse first (`hybrid-prox:8,32`);
@@ -13,8 +13,11 @@
 //!   `relative`, e.g. `mpc:8/zero=model`;
 //! - `/hold=F`, a hold margin of F median one-action steps ([`AgentSpec::hold`]), e.g.
 //!   `mpc:8/hold=1`;
-//! - and `/small=S`, the share S of candidate pulls drawn small ([`AgentSpec::small`]), e.g.
-//!   `mpc:8/small=0.3`.
+//! - `/small=S`, the share S of candidate pulls drawn small ([`AgentSpec::small`]), e.g.
+//!   `mpc:8/small=0.3`;
+//! - and `/aim=AIM`, which sub-goal of a tracking task it plans for ([`Aim`]): `stage` (the
+//!   default, written without the suffix), `final`, or `ahead` (a sub-goal within one median
+//!   one-action step of the coarse model counts as reached), e.g. `mpc:8/aim=final`.
 //!
 //! Adding an agent: write it in `drape-agents` (one file implementing
 //! [`Agent`]), then add its row to [`AGENTS`] with a build
@@ -25,7 +28,7 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 
 use drape_agents::control::{
-    Agent, CemAgent, CemConfig, CfmLatent, Criterion, HybridAgent, HybridConfig, LatentModel,
+    Agent, Aim, CemAgent, CemConfig, CfmLatent, Criterion, HybridAgent, HybridConfig, LatentModel,
     MpcAgent, MpcConfig, OracleAgent, RandomAgent, TrueDynamicsCem, ZeroAction,
 };
 use drape_agents::train::{LatentScale, SCALE_FILE};
@@ -178,6 +181,9 @@ pub struct AgentSpec {
     /// A latent planner's share of candidate pulls shrunk to a tenth of their length, so fine
     /// corrections are proposed (0: every pull uniform, the thesis; 0 for the other agents).
     pub small: f32,
+    /// Which sub-goal a latent planner plans for in a tracking task (`Stage` for the other
+    /// agents).
+    pub aim: Aim,
 }
 
 /// Every agent spelling, for messages: `random, mpc:K, … or oracle (…/zero=…)`.
@@ -187,10 +193,11 @@ pub fn agent_spellings() -> String {
     let planners: Vec<&str> = AGENTS.iter().filter(|a| a.zero).map(|a| a.name).collect();
     let modes: Vec<&str> = ZeroAction::ALL.iter().map(|z| z.name()).collect();
     format!(
-        "{} or {last} (the latent planners {} take /zero={}, /hold=F and /small=S)",
+        "{} or {last} (the latent planners {} take /zero={}, /hold=F, /small=S and /aim={})",
         rest.join(", "),
         planners.join(", "),
-        modes.join("|")
+        modes.join("|"),
+        Aim::ALL.map(Aim::name).join("|")
     )
 }
 
@@ -202,7 +209,7 @@ pub fn agents_help() -> String {
         out.push_str(&format!("  {:width$}  {}\n", a.usage, a.help));
     }
     out.push_str(
-        "The latent planners take /zero=MODE, how the zero action (leave the object alone) is scored: exact (default: the\nhold with the exact latent), model (the thesis: {0}^6 through the forward model), relative (every prediction as\nz + f(z,u) - f(z,0)), e.g. mpc:8/zero=model. They also take /hold=F: pull only when a pull's predicted cost beats\nthe hold's by more than F median one-action steps of the model (latent_scale.json; default 0), e.g. mpc:8/hold=1,\nand /small=S: draw a share S (0 to 1) of the candidate pulls a tenth as long, so fine corrections are proposed\n(default 0: every pull uniform, as the thesis), e.g. mpc:8/small=0.3. Options combine: mpc:8/hold=1/small=0.3.",
+        "The latent planners take /zero=MODE, how the zero action (leave the object alone) is scored: exact (default: the\nhold with the exact latent), model (the thesis: {0}^6 through the forward model), relative (every prediction as\nz + f(z,u) - f(z,0)), e.g. mpc:8/zero=model. They also take /hold=F: pull only when a pull's predicted cost beats\nthe hold's by more than F median one-action steps of the model (latent_scale.json; default 0), e.g. mpc:8/hold=1,\nand /small=S: draw a share S (0 to 1) of the candidate pulls a tenth as long, so fine corrections are proposed\n(default 0: every pull uniform, as the thesis), e.g. mpc:8/small=0.3, and /aim=AIM, the sub-goal a tracking task's\nplanner aims at: stage (default: the one the task schedules, the thesis), final (the last sub-goal from the first\nstep) or ahead (the scheduled one, or a later one once the latent is within one median one-action step of it),\ne.g. mpc:8/aim=ahead. Options combine: mpc:8/hold=1/small=0.3.",
     );
     out
 }
@@ -216,7 +223,7 @@ impl std::str::FromStr for AgentSpec {
         };
         let mut options = text.split('/');
         let spec_text = options.next().unwrap_or_default();
-        let (mut zero, mut hold, mut small) = (None, None, None);
+        let (mut zero, mut hold, mut small, mut aim) = (None, None, None, None);
         for option in options {
             match option.split_once('=') {
                 Some(("zero", mode)) if zero.is_none() => {
@@ -241,9 +248,12 @@ impl std::str::FromStr for AgentSpec {
                             })?,
                     );
                 }
+                Some(("aim", target)) if aim.is_none() => {
+                    aim = Some(target.parse::<Aim>().map_err(|e| bad(&e.to_string()))?);
+                }
                 _ => {
                     return Err(bad(&format!(
-                        "'/{option}' is not an option (each once: /zero=MODE, /hold=F, /small=S)"
+                        "'/{option}' is not an option (each once: /zero=MODE, /hold=F, /small=S, /aim=AIM)"
                     )));
                 }
             }
@@ -277,9 +287,9 @@ impl std::str::FromStr for AgentSpec {
         if epsilon.is_some() && !kind.epsilon {
             return Err(bad(&format!("{name} takes no =EPS")));
         }
-        if (zero.is_some() || hold.is_some() || small.is_some()) && !kind.zero {
+        if (zero.is_some() || hold.is_some() || small.is_some() || aim.is_some()) && !kind.zero {
             return Err(bad(
-                "only the latent planners (mpc, cem, hybrid-…) take /zero=MODE, /hold=F and /small=S",
+                "only the latent planners (mpc, cem, hybrid-…) take /zero=MODE, /hold=F, /small=S and /aim=AIM",
             ));
         }
         let ks = match (kind.models, ks) {
@@ -306,6 +316,7 @@ impl std::str::FromStr for AgentSpec {
             zero: zero.unwrap_or_default(),
             hold: hold.unwrap_or(0.0),
             small: small.unwrap_or(0.0),
+            aim: aim.unwrap_or_default(),
         })
     }
 }
@@ -329,6 +340,9 @@ impl fmt::Display for AgentSpec {
         }
         if self.small > 0.0 {
             write!(f, "/small={}", self.small)?;
+        }
+        if self.aim != Aim::Stage {
+            write!(f, "/aim={}", self.aim)?;
         }
         Ok(())
     }
@@ -390,6 +404,16 @@ impl AgentSpec {
             .collect()
     }
 
+    /// The squared latent distance within which `/aim=ahead` counts a sub-goal as reached:
+    /// the coarse model's median one-action step (0 for the other aims).
+    fn reach(&self, task: &EnvSpec, context: &AgentContext) -> Result<f32> {
+        if self.aim != Aim::Ahead {
+            return Ok(0.0);
+        }
+        let dir = find_model(&context.models, task.task.scene, self.ks[0])?;
+        Ok(latent_scale(&dir, self)?.step_sq_p50 as f32)
+    }
+
     /// The shipped model of latent size `k` for `task`'s scene.
     fn model(
         &self,
@@ -422,7 +446,8 @@ fn build_mpc(spec: &AgentSpec, task: &EnvSpec, context: &AgentContext) -> Result
         MpcAgent::new(model, MpcConfig::default())?
             .with_zero(spec.zero)
             .with_hold_margin(spec.hold_margins(task, context)?)?
-            .with_small_pulls(spec.small)?,
+            .with_small_pulls(spec.small)?
+            .with_aim(spec.aim, spec.reach(task, context)?)?,
     ))
 }
 
@@ -432,7 +457,8 @@ fn build_cem(spec: &AgentSpec, task: &EnvSpec, context: &AgentContext) -> Result
         CemAgent::new(model, CemConfig::default())?
             .with_zero(spec.zero)
             .with_hold_margin(spec.hold_margins(task, context)?)?
-            .with_small_pulls(spec.small)?,
+            .with_small_pulls(spec.small)?
+            .with_aim(spec.aim, spec.reach(task, context)?)?,
     ))
 }
 
@@ -465,7 +491,8 @@ fn build_hybrid(
         HybridAgent::new(models, config)?
             .with_zero(spec.zero)
             .with_hold_margin(spec.hold_margins(task, context)?)?
-            .with_small_pulls(spec.small)?,
+            .with_small_pulls(spec.small)?
+            .with_aim(spec.aim, spec.reach(task, context)?)?,
     ))
 }
 
@@ -504,9 +531,10 @@ fn latent_scale(dir: &Path, spec: &AgentSpec) -> Result<LatentScale> {
             "write it with `drape eval-model --model {} --data DATA --calibrate` (DATA: the model's dataset)",
             dir.display()
         );
-        BenchError::Usage(if spec.hold > 0.0 {
+        BenchError::Usage(if spec.hold > 0.0 || spec.aim == Aim::Ahead {
             format!(
-                "{spec} measures its hold margin in the models' median one-action step, and {} has no {SCALE_FILE}: {fix}",
+                "{spec} measures its {} in the models' median one-action step, and {} has no {SCALE_FILE}: {fix}",
+                if spec.hold > 0.0 { "hold margin" } else { "reach radius (/aim=ahead)" },
                 dir.display()
             )
         } else {
@@ -575,6 +603,9 @@ mod tests {
             "hybrid-prox:8,32/hold=2",
             "mpc:8/small=0.3",
             "cem:8/hold=1/small=1",
+            "mpc:8/aim=final",
+            "hybrid-prox:8,16/small=0.3/aim=final",
+            "cem:8/aim=ahead",
         ] {
             let spec: AgentSpec = text.parse().unwrap();
             assert_eq!(spec.to_string(), text);
@@ -614,6 +645,13 @@ mod tests {
             "mpc:8/small=0".parse::<AgentSpec>().unwrap().to_string(),
             "mpc:8"
         );
+        let aimed: AgentSpec = "mpc:8/aim=final/small=0.3".parse().unwrap();
+        assert_eq!((aimed.aim, aimed.small), (Aim::Final, 0.3));
+        assert_eq!(aimed.to_string(), "mpc:8/small=0.3/aim=final");
+        assert_eq!(
+            "mpc:8/aim=stage".parse::<AgentSpec>().unwrap().to_string(),
+            "mpc:8"
+        );
     }
 
     #[test]
@@ -637,6 +675,9 @@ mod tests {
             "mpc:8/small=x",
             "random/small=0.3",
             "mpc:8/small=0.1/small=0.2",
+            "mpc:8/aim=last",
+            "random/aim=final",
+            "mpc:8/aim=final/aim=stage",
             "mpc:8/greedy=1",
             "latent-cem",
             "mpc=3:8",

@@ -12,6 +12,7 @@ use rand_chacha::ChaCha8Rng;
 use serde_json::{Value, json};
 
 use super::agent::{Decision, EpisodeContext};
+use super::aim::Aim;
 use super::error::{AgentError, Result};
 use super::latent::LatentModel;
 use super::picks::MaskPicks;
@@ -27,6 +28,11 @@ pub struct LatentAgent {
     selector: Option<ModeSelector>,
     search: SearchConfig,
     zero: ZeroAction,
+    /// Which sub-goal it plans for.
+    aim: Aim,
+    /// For [`Aim::Ahead`]: the squared latent distance (in the coarsest model) within which a
+    /// sub-goal counts as reached.
+    reach: f32,
     /// Per model: how much lower than the hold's a pull's predicted cost must be to be made.
     hold_margin: Vec<f32>,
     episode: Option<Episode>,
@@ -39,7 +45,8 @@ struct Episode {
     goals: Vec<Vec<Vec<f32>>>,
     rng: ChaCha8Rng,
     step: usize,
-    stage: usize,
+    /// The sub-goal the last step planned for.
+    target: usize,
     /// Latents of the latest observation, per model, when already computed.
     seen: Vec<Option<Vec<f32>>>,
 }
@@ -69,6 +76,8 @@ impl LatentAgent {
             selector,
             search,
             zero: ZeroAction::default(),
+            aim: Aim::default(),
+            reach: 0.0,
             hold_margin: vec![0.0; models.len()],
             models,
             episode: None,
@@ -84,6 +93,20 @@ impl LatentAgent {
     /// How the agent scores the zero action.
     pub fn zero(&self) -> ZeroAction {
         self.zero
+    }
+
+    /// The same agent aiming at the sub-goal `aim` says (default: [`Aim::Stage`]); `reach`
+    /// is the squared distance in the coarsest model's latent within which [`Aim::Ahead`]
+    /// counts a sub-goal as reached (unused by the other aims).
+    pub fn with_aim(mut self, aim: Aim, reach: f32) -> Result<Self> {
+        if !(reach.is_finite() && reach >= 0.0) {
+            return Err(AgentError::Config(format!(
+                "reach radius {reach} is not a finite number ≥ 0"
+            )));
+        }
+        self.aim = aim;
+        self.reach = reach;
+        Ok(self)
     }
 
     /// The same agent holding still unless a pull's predicted cost beats the hold's by more
@@ -138,6 +161,12 @@ impl LatentAgent {
         if self.hold_margin.iter().any(|m| *m > 0.0) {
             config["hold_margin"] = json!(self.hold_margin);
         }
+        if self.aim != Aim::Stage {
+            config["aim"] = json!(self.aim);
+        }
+        if self.aim == Aim::Ahead {
+            config["reach"] = json!(self.reach);
+        }
         config
     }
 
@@ -160,7 +189,7 @@ impl LatentAgent {
             goals,
             rng: ChaCha8Rng::seed_from_u64(context.seed),
             step: 0,
-            stage: 0,
+            target: 0,
             seen: vec![None; self.models.len()],
         });
         Ok(())
@@ -173,16 +202,21 @@ impl LatentAgent {
                 .episode_error("act() before reset(); call reset with the episode's goals first"));
         };
         let stage = ep.context.stage(ep.step);
-        if stage != ep.stage {
-            ep.stage = stage;
+        let started = Instant::now();
+        let z0 = latent_of(&self.models, &mut ep.seen, 0, obs)?;
+        let target = self
+            .aim
+            .target(stage, ep.context.subgoals.len(), ep.target, |s| {
+                squared_distance(&z0, &ep.goals[0][s]) <= self.reach
+            });
+        if target != ep.target {
+            ep.target = target;
             if let Some(s) = &mut self.selector {
                 s.reset();
             }
         }
-        let started = Instant::now();
-        let z0 = latent_of(&self.models, &mut ep.seen, 0, obs)?;
         let (active, selector_value) = match &mut self.selector {
-            Some(s) => s.select(&z0, &ep.goals[0][stage]),
+            Some(s) => s.select(&z0, &ep.goals[0][target]),
             None => (0, None),
         };
         let z = latent_of(&self.models, &mut ep.seen, active, obs)?;
@@ -190,7 +224,7 @@ impl LatentAgent {
 
         let started = Instant::now();
         let model = &self.models[active];
-        let goal = &ep.goals[active][stage];
+        let goal = &ep.goals[active][target];
         let picks = MaskPicks::new(obs);
         let k = model.latent_size();
         let h = self.search.horizon;
@@ -316,6 +350,16 @@ macro_rules! delegate_latent_agent {
             /// [`ZeroAction::Exact`](crate::control::ZeroAction::Exact)).
             pub fn with_zero(self, zero: $crate::control::ZeroAction) -> Self {
                 Self(self.0.with_zero(zero))
+            }
+
+            /// The same agent aiming at the sub-goal `aim` says (see
+            /// [`LatentAgent::with_aim`](crate::control::LatentAgent::with_aim)).
+            pub fn with_aim(
+                self,
+                aim: $crate::control::Aim,
+                reach: f32,
+            ) -> $crate::control::Result<Self> {
+                Ok(Self(self.0.with_aim(aim, reach)?))
             }
 
             /// The same agent with hold margins (see

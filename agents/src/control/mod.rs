@@ -24,6 +24,7 @@
 //! ```
 
 mod agent;
+mod aim;
 mod cem;
 mod episode;
 mod error;
@@ -41,6 +42,7 @@ mod true_dynamics;
 mod zero;
 
 pub use agent::{Agent, Decision, EpisodeContext};
+pub use aim::Aim;
 pub use cem::{CemAgent, CemConfig};
 pub use episode::{
     EpisodeOptions, EpisodeOutcome, EpisodeSeeds, StepOutcome, context_of, run_episode,
