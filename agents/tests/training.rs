@@ -75,19 +75,48 @@ fn training_uses_hard_negatives_when_the_dataset_has_them() {
         Some(16),
         "2 per transition"
     );
-    let mut cfm = Cfm::new(&config.model, &ad);
-    let mut optim = burn::optim::AdamConfig::new().init();
-    let mut losses = Vec::new();
-    for _ in 0..40 {
-        let (loss, next) = contrastive_step(cfm, &mut optim, &ds, &picks, &config, &ad);
-        cfm = next;
-        losses.push(loss);
+    assert_eq!(
+        batch.hard_actions.as_ref().map(|a| a.dims()),
+        Some([16, 6]),
+        "the hard negatives' actions, in their order"
+    );
+    for every_pull in [false, true] {
+        config.every_pull = every_pull;
+        ad.seed(0);
+        let mut cfm = Cfm::new(&config.model, &ad);
+        let mut optim = burn::optim::AdamConfig::new().init();
+        let mut losses = Vec::new();
+        for _ in 0..40 {
+            let (loss, next) = contrastive_step(cfm, &mut optim, &ds, &picks, &config, &ad);
+            cfm = next;
+            losses.push(loss);
+        }
+        // 7 other transitions, 2 other outcomes from the same state and the positive: chance
+        // is ln(10), not ln(8), for the recorded pull and (every_pull) for each hard negative
+        assert!(
+            (losses[0] - 10f64.ln()).abs() < 0.1,
+            "every_pull {every_pull}: {losses:?}"
+        );
+        assert!(
+            losses[37..].iter().sum::<f64>() / 3.0 < 0.6 * losses[0],
+            "every_pull {every_pull}: {losses:?}"
+        );
     }
-    // 7 other transitions, 2 hard negatives and the positive: chance is ln(10), not ln(8)
-    assert!((losses[0] - 10f64.ln()).abs() < 0.1, "{losses:?}");
+}
+
+#[test]
+fn training_on_every_pull_without_hard_negatives_is_refused_with_the_fix() {
+    let dir = TempDir::new("every-pull");
+    collect_into(&tiny_config(10, 3, 1), dir.path(), 2);
+    let mut config = tiny_train_config(Channels::Rgbd, 2);
+    config.every_pull = true;
+    let out = TempDir::new("every-pull-out");
+    let err = train(dir.path(), out.path(), config, DeviceKind::Cpu, &NoProgress).unwrap_err();
+    assert!(matches!(err, TrainError::Config(_)), "{err:?}");
+    let text = err.to_string();
     assert!(
-        losses[37..].iter().sum::<f64>() / 3.0 < 0.6 * losses[0],
-        "{losses:?}"
+        text.contains("none") && text.contains("--hard-negatives") && text.contains("--every-pull"),
+        "{text}"
     );
 }
 

@@ -63,6 +63,7 @@ pub fn run(args: &PerfModelArgs) -> Result<()> {
         actions: Tensor::random([b, 6], Distribution::Uniform(-1.0, 1.0), &ad),
         mask: negatives_mask(&(0..b).collect::<Vec<_>>(), &ad),
         hard: None,
+        hard_actions: None,
     };
     let mut cfm = Cfm::new(&config.model, &ad);
     let mut optim = adam(&config);

@@ -103,6 +103,11 @@ pub struct TrainArgs {
     /// `drape collect --hard-negatives` made them), e.g. to measure what they add.
     #[arg(long)]
     pub ignore_hard_negatives: bool,
+    /// Train on the hard negatives as transitions too: every pull made from a state (the
+    /// recorded one and its hard negatives) must predict its own outcome against the others'
+    /// from that state; needs a dataset with hard negatives. Off by default.
+    #[arg(long, conflicts_with = "ignore_hard_negatives")]
+    pub every_pull: bool,
     /// Seed of weights and batches.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -140,6 +145,7 @@ pub fn config(args: &TrainArgs) -> Result<TrainConfig> {
     c.checkpoint_every = c.checkpoint_every.min(c.eval_every.max(1) * 5);
     c.seed = args.seed;
     c.use_hard_negatives = !args.ignore_hard_negatives;
+    c.every_pull = args.every_pull;
     Ok(c)
 }
 

@@ -76,6 +76,45 @@ pub fn info_nce_with_hard(
     contrastive(pred, z, z_next, Some(hard), mask, sim)
 }
 
+/// The InfoNCE loss over every pull made from each state: row i's recorded pull and its `m`
+/// hard negatives are all transitions, each of whose predictions must pick its own outcome
+/// among the batch's negatives and the other `m` outcomes from o_i. `preds[j]` = f(z, u_·j)
+/// and `outcomes[j]` = g(o'_·j) (`[B, k]` each, j = 0 the recorded pull, 1..=m the hard
+/// negatives in order); the mean over the `m + 1` pulls. With `m + 1` = 1 it is
+/// [`info_nce`], and its j = 0 term is [`info_nce_with_hard`].
+pub fn info_nce_every_pull(
+    preds: Vec<Tensor<2>>,
+    z: Tensor<2>,
+    outcomes: Vec<Tensor<2>>,
+    mask: Tensor<2, Bool>,
+    sim: Similarity,
+) -> Tensor<1> {
+    assert_eq!(preds.len(), outcomes.len(), "one outcome per pull");
+    let pulls = preds.len();
+    let [b, k] = z.dims();
+    let losses: Vec<Tensor<1>> = preds
+        .into_iter()
+        .enumerate()
+        .map(|(j, pred)| {
+            let others: Vec<Tensor<2>> = (0..pulls)
+                .filter(|&o| o != j)
+                .map(|o| outcomes[o].clone())
+                .collect();
+            let hard = (!others.is_empty())
+                .then(|| Tensor::stack::<3>(others, 1).reshape([b * (pulls - 1), k]));
+            contrastive(
+                pred,
+                z.clone(),
+                outcomes[j].clone(),
+                hard,
+                mask.clone(),
+                sim,
+            )
+        })
+        .collect();
+    Tensor::cat(losses, 0).mean()
+}
+
 /// The cross-entropy of picking the positive among the batch's negatives and, if given, each
 /// row's hard negatives; the positive is the last column.
 fn contrastive(
@@ -176,6 +215,56 @@ mod tests {
         assert!(
             (alike - plain - std::f32::consts::LN_2).abs() < 0.05,
             "{alike} vs {plain}"
+        );
+    }
+
+    #[test]
+    fn every_pull_must_pick_its_own_outcome_from_the_same_state() {
+        let d = Device::flex();
+        let sim = Similarity::NegSquaredL2;
+        let z = t(&[[0.0, 30.0], [30.0, 30.0]], &d);
+        let mask = negatives_mask(&[0, 1], &d);
+        // two pulls from each state, with outcomes one unit apart
+        let recorded = t(&[[0.0, 0.0], [10.0, 0.0]], &d);
+        let other = t(&[[1.0, 0.0], [11.0, 0.0]], &d);
+        let value = |preds: Vec<Tensor<2>>| {
+            info_nce_every_pull(
+                preds,
+                z.clone(),
+                vec![recorded.clone(), other.clone()],
+                mask.clone(),
+                sim,
+            )
+            .into_scalar::<f32>()
+        };
+        let right = value(vec![recorded.clone(), other.clone()]);
+        let swapped = value(vec![other.clone(), recorded.clone()]);
+        // a model that predicts each pull's own outcome costs less than one that swaps them
+        assert!(right < 0.4 && swapped > 1.0, "{right} vs {swapped}");
+        // its recorded term is the hard-negative loss
+        let with_hard = info_nce_with_hard(
+            recorded.clone(),
+            z.clone(),
+            recorded.clone(),
+            other.clone(),
+            mask.clone(),
+            sim,
+        )
+        .into_scalar::<f32>();
+        let only_recorded = info_nce_every_pull(
+            vec![recorded.clone()],
+            z.clone(),
+            vec![recorded.clone()],
+            mask.clone(),
+            sim,
+        )
+        .into_scalar::<f32>();
+        let plain =
+            info_nce(recorded.clone(), z.clone(), recorded.clone(), mask, sim).into_scalar::<f32>();
+        assert!((only_recorded - plain).abs() < 1e-6);
+        assert!(
+            (right - with_hard).abs() < 1e-5,
+            "symmetric case: {right} vs {with_hard}"
         );
     }
 }

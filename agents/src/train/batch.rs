@@ -83,6 +83,8 @@ pub struct Batch {
     /// `[B·m, c, S, S]` the hard negatives' outcomes, `m` per transition in order, when the
     /// dataset has them.
     pub hard: Option<Tensor<4>>,
+    /// `[B·m, 6]` the hard negatives' actions, in the order of `hard`.
+    pub hard_actions: Option<Tensor<2>>,
 }
 
 impl Batch {
@@ -108,12 +110,22 @@ impl Batch {
                 .collect();
             frames_to_tensor(&frames, config, device)
         });
+        let hard_actions = (ds.hard_negatives() > 0).then(|| {
+            let actions: Vec<&[f32]> = picks
+                .iter()
+                .flat_map(|p| {
+                    (0..ds.hard_negatives()).map(move |j| ds.negative_action(p.traj, p.t, j))
+                })
+                .collect();
+            actions_to_tensor(&actions, device)
+        });
         Self {
             obs: frames_to_tensor(&obs, config, device),
             next: frames_to_tensor(&next, config, device),
             actions: actions_to_tensor(&actions, device),
             mask: negatives_mask(&trajs, device),
             hard,
+            hard_actions,
         }
     }
 }

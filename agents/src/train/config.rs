@@ -62,6 +62,12 @@ pub struct TrainConfig {
     /// default; off trains as if the dataset had none, for comparisons).
     #[serde(default = "yes")]
     pub use_hard_negatives: bool,
+    /// Train on the hard negatives as transitions too: each one's own pull predicts its own
+    /// outcome against the recorded outcome and the other negatives' from the same state
+    /// ([`info_nce_every_pull`](crate::model::loss::info_nce_every_pull)); off by default
+    /// (the loss of the runs before it, which load unchanged).
+    #[serde(default)]
+    pub every_pull: bool,
 }
 
 fn yes() -> bool {
@@ -85,6 +91,7 @@ impl TrainConfig {
                 checkpoint_every: 1_000,
                 seed: 0,
                 use_hard_negatives: true,
+                every_pull: false,
             },
             Preset::Cpu => {
                 model.width = 0.5;
@@ -101,6 +108,7 @@ impl TrainConfig {
                     checkpoint_every: 100,
                     seed: 0,
                     use_hard_negatives: true,
+                    every_pull: false,
                 }
             }
         }

@@ -8,7 +8,7 @@ use burn::grad_clipping::GradientClippingConfig;
 use burn::module::Module;
 use burn::optim::decay::WeightDecayConfig;
 use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
-use burn::tensor::{Device, Tensor, TensorData};
+use burn::tensor::{Device, Tensor, TensorData, s};
 
 use super::batch::{Batch, Pick, draw, eval_batches, stream_rng};
 use super::checkpoint::{
@@ -21,7 +21,7 @@ use super::metrics::{CSV_HEADER, Metrics, MetricsRow, evaluate, evaluate_with_st
 use super::plot::plot_curves;
 use super::scale::LatentScale;
 use crate::dataset::{CollectConfig, Dataset};
-use crate::model::loss::{info_nce, info_nce_with_hard};
+use crate::model::loss::{info_nce, info_nce_every_pull, info_nce_with_hard};
 use crate::model::{Cfm, Decoder};
 use crate::progress::Progress;
 
@@ -69,6 +69,17 @@ pub fn train(
     let ds = Dataset::load(data)?;
     fit_to_data(&mut config, &ds);
     config.validate()?;
+    if config.every_pull && (ds.hard_negatives() == 0 || !config.use_hard_negatives) {
+        return Err(TrainError::Config(format!(
+            "training on every pull needs the dataset's hard negatives, and {} has {}; collect one with `drape collect --hard-negatives N` (1 to 3), or train without --every-pull",
+            data.display(),
+            if ds.hard_negatives() == 0 {
+                "none".to_string()
+            } else {
+                "them switched off".to_string()
+            }
+        )));
+    }
     let device = device.device()?;
     let ad = device.clone().autodiff();
     fs::create_dir_all(out).map_err(|e| TrainError::io(out, e))?;
@@ -215,6 +226,7 @@ pub fn contrastive_step(
     let mut b = Batch::new(ds, picks, &config.model, ad);
     if !config.use_hard_negatives {
         b.hard = None;
+        b.hard_actions = None;
     }
     contrastive_step_on(cfm, optim, b, config)
 }
@@ -237,11 +249,34 @@ pub fn contrastive_step_on(
     let z_next = z_all.clone().slice([n..2 * n, 0..k]);
     let pred = cfm.transition.forward(z.clone(), b.actions);
     let sim = config.model.similarity;
-    let loss = if hard_rows > 0 {
-        let hard = z_all.slice([2 * n..2 * n + hard_rows, 0..k]);
-        info_nce_with_hard(pred, z, z_next, hard, b.mask, sim)
-    } else {
-        info_nce(pred, z, z_next, b.mask, sim)
+    let loss = match (hard_rows, b.hard_actions) {
+        (0, _) => info_nce(pred, z, z_next, b.mask, sim),
+        (_, Some(actions)) if config.every_pull => {
+            // every pull from o_i, the recorded one first: [B·m, k] regrouped per negative
+            let m = hard_rows / n.max(1);
+            let hard = z_all
+                .slice([2 * n..2 * n + hard_rows, 0..k])
+                .reshape([n, m, k]);
+            let from = z
+                .clone()
+                .unsqueeze_dim::<3>(1)
+                .repeat_dim(1, m)
+                .reshape([n * m, k]);
+            let hard_pred = cfm.transition.forward(from, actions).reshape([n, m, k]);
+            let column =
+                |t: &Tensor<3>, j: usize| t.clone().slice(s![.., j..j + 1, ..]).reshape([n, k]);
+            let mut preds = vec![pred];
+            let mut outcomes = vec![z_next];
+            for j in 0..m {
+                preds.push(column(&hard_pred, j));
+                outcomes.push(column(&hard, j));
+            }
+            info_nce_every_pull(preds, z, outcomes, b.mask, sim)
+        }
+        _ => {
+            let hard = z_all.slice([2 * n..2 * n + hard_rows, 0..k]);
+            info_nce_with_hard(pred, z, z_next, hard, b.mask, sim)
+        }
     };
     let value = loss.clone().into_scalar::<f32>() as f64;
     let grads = GradientsParams::from_grads(loss.backward(), &cfm);
