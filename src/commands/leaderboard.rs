@@ -14,7 +14,8 @@ use drape_bench::leaderboard;
   drape leaderboard out/short --against mpc:8 --out out/short/leaderboard
   drape leaderboard out/new-models --against-run out/old-models --out out/new-models/leaderboard
 Each folder is a `drape bench --out` folder (all its *.jsonl files are read) or a results file.
-A trial found in several places is counted once.")]
+A trial found in several places is counted once; the same trial with two different records
+(runs with other models, say) is refused: give each run its own folder and use --against-run.")]
 pub struct LeaderboardArgs {
     /// Results folders or files.
     #[arg(required = true)]

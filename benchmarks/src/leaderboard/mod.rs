@@ -127,7 +127,9 @@ pub struct Leaderboard {
 }
 
 /// Reads every `*.jsonl` (or gzipped `*.jsonl.gz`) file in `dirs` (or the files themselves)
-/// and merges them: the first record of each trial key wins.
+/// and merges them: a trial found in several files (a resumed run, a shard copied twice)
+/// counts once. Two records of one trial key with different outcomes come from different
+/// runs (other models, other code) and are an error naming both files, never a silent pick.
 pub fn load(dirs: &[PathBuf]) -> Result<(Vec<TrialRecord>, usize)> {
     let mut files = Vec::new();
     for d in dirs {
@@ -155,19 +157,40 @@ pub fn load(dirs: &[PathBuf]) -> Result<(Vec<TrialRecord>, usize)> {
         found.sort();
         files.extend(found);
     }
-    let mut seen: BTreeMap<TrialKey, TrialRecord> = BTreeMap::new();
+    let mut seen: BTreeMap<TrialKey, (TrialRecord, &Path)> = BTreeMap::new();
     let mut duplicates = 0;
     for f in &files {
         for r in read_records(f)? {
             match seen.entry(r.key()) {
-                std::collections::btree_map::Entry::Occupied(_) => duplicates += 1,
+                std::collections::btree_map::Entry::Occupied(first) => {
+                    let (kept, from) = first.get();
+                    if !kept.outcome_eq(&r) {
+                        return Err(conflict(kept, &r, from, f));
+                    }
+                    duplicates += 1;
+                }
                 std::collections::btree_map::Entry::Vacant(slot) => {
-                    slot.insert(r);
+                    slot.insert((r, f.as_path()));
                 }
             }
         }
     }
-    Ok((seen.into_values().collect(), duplicates))
+    Ok((seen.into_values().map(|(r, _)| r).collect(), duplicates))
+}
+
+/// The error for one trial recorded twice with different outcomes.
+fn conflict(kept: &TrialRecord, other: &TrialRecord, first: &Path, second: &Path) -> BenchError {
+    BenchError::Usage(format!(
+        "{} and {} both hold trial {} of {} on {} (suite {}) but the records differ (final IoU {:.4} and {:.4}): they come from different runs, e.g. with other models; keep each run in its own folder and compare them with `drape leaderboard RUN --against-run OTHER`",
+        first.display(),
+        second.display(),
+        kept.trial,
+        kept.agent,
+        kept.task,
+        kept.suite,
+        kept.final_iou,
+        other.final_iou
+    ))
 }
 
 /// The trials of each (task, cell) and agent: what one board's entries, and one paired
@@ -389,6 +412,42 @@ pub(super) mod tests {
             timing: Timing::default(),
             provenance: Provenance::default(),
         }
+    }
+
+    #[test]
+    fn merging_counts_a_repeated_trial_once_and_refuses_two_outcomes_of_one_trial() {
+        let dir =
+            std::env::temp_dir().join(format!("drape-leaderboard-merge-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let write = |name: &str, records: &[TrialRecord]| {
+            let lines: Vec<String> = records
+                .iter()
+                .map(|r| serde_json::to_string(r).unwrap())
+                .collect();
+            let path = dir.join(name);
+            std::fs::write(&path, lines.join("\n") + "\n").unwrap();
+            path
+        };
+        let mut resumed = record("mpc:8", 0, 0.5, 0.6, None);
+        resumed.timing.trial_s = 9.0; // timing and provenance are not the outcome
+        let a = write("a.jsonl", &[record("mpc:8", 0, 0.5, 0.6, None)]);
+        let b = write("b.jsonl", &[resumed, record("mpc:8", 1, 0.5, 0.7, None)]);
+        let (records, duplicates) = load(&[a.clone(), b]).unwrap();
+        assert_eq!((records.len(), duplicates), (2, 1));
+
+        // the same trial with another outcome: another run, never merged silently
+        let other = write("other-models.jsonl", &[record("mpc:8", 0, 0.5, 0.9, None)]);
+        let err = load(&[a, other]).unwrap_err().to_string();
+        assert!(
+            err.contains("a.jsonl")
+                && err.contains("other-models.jsonl")
+                && err.contains("trial 0 of mpc:8")
+                && err.contains("0.6000 and 0.9000")
+                && err.contains("--against-run"),
+            "{err}"
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]
