@@ -44,6 +44,9 @@ pub enum Command {
     CollectMerge(commands::collect::MergeArgs),
     /// Train a contrastive forward model on a collected dataset (checkpointed; resumable).
     Train(commands::train::TrainArgs),
+    /// Train a goal critic for a trained model: a learned planning cost that predicts the IoU
+    /// of a pull's outcome with the goal (planners use it with /cost=critic).
+    Critic(commands::critic::CriticArgs),
     /// Print trained models' held-out metrics on a dataset, and their planning diagnostics
     /// (do they rank simulated candidate pulls like the simulator?).
     EvalModel(commands::eval_model::EvalModelArgs),
@@ -104,6 +107,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Collect(a) => commands::collect::run(&a)?,
         Command::CollectMerge(a) => commands::collect::merge_parts(&a)?,
         Command::Train(a) => commands::train::run(&a)?,
+        Command::Critic(a) => commands::critic::run(&a)?,
         Command::EvalModel(a) => commands::eval_model::run(&a)?,
         Command::Bench(a) => commands::bench::run(&a)?,
         Command::Leaderboard(a) => commands::leaderboard::run(&a)?,

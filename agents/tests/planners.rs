@@ -525,3 +525,57 @@ fn small_candidate_pulls_make_the_fine_correction_uniform_ones_hold_on() {
     let err = agent(2.0).err().unwrap().to_string();
     assert!(err.contains("between 0 and 1"), "{err}");
 }
+
+/// The centroid dynamics with a planning cost of its own: the squared distance of the
+/// prediction to a fixed point, whatever the goal (as a goal critic overrides ‖ẑ′ − z_g‖²).
+struct CostedCentroid {
+    target: [f32; 2],
+}
+
+impl LatentModel for CostedCentroid {
+    fn latent_size(&self) -> usize {
+        2
+    }
+    fn label(&self) -> String {
+        "centroid+cost".into()
+    }
+    fn encode(&self, obs: &[&Observation]) -> Result<Vec<f32>> {
+        Centroid { scale: 1.0 }.encode(obs)
+    }
+    fn predict(&self, z: &[f32], actions: &[[f32; 6]]) -> Vec<f32> {
+        Centroid { scale: 1.0 }.predict(z, actions)
+    }
+    fn cost(&self, z: &[f32], next: &[f32], actions: &[[f32; 6]], _goal: &[f32]) -> Vec<f32> {
+        assert_eq!(z.len(), next.len(), "one start latent per candidate");
+        assert_eq!(next.len(), 2 * actions.len());
+        next.chunks(2)
+            .map(|n| squared_distance(n, &self.target))
+            .collect()
+    }
+    fn has_critic(&self) -> bool {
+        true
+    }
+}
+
+#[test]
+fn the_planner_orders_candidates_and_the_hold_by_the_models_own_cost() {
+    let (obs, goal, elsewhere) = (blob(20, 20), blob(30, 36), blob(30, 28));
+    let target = centroid(&elsewhere);
+    let model = CostedCentroid { target };
+    let mut agent = MpcAgent::new(Box::new(model), MpcConfig::default()).unwrap();
+    agent.reset(&context(goal.clone())).unwrap();
+    // it heads for the cost's optimum, not the goal's latent
+    let d = agent.act(&obs).unwrap();
+    let [dv, du] = optimal(&obs, &elsewhere);
+    assert!(
+        (d.action.0[3] - dv).abs() < 0.1 && (d.action.0[4] - du).abs() < 0.1,
+        "{:?} vs the cost's optimum ({dv}, {du})",
+        d.action
+    );
+    assert!(d.trace.cost.unwrap() < 0.01);
+    // and holds there, though the goal is elsewhere: the hold is scored by the same cost
+    let d = agent.act(&elsewhere).unwrap();
+    assert!(d.trace.stay, "{:?}", d.trace);
+    assert_eq!(d.trace.hold_cost, Some(0.0));
+    assert!(d.trace.distance.unwrap() > 0.05, "the goal is not reached");
+}

@@ -1,7 +1,7 @@
 //! Agents as named on the command line and in result records. Every agent `drape bench` can
 //! run is one row of [`AGENTS`] (its name, what its spec takes, a line of help and the function
 //! that builds it); parsing, printing, the error messages and `drape bench --help` all read that
-//! table. A spec is `NAME[=EPS][:K,…][/zero=MODE][/hold=F][/small=S][/aim=AIM]`:
+//! table. A spec is `NAME[=EPS][:K,…][/zero=MODE][/hold=F][/small=S][/aim=AIM][/cost=COST]`:
 //!
 //! - `:K` picks the shipped model of latent size K for the task's scene (`mpc:8`), a hybrid
 //!   takes several, coarse first (`hybrid-prox:8,32`);
@@ -17,7 +17,10 @@
 //!   `mpc:8/small=0.3`;
 //! - and `/aim=AIM`, which sub-goal of a tracking task it plans for ([`Aim`]): `stage` (the
 //!   default, written without the suffix), `final`, or `ahead` (a sub-goal within one median
-//!   one-action step of the coarse model counts as reached), e.g. `mpc:8/aim=final`.
+//!   one-action step of the coarse model counts as reached), e.g. `mpc:8/aim=final`;
+//! - `/cost=COST`, what orders the candidates ([`AgentSpec::critic`]): `latent` (the default,
+//!   written without the suffix: ‖ẑ′ − z_g‖²) or `critic` (1 − the IoU the model folder's goal
+//!   critic predicts; `drape critic` trains one), e.g. `mpc:8/cost=critic`.
 //!
 //! Adding an agent: write it in `drape-agents` (one file implementing
 //! [`Agent`]), then add its row to [`AGENTS`] with a build
@@ -184,7 +187,13 @@ pub struct AgentSpec {
     /// Which sub-goal a latent planner plans for in a tracking task (`Stage` for the other
     /// agents).
     pub aim: Aim,
+    /// Whether a latent planner orders its candidates by the model folders' goal critics
+    /// (`/cost=critic`: 1 − the predicted IoU with the goal) instead of ‖ẑ′ − z_g‖².
+    pub critic: bool,
 }
+
+/// The spellings of `/cost=COST`: the default first.
+const COSTS: [&str; 2] = ["latent", "critic"];
 
 /// Every agent spelling, for messages: `random, mpc:K, … or oracle (…/zero=…)`.
 pub fn agent_spellings() -> String {
@@ -193,11 +202,12 @@ pub fn agent_spellings() -> String {
     let planners: Vec<&str> = AGENTS.iter().filter(|a| a.zero).map(|a| a.name).collect();
     let modes: Vec<&str> = ZeroAction::ALL.iter().map(|z| z.name()).collect();
     format!(
-        "{} or {last} (the latent planners {} take /zero={}, /hold=F, /small=S and /aim={})",
+        "{} or {last} (the latent planners {} take /zero={}, /hold=F, /small=S, /aim={} and /cost={})",
         rest.join(", "),
         planners.join(", "),
         modes.join("|"),
-        Aim::ALL.map(Aim::name).join("|")
+        Aim::ALL.map(Aim::name).join("|"),
+        COSTS.join("|")
     )
 }
 
@@ -209,7 +219,9 @@ pub fn agents_help() -> String {
         out.push_str(&format!("  {:width$}  {}\n", a.usage, a.help));
     }
     out.push_str(
-        "The latent planners take /zero=MODE, how the zero action (leave the object alone) is scored: exact (default: the\nhold with the exact latent), model (the thesis: {0}^6 through the forward model), relative (every prediction as\nz + f(z,u) - f(z,0)), e.g. mpc:8/zero=model. They also take /hold=F: pull only when a pull's predicted cost beats\nthe hold's by more than F median one-action steps of the model (latent_scale.json; default 0), e.g. mpc:8/hold=1,\nand /small=S: draw a share S (0 to 1) of the candidate pulls a tenth as long, so fine corrections are proposed\n(default 0: every pull uniform, as the thesis), e.g. mpc:8/small=0.3, and /aim=AIM, the sub-goal a tracking task's\nplanner aims at: stage (default: the one the task schedules, the thesis), final (the last sub-goal from the first\nstep) or ahead (the scheduled one, or a later one once the latent is within one median one-action step of it),\ne.g. mpc:8/aim=ahead. Options combine: mpc:8/hold=1/small=0.3.",
+        "The latent planners take /zero=MODE, how the zero action (leave the object alone) is scored: exact (default: the\nhold with the exact latent), model (the thesis: {0}^6 through the forward model), relative (every prediction as\nz + f(z,u) - f(z,0)), e.g. mpc:8/zero=model. They also take /hold=F: pull only when a pull's predicted cost beats\nthe hold's by more than F median one-action steps of the model (latent_scale.json; default 0), e.g. mpc:8/hold=1,\nand /small=S: draw a share S (0 to 1) of the candidate pulls a tenth as long, so fine corrections are proposed\n(default 0: every pull uniform, as the thesis), e.g. mpc:8/small=0.3, and /aim=AIM, the sub-goal a tracking task's\nplanner aims at: stage (default: the one the task schedules, the thesis), final (the last sub-goal from the first\nstep) or ahead (the scheduled one, or a later one once the latent is within one median one-action step of it),\ne.g. mpc:8/aim=ahead, and /cost=COST, what orders the candidates: latent (default: the squared latent distance of the
+prediction to the goal) or critic (1 - the IoU with the goal predicted by the model folder's goal critic, critic.bpk,
+made by drape critic), e.g. mpc:8/cost=critic. Options combine: mpc:8/hold=1/small=0.3.",
     );
     out
 }
@@ -224,6 +236,7 @@ impl std::str::FromStr for AgentSpec {
         let mut options = text.split('/');
         let spec_text = options.next().unwrap_or_default();
         let (mut zero, mut hold, mut small, mut aim) = (None, None, None, None);
+        let mut critic = None;
         for option in options {
             match option.split_once('=') {
                 Some(("zero", mode)) if zero.is_none() => {
@@ -251,9 +264,21 @@ impl std::str::FromStr for AgentSpec {
                 Some(("aim", target)) if aim.is_none() => {
                     aim = Some(target.parse::<Aim>().map_err(|e| bad(&e.to_string()))?);
                 }
+                Some(("cost", cost)) if critic.is_none() => {
+                    critic = Some(match cost {
+                        "latent" => false,
+                        "critic" => true,
+                        _ => {
+                            return Err(bad(&format!(
+                                "/cost={cost} is not a cost; use /cost={}",
+                                COSTS.join(" or /cost=")
+                            )));
+                        }
+                    });
+                }
                 _ => {
                     return Err(bad(&format!(
-                        "'/{option}' is not an option (each once: /zero=MODE, /hold=F, /small=S, /aim=AIM)"
+                        "'/{option}' is not an option (each once: /zero=MODE, /hold=F, /small=S, /aim=AIM, /cost=COST)"
                     )));
                 }
             }
@@ -287,9 +312,15 @@ impl std::str::FromStr for AgentSpec {
         if epsilon.is_some() && !kind.epsilon {
             return Err(bad(&format!("{name} takes no =EPS")));
         }
-        if (zero.is_some() || hold.is_some() || small.is_some() || aim.is_some()) && !kind.zero {
+        let any_option = zero.is_some() || hold.is_some() || small.is_some() || aim.is_some();
+        if (any_option || critic.is_some()) && !kind.zero {
             return Err(bad(
-                "only the latent planners (mpc, cem, hybrid-…) take /zero=MODE, /hold=F, /small=S and /aim=AIM",
+                "only the latent planners (mpc, cem, hybrid-…) take /zero=MODE, /hold=F, /small=S, /aim=AIM and /cost=COST",
+            ));
+        }
+        if critic == Some(true) && hold.is_some_and(|h| h > 0.0) {
+            return Err(bad(
+                "/hold=F is a margin in median one-action latent steps and /cost=critic scores in IoU; use one of them",
             ));
         }
         let ks = match (kind.models, ks) {
@@ -317,6 +348,7 @@ impl std::str::FromStr for AgentSpec {
             hold: hold.unwrap_or(0.0),
             small: small.unwrap_or(0.0),
             aim: aim.unwrap_or_default(),
+            critic: critic.unwrap_or(false),
         })
     }
 }
@@ -343,6 +375,9 @@ impl fmt::Display for AgentSpec {
         }
         if self.aim != Aim::Stage {
             write!(f, "/aim={}", self.aim)?;
+        }
+        if self.critic {
+            write!(f, "/cost={}", COSTS[1])?;
         }
         Ok(())
     }
@@ -422,7 +457,11 @@ impl AgentSpec {
         context: &AgentContext,
     ) -> Result<Box<dyn LatentModel>> {
         let dir = find_model(&context.models, task.task.scene, k)?;
-        Ok(Box::new(CfmLatent::load(&dir)?))
+        Ok(Box::new(if self.critic {
+            CfmLatent::load_with_critic(&dir)?
+        } else {
+            CfmLatent::load(&dir)?
+        }))
     }
 }
 
@@ -606,6 +645,8 @@ mod tests {
             "mpc:8/aim=final",
             "hybrid-prox:8,16/small=0.3/aim=final",
             "cem:8/aim=ahead",
+            "mpc:8/cost=critic",
+            "hybrid-prox:8,16/small=0.3/cost=critic",
         ] {
             let spec: AgentSpec = text.parse().unwrap();
             assert_eq!(spec.to_string(), text);
@@ -652,6 +693,16 @@ mod tests {
             "mpc:8/aim=stage".parse::<AgentSpec>().unwrap().to_string(),
             "mpc:8"
         );
+        let scored: AgentSpec = "mpc:8/cost=critic/small=0.3".parse().unwrap();
+        assert!(scored.critic);
+        assert_eq!(scored.to_string(), "mpc:8/small=0.3/cost=critic");
+        assert_eq!(
+            "mpc:8/cost=latent"
+                .parse::<AgentSpec>()
+                .unwrap()
+                .to_string(),
+            "mpc:8"
+        );
     }
 
     #[test]
@@ -679,6 +730,10 @@ mod tests {
             "random/aim=final",
             "mpc:8/aim=final/aim=stage",
             "mpc:8/greedy=1",
+            "mpc:8/cost=iou",
+            "random/cost=critic",
+            "mpc:8/cost=critic/hold=1",
+            "mpc:8/cost=critic/cost=latent",
             "latent-cem",
             "mpc=3:8",
             "true-cem:8",

@@ -30,8 +30,14 @@ pub fn upper_layer_share(flat: &Observation, folded: &Observation, margin: f32) 
 /// Intersection over union of two binary masks of the same shape; 1 when both are empty.
 pub fn iou(a: &Array2<u8>, b: &Array2<u8>) -> f64 {
     assert_eq!(a.dim(), b.dim(), "masks must have the same shape");
+    iou_of(a, b)
+}
+
+/// [`iou`] of two masks given as their pixels in the same order (nonzero = object), e.g. rows
+/// of a dataset's mask array; 1 when both are empty.
+pub fn iou_of<'a>(a: impl IntoIterator<Item = &'a u8>, b: impl IntoIterator<Item = &'a u8>) -> f64 {
     let (mut inter, mut union) = (0usize, 0usize);
-    for (&x, &y) in a.iter().zip(b) {
+    for (&x, &y) in a.into_iter().zip(b) {
         let (x, y) = (x != 0, y != 0);
         inter += usize::from(x && y);
         union += usize::from(x || y);

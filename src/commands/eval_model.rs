@@ -10,6 +10,7 @@ use drape_agents::diagnostics::{
     Correlation, PlanSet, PlanSetConfig, PlanningReport, TaskReport, planning_report,
 };
 use drape_agents::train::checkpoint::training_data;
+use drape_agents::train::critic::CRITIC_REPORT_FILE;
 use drape_agents::train::{DeviceKind, EvalReport, Metrics, eval_model};
 use drape_envs::EnvConfig;
 use drape_envs::scenes::Dynamics;
@@ -30,7 +31,8 @@ task (resets and a few random pulls later), M candidate pulls are drawn as the p
 from the exact saved state; the report says how the model's cost ‖f(z,u) − z_g‖² ranks them against the true
 outcome (Spearman, in the latent and as 1 − IoU), how often its best candidate is in the true top 10 %, whether
 it beats predicting \"no change\", and its top-1 with the actions shuffled. One simulated set serves every model
-given, so pass all models of a scene at once (cloth: about 2 pulls per second).")]
+given, so pass all models of a scene at once (cloth: about 2 pulls per second). A folder with a goal critic
+(critic.bpk, made by `drape critic`) is reported twice: ordered by ‖f(z,u) − z_g‖², then by its critic.")]
 pub struct EvalModelArgs {
     /// Checkpoint folders made by `drape train` (one or more).
     #[arg(long, required = true, num_args = 1..)]
@@ -78,6 +80,9 @@ struct ModelReport {
     #[serde(flatten)]
     held_out: Option<EvalReport>,
     planning: Option<PlanningReport>,
+    /// The same diagnostics with the folder's goal critic ordering the candidates.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    planning_with_critic: Option<PlanningReport>,
 }
 
 /// Prints metrics as aligned lines.
@@ -175,6 +180,41 @@ fn print_task(r: &TaskReport) {
     );
 }
 
+/// The planning diagnostics of `model` on `tasks`, simulating each task's plan set once.
+fn plan(
+    model: &CfmLatent,
+    tasks: &[String],
+    args: &EvalModelArgs,
+    sets: &mut BTreeMap<String, PlanSet>,
+) -> Result<PlanningReport> {
+    let env_config = EnvConfig {
+        image_size: model.model_config().image_size,
+        ..EnvConfig::default()
+    };
+    let mut task_reports = Vec::new();
+    for task in tasks {
+        if !sets.contains_key(task) {
+            println!("  simulating the plan set of {task}");
+            let config = PlanSetConfig {
+                task: task.clone(),
+                states: args.plan_states,
+                candidates: args.plan_candidates,
+                seed: args.plan_seed,
+            };
+            let bar = Bar::new();
+            sets.insert(task.clone(), PlanSet::simulate(&config, &env_config, &bar)?);
+        }
+        let report = planning_report(model, &sets[task])?;
+        print_task(&report);
+        task_reports.push(report);
+    }
+    Ok(PlanningReport {
+        model: model.label(),
+        k: model.latent_size(),
+        tasks: task_reports,
+    })
+}
+
 /// Evaluates and prints.
 pub fn run(args: &EvalModelArgs) -> Result<()> {
     if args.data.is_none() && args.plan_states == 0 {
@@ -222,41 +262,25 @@ pub fn run(args: &EvalModelArgs) -> Result<()> {
             }
             None => None,
         };
-        let planning = if tasks.is_empty() {
-            None
+        let (planning, planning_with_critic) = if tasks.is_empty() {
+            (None, None)
         } else {
             let model = CfmLatent::load_on(dir, args.device.device()?)?;
-            let env_config = EnvConfig {
-                image_size: model.model_config().image_size,
-                ..EnvConfig::default()
+            let planning = plan(&model, tasks, args, &mut sets)?;
+            let with_critic = if dir.join(CRITIC_REPORT_FILE).exists() {
+                println!("  with its goal critic ordering the candidates ({CRITIC_REPORT_FILE}):");
+                let model = CfmLatent::load_with_critic_on(dir, args.device.device()?)?;
+                Some(plan(&model, tasks, args, &mut sets)?)
+            } else {
+                None
             };
-            let mut task_reports = Vec::new();
-            for task in tasks {
-                if !sets.contains_key(task) {
-                    println!("  simulating the plan set of {task}");
-                    let config = PlanSetConfig {
-                        task: task.clone(),
-                        states: args.plan_states,
-                        candidates: args.plan_candidates,
-                        seed: args.plan_seed,
-                    };
-                    let bar = Bar::new();
-                    sets.insert(task.clone(), PlanSet::simulate(&config, &env_config, &bar)?);
-                }
-                let report = planning_report(&model, &sets[task])?;
-                print_task(&report);
-                task_reports.push(report);
-            }
-            Some(PlanningReport {
-                model: model.label(),
-                k: model.latent_size(),
-                tasks: task_reports,
-            })
+            (Some(planning), with_critic)
         };
         reports.push(ModelReport {
             model: dir.clone(),
             held_out,
             planning,
+            planning_with_critic,
         });
     }
     if let Some(p) = &args.json {

@@ -2,6 +2,7 @@
 
 pub mod bench;
 pub mod collect;
+pub mod critic;
 pub mod envs;
 pub mod eval_model;
 pub mod leaderboard;

@@ -9,8 +9,9 @@ use burn::tensor::{Device, Tensor, TensorData};
 use drape_envs::Observation;
 
 use super::error::{AgentError, Result};
-use crate::model::{Cfm, Frame, ModelConfig, actions_to_tensor, frames_to_tensor};
-use crate::train::TrainedModel;
+use super::trace::squared_distance;
+use crate::model::{Cfm, Critic, Frame, ModelConfig, actions_to_tensor, frames_to_tensor};
+use crate::train::{TrainedModel, load_critic};
 
 /// An encoder and a forward model over latents of size k, evaluated in batches.
 pub trait LatentModel: Send {
@@ -26,12 +27,27 @@ pub trait LatentModel: Send {
     /// Predicts next latents for `B` latents (`z`: `B × k`, row-major) and `B` actions:
     /// `B × k` values.
     fn predict(&self, z: &[f32], actions: &[[f32; 6]]) -> Vec<f32>;
+
+    /// The planning cost (lower is better) of `B` candidates towards the goal latent `goal`:
+    /// `z` are the latents the candidates' last actions start from, `next` the predicted
+    /// latents they end at (both `B × k`) and `actions` those last actions. The default is the
+    /// planners' ‖ẑ′ − z_g‖²; a model with a goal critic returns 1 − its predicted IoU.
+    fn cost(&self, z: &[f32], next: &[f32], actions: &[[f32; 6]], goal: &[f32]) -> Vec<f32> {
+        let _ = (z, actions);
+        latent_cost(next, goal, self.latent_size())
+    }
+
+    /// Whether [`cost`](Self::cost) comes from a learned goal critic.
+    fn has_critic(&self) -> bool {
+        false
+    }
 }
 
 /// A trained contrastive forward model on burn's CPU backend (or any burn device).
 #[derive(Debug)]
 pub struct CfmLatent {
     cfm: Cfm,
+    critic: Option<Critic>,
     config: ModelConfig,
     device: Device,
     label: String,
@@ -53,10 +69,26 @@ impl CfmLatent {
         Ok(Self::new(model.cfm, model.config.model, device, label))
     }
 
+    /// Loads the checkpoint folder `dir` with its goal critic (`critic.bpk`, made by `drape
+    /// critic`) onto the CPU: planning then scores candidates by 1 − the critic's predicted
+    /// IoU, and the label gets `+critic`.
+    pub fn load_with_critic(dir: &Path) -> Result<Self> {
+        Self::load_with_critic_on(dir, Device::flex())
+    }
+
+    /// [`load_with_critic`](Self::load_with_critic) onto `device`.
+    pub fn load_with_critic_on(dir: &Path, device: Device) -> Result<Self> {
+        let mut model = Self::load_on(dir, device.clone())?;
+        model.critic = Some(load_critic(dir, &device)?);
+        model.label.push_str("+critic");
+        Ok(model)
+    }
+
     /// A model from its parts (e.g. freshly initialised, for timing).
     pub fn new(cfm: Cfm, config: ModelConfig, device: Device, label: impl Into<String>) -> Self {
         Self {
             cfm,
+            critic: None,
             config,
             device,
             label: label.into(),
@@ -106,6 +138,30 @@ impl LatentModel for CfmLatent {
         let u = actions_to_tensor(&rows, &self.device);
         to_vec(self.cfm.transition.forward(z, u))
     }
+
+    fn cost(&self, z: &[f32], next: &[f32], actions: &[[f32; 6]], goal: &[f32]) -> Vec<f32> {
+        let Some(critic) = &self.critic else {
+            return latent_cost(next, goal, self.latent_size());
+        };
+        let (b, k) = (actions.len(), self.latent_size());
+        let rows = |v: Vec<f32>| Tensor::from_data(TensorData::new(v, [b, k]), &self.device);
+        let refs: Vec<&[f32]> = actions.iter().map(|a| a.as_slice()).collect();
+        let iou = critic.forward(
+            rows(z.to_vec()),
+            rows(next.to_vec()),
+            actions_to_tensor(&refs, &self.device),
+            rows(goal.repeat(b)),
+        );
+        let iou: Vec<f32> = iou
+            .into_data()
+            .try_to_vec::<f32>()
+            .expect("the models compute in f32");
+        iou.into_iter().map(|i| 1.0 - i).collect()
+    }
+
+    fn has_critic(&self) -> bool {
+        self.critic.is_some()
+    }
 }
 
 impl CfmLatent {
@@ -115,6 +171,11 @@ impl CfmLatent {
             reason,
         }
     }
+}
+
+/// ‖ẑ′ − z_g‖² of every row of `next` (rows of `k`).
+fn latent_cost(next: &[f32], goal: &[f32], k: usize) -> Vec<f32> {
+    next.chunks(k).map(|n| squared_distance(n, goal)).collect()
 }
 
 fn to_vec(t: Tensor<2>) -> Vec<f32> {

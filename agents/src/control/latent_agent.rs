@@ -232,18 +232,21 @@ impl LatentAgent {
         let best = search(&self.search, &picks, &mut ep.rng, |actions| {
             let n = actions.len() / h;
             let mut zs: Vec<f32> = z.iter().copied().cycle().take(n * k).collect();
+            let mut from = zs.clone();
+            let mut last = Vec::new();
             for d in 0..h {
-                let step: Vec<[f32; 6]> = (0..n).map(|i| actions[i * h + d]).collect();
-                zs = predict(model.as_ref(), zero, &zs, &step);
+                last = (0..n).map(|i| actions[i * h + d]).collect();
+                let next = predict(model.as_ref(), zero, &zs, &last);
+                from = std::mem::replace(&mut zs, next);
             }
-            Ok(zs.chunks(k).map(|zn| squared_distance(zn, goal)).collect())
+            Ok(model.cost(&from, &zs, &last, goal))
         })?;
         let hold_prediction = match zero {
             ZeroAction::Exact | ZeroAction::Relative => z.clone(),
             ZeroAction::Model => model.predict(&z, &[ZERO_ACTION]),
         };
         let stay_cost = squared_distance(&z, goal);
-        let hold_cost = squared_distance(&hold_prediction, goal);
+        let hold_cost = model.cost(&z, &hold_prediction, &[ZERO_ACTION], goal)[0];
         let margin = self.hold_margin[active];
         let no_op = picks.no_op().filter(|_| hold_cost <= best.cost + margin);
         let (action, predicted, cost) = match no_op {

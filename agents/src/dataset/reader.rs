@@ -23,9 +23,10 @@ pub struct Dataset {
     /// `[trajectories, traj_len, 6]` pick-pull actions.
     actions: Vec<f32>,
     /// `[trajectories, traj_len, hard_negatives, size, size, 3]` colour frames of the hard
-    /// negatives (empty without them); depth and actions alike.
+    /// negatives (empty without them); depth, masks and actions alike.
     neg_rgb: Vec<u8>,
     neg_depth: Vec<f32>,
+    neg_mask: Vec<u8>,
     neg_actions: Vec<f32>,
 }
 
@@ -64,6 +65,7 @@ impl Dataset {
             actions: Vec::with_capacity(manifest.trajectories * c.traj_len * 6),
             neg_rgb: Vec::new(),
             neg_depth: Vec::new(),
+            neg_mask: Vec::new(),
             neg_actions: Vec::new(),
             manifest: manifest.clone(),
         };
@@ -107,6 +109,11 @@ impl Dataset {
                     read_checked(dir, shard, "neg_depth", c, 0)?
                         .to_f32()
                         .unwrap_or_default(),
+                );
+                ds.neg_mask.extend_from_slice(
+                    read_checked(dir, shard, "neg_mask", c, 0)?
+                        .as_u8()
+                        .unwrap_or(&[]),
                 );
                 ds.neg_actions.extend(
                     read_checked(dir, shard, "neg_actions", c, 0)?
@@ -186,6 +193,13 @@ impl Dataset {
         let n = self.image_size() * self.image_size();
         let i = self.negative_index(traj, t, j) * n;
         &self.neg_depth[i..i + n]
+    }
+
+    /// Object mask of hard negative `j` of action `t` of trajectory `traj`.
+    pub fn negative_mask(&self, traj: usize, t: usize, j: usize) -> &[u8] {
+        let n = self.image_size() * self.image_size();
+        let i = self.negative_index(traj, t, j) * n;
+        &self.neg_mask[i..i + n]
     }
 
     /// The action of hard negative `j` of action `t` of trajectory `traj`.

@@ -6,8 +6,9 @@ use super::plan_set::PlanSet;
 use super::rank::{Correlation, spearman};
 use crate::control::{LatentModel, Result, squared_distance};
 
-/// How well one model plans on one task's plan set. Costs: the model's ‖f(z, u) − z_g‖², the
-/// true outcome's ‖g(o′) − z_g‖² ("latent") and 1 − IoU(o′, goal) ("IoU").
+/// How well one model plans on one task's plan set. Costs: the model's planning cost
+/// ([`LatentModel::cost`]: ‖f(z, u) − z_g‖², or 1 − its goal critic's predicted IoU), the true
+/// outcome's ‖g(o′) − z_g‖² ("latent") and 1 − IoU(o′, goal) ("IoU").
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TaskReport {
     /// The task id.
@@ -110,10 +111,12 @@ pub fn planning_report(model: &dyn LatentModel, set: &PlanSet) -> Result<TaskRep
         let zg = model.encode(&[&s.goal])?;
         let refs: Vec<_> = s.outcomes.iter().collect();
         let next = model.encode(&refs)?;
-        let pred = model.predict(&z.repeat(m), &s.actions);
-        let model_cost: Vec<f64> = pred
-            .chunks(k)
-            .map(|p| f64::from(squared_distance(p, &zg)))
+        let from = z.repeat(m);
+        let pred = model.predict(&from, &s.actions);
+        let model_cost: Vec<f64> = model
+            .cost(&from, &pred, &s.actions, &zg)
+            .into_iter()
+            .map(f64::from)
             .collect();
         let latent_cost: Vec<f64> = next
             .chunks(k)

@@ -1,5 +1,6 @@
 //! The contrastive forward model (CFM): encoder g ([`Encoder`]), forward model f
-//! ([`Transition`]), decoder ([`Decoder`]) and the InfoNCE loss ([`loss`]).
+//! ([`Transition`]), decoder ([`Decoder`]), the InfoNCE loss ([`loss`]) and the goal critic, a
+//! learned planning cost ([`Critic`]).
 //!
 //! ```no_run
 //! use burn::tensor::Device;
@@ -12,6 +13,7 @@
 //! ```
 
 pub mod config;
+pub mod critic;
 pub mod decoder;
 pub mod encoder;
 pub mod error;
@@ -23,6 +25,7 @@ use burn::module::Module;
 use burn::tensor::Device;
 
 pub use config::{Channels, ModelConfig, Similarity, TransitionKind};
+pub use critic::{Critic, CriticConfig};
 pub use decoder::Decoder;
 pub use encoder::Encoder;
 pub use error::ModelError;

@@ -1,0 +1,408 @@
+//! `drape critic`: trains a goal critic ([`Critic`]) on a trained model's frozen encoder and
+//! forward model, and measures on the held-out split whether it orders the pulls from a state
+//! better than the planners' latent cost ‖ẑ′ − z_g‖².
+//!
+//! A training example is a state of the training split with its candidates (holding still,
+//! the recorded pull, the hard negatives; [`CandidateTable`]) and a goal frame of the split,
+//! drawn as the tasks' goals come: a third from the flattest tenth of the frames (the flat
+//! goals of SmoothCloth and FlattenRope), a third from the state's own trajectory (a goal a
+//! few pulls away, as a tracking task's next sub-goal) and a third from any frame (a random
+//! configuration, as RandomCloth's). The target of each candidate is the IoU of its outcome's mask with
+//! the goal's. The loss is the squared error of the predicted IoU plus `rank_weight` times the
+//! squared error of its deviation from the state's mean — the part that orders one state's
+//! pulls, which is all an argmin over candidates uses.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use burn::module::Module;
+use burn::optim::{AdamConfig, GradientsParams};
+use burn::tensor::{Device, Tensor, TensorData};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use super::TrainedModel;
+use super::checkpoint::{read_json, save_module, write_json};
+use super::critic_data::CandidateTable;
+use super::device::DeviceKind;
+use super::error::TrainError;
+use crate::dataset::Dataset;
+use crate::diagnostics::spearman;
+use crate::model::{Critic, CriticConfig, actions_to_tensor};
+use crate::progress::Progress;
+
+/// The critic's weights in a model folder.
+pub const CRITIC_FILE: &str = "critic.bpk";
+/// Its settings and held-out report in a model folder.
+pub const CRITIC_REPORT_FILE: &str = "critic.json";
+
+/// Settings of a critic run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CriticTrainConfig {
+    /// Hidden width of the critic.
+    pub hidden: usize,
+    /// Adam steps.
+    pub steps: usize,
+    /// (state, goal) examples per step.
+    pub batch_size: usize,
+    /// Adam learning rate.
+    pub lr: f64,
+    /// Weight of the within-state term of the loss.
+    pub rank_weight: f32,
+    /// Held-out (state, goal) examples of the report.
+    pub eval_examples: usize,
+    /// Seed of the weights, the draws and the held-out examples.
+    pub seed: u64,
+}
+
+impl Default for CriticTrainConfig {
+    fn default() -> Self {
+        Self {
+            hidden: 256,
+            steps: 4000,
+            batch_size: 128,
+            lr: 1e-3,
+            rank_weight: 4.0,
+            eval_examples: 4000,
+            seed: 0,
+        }
+    }
+}
+
+impl CriticTrainConfig {
+    /// Checks the values.
+    pub fn validate(&self) -> Result<(), TrainError> {
+        let bad = |m: &str| Err(TrainError::Config(m.into()));
+        if self.steps == 0 || self.batch_size == 0 || self.eval_examples == 0 {
+            return bad("--steps, --batch and --eval-examples must each be at least 1");
+        }
+        if !(self.lr.is_finite() && self.lr > 0.0) {
+            return bad("--lr must be a positive number");
+        }
+        if !(self.rank_weight.is_finite() && self.rank_weight >= 0.0) {
+            return bad("--rank-weight must be a number ≥ 0");
+        }
+        if self.hidden == 0 {
+            return bad("--hidden must be at least 1");
+        }
+        Ok(())
+    }
+}
+
+/// How one way of scoring candidates did on the held-out examples.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ScorerReport {
+    /// Share of examples where its best candidate is the truly best one (chance: 1 / the
+    /// candidates per state).
+    pub top1: f64,
+    /// Mean Spearman correlation of its score with the true IoU over one state's candidates.
+    pub spearman: f64,
+    /// Mean true IoU of its best candidate.
+    pub pick_iou: f64,
+    /// Share of examples where its best candidate ends strictly above holding still.
+    pub pick_beats_hold: f64,
+}
+
+/// The held-out report of a critic (`critic.json`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CriticReport {
+    /// The architecture.
+    pub critic: CriticConfig,
+    /// The run's settings.
+    pub train: CriticTrainConfig,
+    /// The dataset it was trained on.
+    pub data: PathBuf,
+    /// Candidates per state (hold, recorded pull, hard negatives).
+    pub candidates: usize,
+    /// Training states.
+    pub train_states: usize,
+    /// Held-out examples scored.
+    pub eval_examples: usize,
+    /// Mean squared error of the predicted IoU, held out.
+    pub mse: f64,
+    /// The critic's ordering.
+    pub by_critic: ScorerReport,
+    /// The planners' latent cost ‖ẑ′ − z_g‖² (the hold: ‖z − z_g‖²) on the same examples.
+    pub by_latent: ScorerReport,
+    /// Mean true IoU of holding still.
+    pub hold_iou: f64,
+    /// Mean true IoU of the best candidate (a perfect ordering).
+    pub best_iou: f64,
+    /// Wall-clock seconds of the Adam steps.
+    pub train_seconds: f64,
+}
+
+/// Trains a critic for the model in `model_dir` on `data` and writes `critic.bpk` and
+/// `critic.json` into `out` — the model folder itself, or another folder that the model's
+/// files (all but optimiser states) are first copied to, so it is a complete model folder.
+pub fn train_critic(
+    model_dir: &Path,
+    data: &Path,
+    out: &Path,
+    config: &CriticTrainConfig,
+    device: DeviceKind,
+    progress: &dyn Progress,
+) -> Result<CriticReport, TrainError> {
+    config.validate()?;
+    let ds = Dataset::load(data)?;
+    if ds.hard_negatives() == 0 {
+        return Err(TrainError::Config(format!(
+            "a critic learns to order the pulls from one state, and {} records one pull per state; collect a dataset with `drape collect --hard-negatives N` (1 to 3)",
+            data.display()
+        )));
+    }
+    let device = device.device()?;
+    let model = TrainedModel::load(model_dir, &device)?;
+    let mc = model.model_config().clone();
+    if mc.image_size != ds.image_size() {
+        return Err(TrainError::Config(format!(
+            "the model sees {0}×{0} images and {1} holds {2}×{2}; train the critic on data of the model's image size",
+            mc.image_size,
+            data.display(),
+            ds.image_size()
+        )));
+    }
+    progress.start(config.steps as u64, "critic steps");
+    let split = &ds.manifest.split;
+    let train = CandidateTable::build(&ds, &split.train, &model.cfm, &mc, &device);
+    let test = CandidateTable::build(&ds, &split.test, &model.cfm, &mc, &device);
+    if train.states.is_empty() || test.states.is_empty() {
+        return Err(TrainError::Config(format!(
+            "{} needs trajectories in both splits to train and check a critic",
+            data.display()
+        )));
+    }
+
+    let critic_config = CriticConfig {
+        k: mc.k,
+        hidden: config.hidden,
+    };
+    let ad = device.clone().autodiff();
+    ad.seed(config.seed);
+    let mut critic = Critic::new(&critic_config, &ad);
+    let mut optim = AdamConfig::new().init();
+    let mut rng = ChaCha8Rng::seed_from_u64(config.seed ^ 0x00C8_171C);
+    let started = Instant::now();
+    for _ in 0..config.steps {
+        let examples = draw(&train, config.batch_size, &mut rng);
+        let (inputs, target) = batch(&train, &ds, &examples, &ad);
+        let c = train.per_state;
+        let b = examples.len();
+        let p = forward(&critic, inputs).reshape([b, c]);
+        let y = Tensor::from_data(TensorData::new(target, [b, c]), &ad);
+        let centred = |t: Tensor<2>| t.clone() - t.mean_dim(1);
+        let err = (p.clone() - y.clone()).powi_scalar(2).mean();
+        let rank = (centred(p) - centred(y)).powi_scalar(2).mean();
+        let loss = err + rank.mul_scalar(config.rank_weight);
+        let grads = GradientsParams::from_grads(loss.backward(), &critic);
+        critic = optim.step(config.lr, critic, grads);
+        progress.advance(1);
+    }
+    let train_seconds = started.elapsed().as_secs_f64();
+    progress.finish();
+
+    let critic = critic.valid();
+    let mut eval_rng = ChaCha8Rng::seed_from_u64(config.seed ^ 0xE7A1);
+    let examples = draw(&test, config.eval_examples, &mut eval_rng);
+    let report = evaluate(&critic, &test, &ds, &examples, &device);
+    let report = CriticReport {
+        critic: critic_config,
+        train: config.clone(),
+        data: data.to_path_buf(),
+        candidates: train.per_state,
+        train_states: train.states.len(),
+        eval_examples: examples.len(),
+        train_seconds,
+        ..report
+    };
+    write_folder(model_dir, out)?;
+    save_module(&critic, &out.join(CRITIC_FILE))?;
+    write_json(&out.join(CRITIC_REPORT_FILE), &report)?;
+    Ok(report)
+}
+
+/// Loads the critic of the model folder `dir` onto `device`.
+pub fn load_critic(dir: &Path, device: &Device) -> Result<Critic, TrainError> {
+    let report_path = dir.join(CRITIC_REPORT_FILE);
+    if !report_path.exists() {
+        return Err(TrainError::Checkpoint {
+            path: report_path,
+            reason: format!(
+                "missing: {} has no goal critic; train one with `drape critic --model {} --data DATA`",
+                dir.display(),
+                dir.display()
+            ),
+        });
+    }
+    let report: CriticReport = read_json(&report_path)?;
+    report.critic.validate()?;
+    super::checkpoint::load_module(Critic::new(&report.critic, device), &dir.join(CRITIC_FILE))
+}
+
+/// `(state, goal frame)` examples, the goals drawn as the module docs say.
+fn draw(table: &CandidateTable, n: usize, rng: &mut ChaCha8Rng) -> Vec<(usize, usize)> {
+    (0..n)
+        .map(|_| {
+            let s = rng.random_range(0..table.states.len());
+            let goal = match rng.random_range(0..3) {
+                0 => table.flattest[rng.random_range(0..table.flattest.len())],
+                1 => {
+                    let first = table.states[s] - table.frames[table.states[s]].1;
+                    first + rng.random_range(0..table.traj_frames)
+                }
+                _ => rng.random_range(0..table.frames.len()),
+            };
+            (s, goal)
+        })
+        .collect()
+}
+
+/// The critic's four inputs for every candidate of `examples`, and the true IoUs.
+fn batch(
+    table: &CandidateTable,
+    ds: &Dataset,
+    examples: &[(usize, usize)],
+    device: &Device,
+) -> ([Tensor<2>; 4], Vec<f32>) {
+    let (k, c) = (table.k, table.per_state);
+    let rows = examples.len() * c;
+    let (mut z, mut next, mut goal) = (
+        Vec::with_capacity(rows * k),
+        Vec::with_capacity(rows * k),
+        Vec::with_capacity(rows * k),
+    );
+    let mut actions: Vec<&[f32]> = Vec::with_capacity(rows);
+    let mut target = Vec::with_capacity(rows);
+    for &(s, g) in examples {
+        let zs = table.latent(table.states[s]);
+        for j in 0..c {
+            z.extend_from_slice(zs);
+            next.extend_from_slice(table.predicted(s, j));
+            goal.extend_from_slice(table.latent(g));
+            actions.push(&table.actions[s * c + j]);
+        }
+        target.extend(table.true_iou(ds, s, g));
+    }
+    let t = |v: Vec<f32>| Tensor::from_data(TensorData::new(v, [rows, k]), device);
+    (
+        [t(z), t(next), actions_to_tensor(&actions, device), t(goal)],
+        target,
+    )
+}
+
+fn forward(critic: &Critic, [z, next, u, goal]: [Tensor<2>; 4]) -> Tensor<1> {
+    critic.forward(z, next, u, goal)
+}
+
+/// Scores the held-out examples with the critic and with the latent cost.
+fn evaluate(
+    critic: &Critic,
+    table: &CandidateTable,
+    ds: &Dataset,
+    examples: &[(usize, usize)],
+    device: &Device,
+) -> CriticReport {
+    let c = table.per_state;
+    let (mut se, mut hold, mut best) = (0.0, 0.0, 0.0);
+    let mut critic_scores = Tally::default();
+    let mut latent_scores = Tally::default();
+    for chunk in examples.chunks(512) {
+        let (inputs, target) = batch(table, ds, chunk, device);
+        let p: Vec<f32> = forward(critic, inputs)
+            .into_data()
+            .try_to_vec::<f32>()
+            .expect("the critic computes in f32");
+        for (e, &(s, g)) in chunk.iter().enumerate() {
+            let y = &target[e * c..(e + 1) * c];
+            let pe = &p[e * c..(e + 1) * c];
+            se += pe
+                .iter()
+                .zip(y)
+                .map(|(a, b)| f64::from(a - b).powi(2))
+                .sum::<f64>();
+            hold += f64::from(y[0]);
+            best += f64::from(y.iter().copied().fold(f32::MIN, f32::max));
+            critic_scores.add(pe, y);
+            let negated: Vec<f32> = table.latent_cost(s, g).iter().map(|l| -l).collect();
+            latent_scores.add(&negated, y);
+        }
+    }
+    let n = examples.len() as f64;
+    CriticReport {
+        critic: CriticConfig {
+            k: table.k,
+            hidden: 0,
+        },
+        train: CriticTrainConfig::default(),
+        data: PathBuf::new(),
+        candidates: c,
+        train_states: 0,
+        eval_examples: examples.len(),
+        mse: se / (n * c as f64),
+        by_critic: critic_scores.report(n),
+        by_latent: latent_scores.report(n),
+        hold_iou: hold / n,
+        best_iou: best / n,
+        train_seconds: 0.0,
+    }
+}
+
+/// Sums of one scorer's statistics over examples (a higher score is a better candidate).
+#[derive(Default)]
+struct Tally {
+    top1: f64,
+    spearman: f64,
+    pick_iou: f64,
+    beats_hold: f64,
+}
+
+impl Tally {
+    fn add(&mut self, score: &[f32], iou: &[f32]) {
+        let argmax = |x: &[f32]| {
+            (0..x.len())
+                .max_by(|&a, &b| x[a].total_cmp(&x[b]))
+                .expect("candidates")
+        };
+        let pick = argmax(score);
+        self.top1 += f64::from(u8::from(iou[pick] == iou[argmax(iou)]));
+        let wide = |x: &[f32]| x.iter().map(|v| f64::from(*v)).collect::<Vec<_>>();
+        self.spearman += spearman(&wide(score), &wide(iou)).unwrap_or(0.0);
+        self.pick_iou += f64::from(iou[pick]);
+        self.beats_hold += f64::from(u8::from(iou[pick] > iou[0]));
+    }
+
+    fn report(&self, n: f64) -> ScorerReport {
+        ScorerReport {
+            top1: self.top1 / n,
+            spearman: self.spearman / n,
+            pick_iou: self.pick_iou / n,
+            pick_beats_hold: self.beats_hold / n,
+        }
+    }
+}
+
+/// Makes `out` a model folder: the model's files copied over unless it is the model folder.
+fn write_folder(model_dir: &Path, out: &Path) -> Result<(), TrainError> {
+    let same = match (model_dir.canonicalize(), out.canonicalize()) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
+    };
+    if same {
+        return Ok(());
+    }
+    fs::create_dir_all(out).map_err(|e| TrainError::io(out, e))?;
+    let entries = fs::read_dir(model_dir).map_err(|e| TrainError::io(model_dir, e))?;
+    for entry in entries {
+        let entry = entry.map_err(|e| TrainError::io(model_dir, e))?;
+        let name = entry.file_name();
+        let keep = entry.path().is_file() && !name.to_string_lossy().starts_with("optim-");
+        if keep {
+            fs::copy(entry.path(), out.join(&name))
+                .map_err(|e| TrainError::io(&entry.path(), e))?;
+        }
+    }
+    Ok(())
+}
