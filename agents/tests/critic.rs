@@ -125,6 +125,33 @@ fn a_critic_trains_into_a_model_folder_that_plans_with_it() {
         .unwrap_err()
         .to_string();
     assert!(err.contains("drape critic --model"), "{err}");
+
+    // another model's folder as --out is refused before any work, and left as it was
+    let other = TempDir::new("critic-other");
+    let mut seeded = tiny_train_config(Channels::Rgbd, 2);
+    seeded.seed = 9;
+    train(
+        data.path(),
+        other.path(),
+        seeded,
+        DeviceKind::Cpu,
+        &NoProgress,
+    )
+    .unwrap();
+    let before = std::fs::read(other.path().join("cfm.bpk")).unwrap();
+    let err = train_critic(
+        model.path(),
+        data.path(),
+        other.path(),
+        &tiny_critic(2),
+        DeviceKind::Cpu,
+        &NoProgress,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(err.contains("holds another model"), "{err}");
+    assert_eq!(std::fs::read(other.path().join("cfm.bpk")).unwrap(), before);
+    assert!(!other.path().join(CRITIC_FILE).exists());
 }
 
 #[test]

@@ -24,7 +24,7 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use super::TrainedModel;
-use super::checkpoint::{read_json, save_module, write_json};
+use super::checkpoint::{files, read_json, save_module, write_json};
 use super::critic_data::CandidateTable;
 use super::device::DeviceKind;
 use super::error::TrainError;
@@ -113,6 +113,9 @@ pub struct CriticReport {
     pub critic: CriticConfig,
     /// The run's settings.
     pub train: CriticTrainConfig,
+    /// The model folder whose encoder and forward model it was trained on.
+    #[serde(default)]
+    pub model: PathBuf,
     /// The dataset it was trained on.
     pub data: PathBuf,
     /// Candidates per state (hold, recorded pull, hard negatives).
@@ -147,6 +150,7 @@ pub fn train_critic(
     progress: &dyn Progress,
 ) -> Result<CriticReport, TrainError> {
     config.validate()?;
+    check_out(model_dir, out)?;
     let ds = Dataset::load(data)?;
     if ds.hard_negatives() == 0 {
         return Err(TrainError::Config(format!(
@@ -211,6 +215,7 @@ pub fn train_critic(
     let report = CriticReport {
         critic: critic_config,
         train: config.clone(),
+        model: model_dir.to_path_buf(),
         data: data.to_path_buf(),
         candidates: train.per_state,
         train_states: train.states.len(),
@@ -337,6 +342,7 @@ fn evaluate(
             hidden: 0,
         },
         train: CriticTrainConfig::default(),
+        model: PathBuf::new(),
         data: PathBuf::new(),
         candidates: c,
         train_states: 0,
@@ -384,13 +390,35 @@ impl Tally {
     }
 }
 
-/// Makes `out` a model folder: the model's files copied over unless it is the model folder.
-fn write_folder(model_dir: &Path, out: &Path) -> Result<(), TrainError> {
-    let same = match (model_dir.canonicalize(), out.canonicalize()) {
+/// Whether `out` is the model folder itself.
+fn is_model_folder(model_dir: &Path, out: &Path) -> bool {
+    match (model_dir.canonicalize(), out.canonicalize()) {
         (Ok(a), Ok(b)) => a == b,
         _ => false,
-    };
-    if same {
+    }
+}
+
+/// Refuses an `out` that holds another model (checked before training, so no time is lost).
+fn check_out(model_dir: &Path, out: &Path) -> Result<(), TrainError> {
+    let theirs = out.join(files::CFM);
+    if is_model_folder(model_dir, out) || !theirs.exists() {
+        return Ok(());
+    }
+    let ours = model_dir.join(files::CFM);
+    let read = |p: &Path| fs::read(p).map_err(|e| TrainError::io(p, e));
+    if read(&theirs)? != read(&ours)? {
+        return Err(TrainError::Config(format!(
+            "{} holds another model (its cfm.bpk differs from {}'s); give a new --out folder, or leave --out out to add the critic to the model folder itself",
+            out.display(),
+            model_dir.display()
+        )));
+    }
+    Ok(())
+}
+
+/// Makes `out` a model folder: the model's files copied over unless it is the model folder.
+fn write_folder(model_dir: &Path, out: &Path) -> Result<(), TrainError> {
+    if is_model_folder(model_dir, out) {
         return Ok(());
     }
     fs::create_dir_all(out).map_err(|e| TrainError::io(out, e))?;
