@@ -1058,3 +1058,81 @@ fn leaderboard_pairs_each_agent_with_itself_in_another_run() {
     assert!(err.contains("cannot be used with"), "{err}");
     std::fs::remove_dir_all(&out).ok();
 }
+
+#[test]
+fn bench_plans_with_the_shipped_goal_critic_and_names_the_fix_where_a_folder_has_none() {
+    let dir = std::env::temp_dir().join(format!("drape-bench-critic-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let models = concat!(env!("CARGO_MANIFEST_DIR"), "/models");
+    let args = |agent: &'static str, models: &'static str| {
+        vec![
+            "bench",
+            "--suite",
+            "short",
+            "--tasks",
+            "SmoothCloth",
+            "--agents",
+            agent,
+            "--trials",
+            "1",
+            "--max-actions",
+            "2",
+            "--gifs",
+            "0",
+            "--workers",
+            "1",
+            "--models",
+            models,
+            "--out",
+        ]
+    };
+    run_ok(&args("mpc:8/cost=critic", models), &dir);
+    let text = std::fs::read_to_string(dir.join("results.jsonl")).unwrap();
+    let record: serde_json::Value = serde_json::from_str(text.lines().next().unwrap()).unwrap();
+    assert_eq!(record["agent"], "mpc:8/cost=critic");
+    assert_eq!(
+        record["agent_config"]["models"][0]["label"], "cloth-k8-c4+critic",
+        "{record}"
+    );
+    // a models folder whose model has no critic: refused with the command that makes one
+    let bare = dir.join("bare");
+    std::fs::create_dir_all(bare.join("cloth-k8-c4")).unwrap();
+    for entry in std::fs::read_dir(format!("{models}/cloth-k8-c4")).unwrap() {
+        let path = entry.unwrap().path();
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        if !name.starts_with("critic") {
+            std::fs::copy(&path, bare.join("cloth-k8-c4").join(&name)).unwrap();
+        }
+    }
+    let out = drape()
+        .args([
+            "bench",
+            "--suite",
+            "short",
+            "--tasks",
+            "SmoothCloth",
+            "--agents",
+            "mpc:8/cost=critic",
+            "--trials",
+            "1",
+            "--max-actions",
+            "1",
+            "--gifs",
+            "0",
+            "--workers",
+            "1",
+            "--models",
+        ])
+        .arg(&bare)
+        .arg("--out")
+        .arg(dir.join("bare-out"))
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("no goal critic") && err.contains("drape critic --model"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
