@@ -43,10 +43,16 @@ impl Suite {
         let pick = |default: &[&str]| agents.map_or_else(|| specs(default), <[AgentSpec]>::to_vec);
         let (description, entries) = match name {
             "quick" => (
-                "a few minutes on two cores: random vs latent MPC vs the hybrid on one rope and one cloth task",
+                "a few minutes on two cores: random vs latent MPC (with and without its goal critic) vs the hybrid on one rope and one cloth task",
                 cross(
                     &tasks("quick"),
-                    &pick(&["random", "mpc:8", "mpc:8/small=0.3", "hybrid-prox:8,32"]),
+                    &pick(&[
+                        "random",
+                        "mpc:8",
+                        "mpc:8/small=0.3",
+                        "mpc:8/small=0.3/cost=critic",
+                        "hybrid-prox:8,32",
+                    ]),
                 ),
             ),
             "short" => (
@@ -57,6 +63,8 @@ impl Suite {
                         "random",
                         "mpc:8",
                         "mpc:8/small=0.3",
+                        "mpc:8/cost=critic",
+                        "mpc:8/small=0.3/cost=critic",
                         "cem:8",
                         "hybrid-prox:8,32",
                         "hybrid-conv:8,32",
@@ -71,6 +79,7 @@ impl Suite {
                         "random",
                         "mpc:8",
                         "mpc:8/small=0.3",
+                        "mpc:8/cost=critic",
                         "mpc:32",
                         "hybrid-prox:8,32",
                         "oracle",
@@ -178,7 +187,11 @@ mod tests {
                 "{suite}"
             );
         }
-        assert!(!has("thesis", "mpc:8/small=0.3"));
+        // so does the planner with its goal critic
+        assert!(has("quick", "mpc:8/small=0.3/cost=critic"));
+        assert!(has("short", "mpc:8/cost=critic") && has("short", "mpc:8/small=0.3/cost=critic"));
+        assert!(has("tracking", "mpc:8/cost=critic"));
+        assert!(!has("thesis", "mpc:8/small=0.3") && !has("thesis", "mpc:8/cost=critic"));
         assert!(has("thesis", "hybrid-prox=8:8,32") && has("thesis", "hybrid-conv=1:8,64"));
         assert!(has("thesis", "hybrid-prox=4:32,64") && !has("thesis", "hybrid-prox:8,32"));
         let custom = Suite::named("short", Some(&specs(&["random"]))).unwrap();
