@@ -1063,30 +1063,25 @@ fn leaderboard_pairs_each_agent_with_itself_in_another_run() {
 fn bench_plans_with_the_shipped_goal_critic_and_names_the_fix_where_a_folder_has_none() {
     let dir = std::env::temp_dir().join(format!("drape-bench-critic-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
-    let models = concat!(env!("CARGO_MANIFEST_DIR"), "/models");
-    let args = |agent: &'static str, models: &'static str| {
-        vec![
-            "bench",
-            "--suite",
-            "short",
-            "--tasks",
-            "SmoothCloth",
-            "--agents",
-            agent,
-            "--trials",
-            "1",
-            "--max-actions",
-            "2",
-            "--gifs",
-            "0",
-            "--workers",
-            "1",
-            "--models",
-            models,
-            "--out",
-        ]
+    let models = std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/models"));
+    let bench = |models: &std::path::Path, out: &std::path::Path| {
+        drape()
+            .args(["bench", "--suite", "short", "--tasks", "SmoothCloth"])
+            .args(["--agents", "mpc:8/cost=critic", "--trials", "1"])
+            .args(["--max-actions", "2", "--gifs", "0", "--workers", "1"])
+            .arg("--models")
+            .arg(models)
+            .arg("--out")
+            .arg(out)
+            .output()
+            .unwrap()
     };
-    run_ok(&args("mpc:8/cost=critic", models), &dir);
+    let ran = bench(&models, &dir);
+    assert!(
+        ran.status.success(),
+        "{}",
+        String::from_utf8_lossy(&ran.stderr)
+    );
     let text = std::fs::read_to_string(dir.join("results.jsonl")).unwrap();
     let record: serde_json::Value = serde_json::from_str(text.lines().next().unwrap()).unwrap();
     assert_eq!(record["agent"], "mpc:8/cost=critic");
@@ -1097,39 +1092,16 @@ fn bench_plans_with_the_shipped_goal_critic_and_names_the_fix_where_a_folder_has
     // a models folder whose model has no critic: refused with the command that makes one
     let bare = dir.join("bare");
     std::fs::create_dir_all(bare.join("cloth-k8-c4")).unwrap();
-    for entry in std::fs::read_dir(format!("{models}/cloth-k8-c4")).unwrap() {
+    for entry in std::fs::read_dir(models.join("cloth-k8-c4")).unwrap() {
         let path = entry.unwrap().path();
         let name = path.file_name().unwrap().to_string_lossy().into_owned();
         if !name.starts_with("critic") {
             std::fs::copy(&path, bare.join("cloth-k8-c4").join(&name)).unwrap();
         }
     }
-    let out = drape()
-        .args([
-            "bench",
-            "--suite",
-            "short",
-            "--tasks",
-            "SmoothCloth",
-            "--agents",
-            "mpc:8/cost=critic",
-            "--trials",
-            "1",
-            "--max-actions",
-            "1",
-            "--gifs",
-            "0",
-            "--workers",
-            "1",
-            "--models",
-        ])
-        .arg(&bare)
-        .arg("--out")
-        .arg(dir.join("bare-out"))
-        .output()
-        .unwrap();
-    assert!(!out.status.success());
-    let err = String::from_utf8_lossy(&out.stderr);
+    let refused = bench(&bare, &dir.join("bare-out"));
+    assert!(!refused.status.success());
+    let err = String::from_utf8_lossy(&refused.stderr);
     assert!(
         err.contains("no goal critic") && err.contains("drape critic --model"),
         "{err}"
