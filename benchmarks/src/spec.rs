@@ -178,8 +178,9 @@ pub struct AgentSpec {
     /// How a latent planner scores the zero action (`Exact` for the other agents).
     pub zero: ZeroAction,
     /// A latent planner's hold margin, in units of each model's median one-action step
-    /// (`latent_scale.json`): it pulls only when a pull's predicted cost beats the hold's by
-    /// more than that (0: the lower cost wins; 0 for the other agents).
+    /// (`latent_scale.json`), or with `/cost=critic` in IoU: it pulls only when a pull's
+    /// predicted cost beats the hold's by more than that (0: the lower cost wins; 0 for the
+    /// other agents).
     pub hold: f32,
     /// A latent planner's share of candidate pulls shrunk to a tenth of their length, so fine
     /// corrections are proposed (0: every pull uniform, the thesis; 0 for the other agents).
@@ -221,7 +222,8 @@ pub fn agents_help() -> String {
     out.push_str(
         "The latent planners take /zero=MODE, how the zero action (leave the object alone) is scored: exact (default: the\nhold with the exact latent), model (the thesis: {0}^6 through the forward model), relative (every prediction as\nz + f(z,u) - f(z,0)), e.g. mpc:8/zero=model. They also take /hold=F: pull only when a pull's predicted cost beats\nthe hold's by more than F median one-action steps of the model (latent_scale.json; default 0), e.g. mpc:8/hold=1,\nand /small=S: draw a share S (0 to 1) of the candidate pulls a tenth as long, so fine corrections are proposed\n(default 0: every pull uniform, as the thesis), e.g. mpc:8/small=0.3, and /aim=AIM, the sub-goal a tracking task's\nplanner aims at: stage (default: the one the task schedules, the thesis), final (the last sub-goal from the first\nstep) or ahead (the scheduled one, or a later one once the latent is within one median one-action step of it),\ne.g. mpc:8/aim=ahead, and /cost=COST, what orders the candidates: latent (default: the squared latent distance of the
 prediction to the goal) or critic (1 - the IoU with the goal predicted by the model folder's goal critic, critic.bpk,
-made by drape critic), e.g. mpc:8/cost=critic. Options combine: mpc:8/hold=1/small=0.3.",
+made by drape critic), e.g. mpc:8/cost=critic; with it /hold=F is a margin in IoU (F < 1), e.g.
+mpc:8/hold=0.02/cost=critic. Options combine: mpc:8/hold=1/small=0.3.",
     );
     out
 }
@@ -318,9 +320,9 @@ impl std::str::FromStr for AgentSpec {
                 "only the latent planners (mpc, cem, hybrid-…) take /zero=MODE, /hold=F, /small=S, /aim=AIM and /cost=COST",
             ));
         }
-        if critic == Some(true) && hold.is_some_and(|h| h > 0.0) {
+        if critic == Some(true) && hold.is_some_and(|h| h >= 1.0) {
             return Err(bad(
-                "/hold=F is a margin in median one-action latent steps and /cost=critic scores in IoU; use one of them",
+                "with /cost=critic, /hold=F is a margin in IoU: give F below 1 (e.g. /hold=0.01)",
             ));
         }
         let ks = match (kind.models, ks) {
@@ -429,6 +431,10 @@ impl AgentSpec {
     fn hold_margins(&self, task: &EnvSpec, context: &AgentContext) -> Result<Vec<f32>> {
         if self.hold == 0.0 {
             return Ok(vec![0.0; self.ks.len()]);
+        }
+        if self.critic {
+            // the critic's costs are 1 − IoU: the margin is an IoU
+            return Ok(vec![self.hold; self.ks.len()]);
         }
         self.ks
             .iter()
@@ -647,6 +653,7 @@ mod tests {
             "cem:8/aim=ahead",
             "mpc:8/cost=critic",
             "hybrid-prox:8,16/small=0.3/cost=critic",
+            "mpc:8/hold=0.02/cost=critic",
         ] {
             let spec: AgentSpec = text.parse().unwrap();
             assert_eq!(spec.to_string(), text);
@@ -733,6 +740,7 @@ mod tests {
             "mpc:8/cost=iou",
             "random/cost=critic",
             "mpc:8/cost=critic/hold=1",
+            "mpc:8/cost=critic/hold=2.5",
             "mpc:8/cost=critic/cost=latent",
             "latent-cem",
             "mpc=3:8",
