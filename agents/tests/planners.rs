@@ -552,9 +552,6 @@ impl LatentModel for CostedCentroid {
             .map(|n| squared_distance(n, &self.target))
             .collect()
     }
-    fn has_critic(&self) -> bool {
-        true
-    }
 }
 
 #[test]

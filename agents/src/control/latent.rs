@@ -36,11 +36,6 @@ pub trait LatentModel: Send {
         let _ = (z, actions);
         latent_cost(next, goal, self.latent_size())
     }
-
-    /// Whether [`cost`](Self::cost) comes from a learned goal critic.
-    fn has_critic(&self) -> bool {
-        false
-    }
 }
 
 /// A trained contrastive forward model on burn's CPU backend (or any burn device).
@@ -82,6 +77,11 @@ impl CfmLatent {
         model.critic = Some(load_critic(dir, &device)?);
         model.label.push_str("+critic");
         Ok(model)
+    }
+
+    /// Whether its planning cost ([`LatentModel::cost`]) comes from a goal critic.
+    pub fn has_critic(&self) -> bool {
+        self.critic.is_some()
     }
 
     /// A model from its parts (e.g. freshly initialised, for timing).
@@ -157,10 +157,6 @@ impl LatentModel for CfmLatent {
             .try_to_vec::<f32>()
             .expect("the models compute in f32");
         iou.into_iter().map(|i| 1.0 - i).collect()
-    }
-
-    fn has_critic(&self) -> bool {
-        self.critic.is_some()
     }
 }
 

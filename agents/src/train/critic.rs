@@ -211,7 +211,7 @@ pub fn train_critic(
     let critic = critic.valid();
     let mut eval_rng = ChaCha8Rng::seed_from_u64(config.seed ^ 0xE7A1);
     let examples = draw(&test, config.eval_examples, &mut eval_rng);
-    let report = evaluate(&critic, &test, &ds, &examples, &device);
+    let held_out = evaluate(&critic, &test, &ds, &examples, &device);
     let report = CriticReport {
         critic: critic_config,
         train: config.clone(),
@@ -220,8 +220,12 @@ pub fn train_critic(
         candidates: train.per_state,
         train_states: train.states.len(),
         eval_examples: examples.len(),
+        mse: held_out.mse,
+        by_critic: held_out.by_critic,
+        by_latent: held_out.by_latent,
+        hold_iou: held_out.hold_iou,
+        best_iou: held_out.best_iou,
         train_seconds,
-        ..report
     };
     write_folder(model_dir, out)?;
     save_module(&critic, &out.join(CRITIC_FILE))?;
@@ -302,6 +306,15 @@ fn forward(critic: &Critic, [z, next, u, goal]: [Tensor<2>; 4]) -> Tensor<1> {
     critic.forward(z, next, u, goal)
 }
 
+/// What [`evaluate`] measures (the held-out part of a [`CriticReport`]).
+struct Evaluation {
+    mse: f64,
+    by_critic: ScorerReport,
+    by_latent: ScorerReport,
+    hold_iou: f64,
+    best_iou: f64,
+}
+
 /// Scores the held-out examples with the critic and with the latent cost.
 fn evaluate(
     critic: &Critic,
@@ -309,7 +322,7 @@ fn evaluate(
     ds: &Dataset,
     examples: &[(usize, usize)],
     device: &Device,
-) -> CriticReport {
+) -> Evaluation {
     let c = table.per_state;
     let (mut se, mut hold, mut best) = (0.0, 0.0, 0.0);
     let mut critic_scores = Tally::default();
@@ -336,23 +349,12 @@ fn evaluate(
         }
     }
     let n = examples.len() as f64;
-    CriticReport {
-        critic: CriticConfig {
-            k: table.k,
-            hidden: 0,
-        },
-        train: CriticTrainConfig::default(),
-        model: PathBuf::new(),
-        data: PathBuf::new(),
-        candidates: c,
-        train_states: 0,
-        eval_examples: examples.len(),
+    Evaluation {
         mse: se / (n * c as f64),
         by_critic: critic_scores.report(n),
         by_latent: latent_scores.report(n),
         hold_iou: hold / n,
         best_iou: best / n,
-        train_seconds: 0.0,
     }
 }
 
