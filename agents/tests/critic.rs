@@ -11,7 +11,9 @@ use drape_agents::control::{CfmLatent, LatentModel, ZERO_ACTION};
 use drape_agents::dataset::CollectConfig;
 use drape_agents::model::Channels;
 use drape_agents::train::critic::{CRITIC_FILE, CRITIC_REPORT_FILE};
-use drape_agents::train::{CriticTrainConfig, DeviceKind, TrainError, train, train_critic};
+use drape_agents::train::{
+    CriticTrainConfig, DeviceKind, RankAgainst, TrainError, train, train_critic,
+};
 
 fn tiny_critic(steps: usize) -> CriticTrainConfig {
     CriticTrainConfig {
@@ -62,6 +64,14 @@ fn a_critic_trains_into_a_model_folder_that_plans_with_it() {
         !out.path().join("optim-cfm.bpk").exists(),
         "optimiser states stay behind"
     );
+    // the near-goal comparison: goals within two pulls, the state itself among them, so
+    // holding still does far better there than on the whole goal mix
+    let near = trained.near.expect("a near-goal report");
+    assert!(
+        near.hold_iou > trained.hold_iou && near.hold_is_best > 0.0,
+        "{near:?} vs hold {}",
+        trained.hold_iou
+    );
     // the same seed gives the same critic, to the bit
     let again = TempDir::new("critic-again");
     let repeat = train_critic(
@@ -94,6 +104,29 @@ fn a_critic_trains_into_a_model_folder_that_plans_with_it() {
     );
     // the latent cost's report is the critic's baseline on the same examples
     assert_eq!(trained.by_latent, untrained.by_latent);
+    // near goals and the hold as the within-state reference: kept in the report, and it
+    // learns as well
+    let toward_hold = TempDir::new("critic-hold");
+    let hold_config = CriticTrainConfig {
+        near_goals: 0.5,
+        rank_against: RankAgainst::Hold,
+        ..tiny_critic(400)
+    };
+    let relative = train_critic(
+        model.path(),
+        data.path(),
+        toward_hold.path(),
+        &hold_config,
+        DeviceKind::Cpu,
+        &NoProgress,
+    )
+    .unwrap();
+    assert_eq!(relative.train, hold_config);
+    assert_eq!(
+        relative.by_latent, trained.by_latent,
+        "the same held-out examples"
+    );
+    assert!(relative.mse < 0.9 * untrained.mse, "{}", relative.mse);
 
     // planning with it: 1 − a predicted IoU, in [0, 1]; without it, ‖ẑ′ − z_g‖²
     let plain = CfmLatent::load(out.path()).unwrap();

@@ -4,7 +4,9 @@ use std::path::PathBuf;
 
 use anyhow::Result;
 use clap::Args;
-use drape_agents::train::{CriticTrainConfig, DeviceKind, ScorerReport, train_critic};
+use drape_agents::train::{
+    CriticTrainConfig, DeviceKind, NEAR_FRAMES, RankAgainst, ScorerReport, train_critic,
+};
 
 use super::progress_bar::Bar;
 
@@ -20,7 +22,8 @@ predictions, so it learns what they mean for the mask, errors included. Training
 dataset's training split with the pulls tried from it (holding still, the recorded pull, the hard negatives:
 collect with --hard-negatives), and a goal drawn from the split's frames. The loss is the squared IoU error plus
 --rank-weight times the error of each candidate's deviation from its state's mean (the order of one state's
-pulls). At the end it scores held-out examples both ways and prints how often each picks the truly best pull;
+pulls; --rank-against hold: from holding still). --near-goals S gives a share S of the examples a goal within two
+pulls of the state, where holding still often wins. At the end it scores held-out examples both ways and prints how often each picks the truly best pull;
 critic.json keeps the report. OUT becomes a complete model folder (the model's files are copied), so
 `drape bench --models` finds it by its name: keep the <scene>-k<K>-c<C> folder name. Planners use it with
 /cost=critic; `drape eval-model` reports a folder with a critic both ways.")]
@@ -56,6 +59,16 @@ pub struct CriticArgs {
     /// Seed of the weights, the draws and the held-out examples.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// Share (0 to 1) of the training examples whose goal is a frame within two pulls of the
+    /// state in its own trajectory, the state itself included: goals reached or nearly so,
+    /// where holding still or a small correction wins.
+    #[arg(long, default_value_t = CriticTrainConfig::default().near_goals)]
+    pub near_goals: f64,
+    /// What the within-state term measures each candidate against: mean (the state's
+    /// candidates' mean: learn their order) or hold (holding still: learn each pull's gain
+    /// over holding).
+    #[arg(long, default_value = "mean")]
+    pub rank_against: RankAgainst,
     #[arg(long, default_value = "cpu", help = super::DEVICE_HELP)]
     pub device: DeviceKind,
 }
@@ -77,6 +90,8 @@ pub fn run(args: &CriticArgs) -> Result<()> {
         rank_weight: args.rank_weight,
         eval_examples: args.eval_examples,
         seed: args.seed,
+        near_goals: args.near_goals,
+        rank_against: args.rank_against,
     };
     let out = args.out.clone().unwrap_or_else(|| args.model.clone());
     let r = train_critic(
@@ -105,6 +120,21 @@ pub fn run(args: &CriticArgs) -> Result<()> {
     );
     print_scorer("‖f(z,u) − z_g‖²", &r.by_latent);
     print_scorer("goal critic", &r.by_critic);
+    if let Some(n) = &r.near {
+        println!(
+            "held out, goals within {NEAR_FRAMES} pulls ({} examples): hold {:.3} (best in {:.0} %), best candidate {:.3}",
+            n.eval_examples,
+            n.hold_iou,
+            100.0 * n.hold_is_best,
+            n.best_iou
+        );
+        print_scorer("‖f(z,u) − z_g‖²", &n.by_latent);
+        print_scorer("goal critic", &n.by_critic);
+        println!(
+            "  the critic holds in {:.0} % of them",
+            100.0 * n.critic_holds
+        );
+    }
     println!(
         "  (top-1 chance {:.3}); wrote {}",
         1.0 / r.candidates as f64,

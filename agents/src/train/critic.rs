@@ -7,10 +7,15 @@
 //! drawn as the tasks' goals come: a third from the flattest tenth of the frames (the flat
 //! goals of SmoothCloth and FlattenRope), a third from the state's own trajectory (a goal a
 //! few pulls away, as a tracking task's next sub-goal) and a third from any frame (a random
-//! configuration, as RandomCloth's). The target of each candidate is the IoU of its outcome's mask with
-//! the goal's. The loss is the squared error of the predicted IoU plus `rank_weight` times the
-//! squared error of its deviation from the state's mean — the part that orders one state's
-//! pulls, which is all an argmin over candidates uses.
+//! configuration, as RandomCloth's). With [`CriticTrainConfig::near_goals`] a share of the
+//! examples instead takes a goal within [`NEAR_FRAMES`] frames of the state in its own
+//! trajectory, the state itself included — a goal that is reached or nearly so, where holding
+//! still or a small correction wins (a tracking task whose start already overlaps its
+//! sub-goal). The target of each candidate is the IoU of its outcome's mask with the goal's.
+//! The loss is the squared error of the predicted IoU plus `rank_weight` times the squared
+//! error of its deviation from the state's mean, or from the hold's
+//! ([`RankAgainst`]) — the part that orders one state's pulls, which is all an argmin over
+//! candidates uses.
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -38,6 +43,39 @@ pub const CRITIC_FILE: &str = "critic.bpk";
 /// Its settings and held-out report in a model folder.
 pub const CRITIC_REPORT_FILE: &str = "critic.json";
 
+/// How far (in frames of the state's own trajectory) a near goal may lie from the state.
+pub const NEAR_FRAMES: usize = 2;
+
+/// What the within-state term of the critic's loss measures each candidate's IoU against.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum RankAgainst {
+    /// The mean over the state's candidates: the critic learns their order.
+    #[default]
+    Mean,
+    /// Holding still: the critic learns each pull's gain over holding, the comparison a
+    /// planner makes before it pulls.
+    Hold,
+}
+
+impl RankAgainst {
+    /// Every value, as `--rank-against` spells it.
+    pub const ALL: [(&'static str, RankAgainst); 2] =
+        [("mean", RankAgainst::Mean), ("hold", RankAgainst::Hold)];
+}
+
+impl std::str::FromStr for RankAgainst {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, String> {
+        Self::ALL
+            .iter()
+            .find(|(name, _)| *name == s)
+            .map(|&(_, r)| r)
+            .ok_or_else(|| format!("unknown --rank-against '{s}': use mean or hold"))
+    }
+}
+
 /// Settings of a critic run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -56,6 +94,12 @@ pub struct CriticTrainConfig {
     pub eval_examples: usize,
     /// Seed of the weights, the draws and the held-out examples.
     pub seed: u64,
+    /// Share (0 to 1) of the training examples whose goal is near the state (module docs).
+    #[serde(default)]
+    pub near_goals: f64,
+    /// What the within-state term compares each candidate with.
+    #[serde(default)]
+    pub rank_against: RankAgainst,
 }
 
 impl Default for CriticTrainConfig {
@@ -68,6 +112,8 @@ impl Default for CriticTrainConfig {
             rank_weight: 4.0,
             eval_examples: 4000,
             seed: 0,
+            near_goals: 0.0,
+            rank_against: RankAgainst::Mean,
         }
     }
 }
@@ -87,6 +133,9 @@ impl CriticTrainConfig {
         }
         if self.hidden == 0 {
             return bad("--hidden must be at least 1");
+        }
+        if !(0.0..=1.0).contains(&self.near_goals) {
+            return bad("--near-goals is a share: a number from 0 to 1");
         }
         Ok(())
     }
@@ -134,8 +183,31 @@ pub struct CriticReport {
     pub hold_iou: f64,
     /// Mean true IoU of the best candidate (a perfect ordering).
     pub best_iou: f64,
+    /// The same comparison on held-out examples whose goals are all near their states
+    /// (absent in reports written before it was measured).
+    #[serde(default)]
+    pub near: Option<NearReport>,
     /// Wall-clock seconds of the Adam steps.
     pub train_seconds: f64,
+}
+
+/// The held-out comparison on near goals (module docs): where holding still often wins.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct NearReport {
+    /// Held-out examples scored.
+    pub eval_examples: usize,
+    /// The critic's ordering.
+    pub by_critic: ScorerReport,
+    /// The latent cost's.
+    pub by_latent: ScorerReport,
+    /// Mean true IoU of holding still.
+    pub hold_iou: f64,
+    /// Mean true IoU of the best candidate.
+    pub best_iou: f64,
+    /// Share of the examples where holding still is (one of) the best candidates.
+    pub hold_is_best: f64,
+    /// Share where the critic's pick is holding still.
+    pub critic_holds: f64,
 }
 
 /// Trains a critic for the model in `model_dir` on `data` and writes `critic.bpk` and
@@ -191,13 +263,16 @@ pub fn train_critic(
     let mut rng = ChaCha8Rng::seed_from_u64(config.seed ^ 0x00C8_171C);
     let started = Instant::now();
     for _ in 0..config.steps {
-        let examples = draw(&train, config.batch_size, &mut rng);
+        let examples = draw(&train, config.batch_size, config.near_goals, &mut rng);
         let (inputs, target) = batch(&train, &ds, &examples, &ad);
         let c = train.per_state;
         let b = examples.len();
         let p = forward(&critic, inputs).reshape([b, c]);
         let y = Tensor::from_data(TensorData::new(target, [b, c]), &ad);
-        let centred = |t: Tensor<2>| t.clone() - t.mean_dim(1);
+        let centred = |t: Tensor<2>| match config.rank_against {
+            RankAgainst::Mean => t.clone() - t.mean_dim(1),
+            RankAgainst::Hold => t.clone() - t.slice([0..b, 0..1]),
+        };
         let err = (p.clone() - y.clone()).powi_scalar(2).mean();
         let rank = (centred(p) - centred(y)).powi_scalar(2).mean();
         let loss = err + rank.mul_scalar(config.rank_weight);
@@ -210,8 +285,10 @@ pub fn train_critic(
 
     let critic = critic.valid();
     let mut eval_rng = ChaCha8Rng::seed_from_u64(config.seed ^ 0xE7A1);
-    let examples = draw(&test, config.eval_examples, &mut eval_rng);
+    let examples = draw(&test, config.eval_examples, 0.0, &mut eval_rng);
     let held_out = evaluate(&critic, &test, &ds, &examples, &device);
+    let near_examples = draw(&test, config.eval_examples, 1.0, &mut eval_rng);
+    let near = evaluate(&critic, &test, &ds, &near_examples, &device);
     let report = CriticReport {
         critic: critic_config,
         train: config.clone(),
@@ -225,6 +302,15 @@ pub fn train_critic(
         by_latent: held_out.by_latent,
         hold_iou: held_out.hold_iou,
         best_iou: held_out.best_iou,
+        near: Some(NearReport {
+            eval_examples: near_examples.len(),
+            by_critic: near.by_critic,
+            by_latent: near.by_latent,
+            hold_iou: near.hold_iou,
+            best_iou: near.best_iou,
+            hold_is_best: near.hold_is_best,
+            critic_holds: near.critic_holds,
+        }),
         train_seconds,
     };
     write_folder(model_dir, out)?;
@@ -251,15 +337,24 @@ pub fn load_critic(dir: &Path, device: &Device) -> Result<Critic, TrainError> {
     super::checkpoint::load_module(Critic::new(&report.critic, device), &dir.join(CRITIC_FILE))
 }
 
-/// `(state, goal frame)` examples, the goals drawn as the module docs say.
-fn draw(table: &CandidateTable, n: usize, rng: &mut ChaCha8Rng) -> Vec<(usize, usize)> {
+/// `(state, goal frame)` examples, the goals drawn as the module docs say, a share `near` of
+/// them near the state (with `near` = 0 no draw is spent on it, so earlier runs reproduce).
+fn draw(table: &CandidateTable, n: usize, near: f64, rng: &mut ChaCha8Rng) -> Vec<(usize, usize)> {
     (0..n)
         .map(|_| {
             let s = rng.random_range(0..table.states.len());
+            let state = table.states[s];
+            if near > 0.0 && rng.random_bool(near) {
+                let t = table.frames[state].1;
+                let first = state - t;
+                let lo = t.saturating_sub(NEAR_FRAMES);
+                let hi = (t + NEAR_FRAMES).min(table.traj_frames - 1);
+                return (s, first + rng.random_range(lo..=hi));
+            }
             let goal = match rng.random_range(0..3) {
                 0 => table.flattest[rng.random_range(0..table.flattest.len())],
                 1 => {
-                    let first = table.states[s] - table.frames[table.states[s]].1;
+                    let first = state - table.frames[state].1;
                     first + rng.random_range(0..table.traj_frames)
                 }
                 _ => rng.random_range(0..table.frames.len()),
@@ -313,6 +408,8 @@ struct Evaluation {
     by_latent: ScorerReport,
     hold_iou: f64,
     best_iou: f64,
+    hold_is_best: f64,
+    critic_holds: f64,
 }
 
 /// Scores the held-out examples with the critic and with the latent cost.
@@ -325,6 +422,7 @@ fn evaluate(
 ) -> Evaluation {
     let c = table.per_state;
     let (mut se, mut hold, mut best) = (0.0, 0.0, 0.0);
+    let (mut hold_is_best, mut critic_holds) = (0.0, 0.0);
     let mut critic_scores = Tally::default();
     let mut latent_scores = Tally::default();
     for chunk in examples.chunks(512) {
@@ -342,7 +440,10 @@ fn evaluate(
                 .map(|(a, b)| f64::from(a - b).powi(2))
                 .sum::<f64>();
             hold += f64::from(y[0]);
-            best += f64::from(y.iter().copied().fold(f32::MIN, f32::max));
+            let top = y.iter().copied().fold(f32::MIN, f32::max);
+            best += f64::from(top);
+            hold_is_best += f64::from(u8::from(y[0] == top));
+            critic_holds += f64::from(u8::from(argmax(pe) == 0));
             critic_scores.add(pe, y);
             let negated: Vec<f32> = table.latent_cost(s, g).iter().map(|l| -l).collect();
             latent_scores.add(&negated, y);
@@ -355,7 +456,16 @@ fn evaluate(
         by_latent: latent_scores.report(n),
         hold_iou: hold / n,
         best_iou: best / n,
+        hold_is_best: hold_is_best / n,
+        critic_holds: critic_holds / n,
     }
+}
+
+/// The index of the largest score (the last of equals).
+fn argmax(x: &[f32]) -> usize {
+    (0..x.len())
+        .max_by(|&a, &b| x[a].total_cmp(&x[b]))
+        .expect("candidates")
 }
 
 /// Sums of one scorer's statistics over examples (a higher score is a better candidate).
@@ -369,11 +479,6 @@ struct Tally {
 
 impl Tally {
     fn add(&mut self, score: &[f32], iou: &[f32]) {
-        let argmax = |x: &[f32]| {
-            (0..x.len())
-                .max_by(|&a, &b| x[a].total_cmp(&x[b]))
-                .expect("candidates")
-        };
         let pick = argmax(score);
         self.top1 += f64::from(u8::from(iou[pick] == iou[argmax(iou)]));
         let wide = |x: &[f32]| x.iter().map(|v| f64::from(*v)).collect::<Vec<_>>();
@@ -435,4 +540,77 @@ fn write_folder(model_dir: &Path, out: &Path) -> Result<(), TrainError> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A table of `trajs` trajectories of `len` pulls (only the frame bookkeeping).
+    fn table(trajs: usize, len: usize) -> CandidateTable {
+        let frames: Vec<(usize, usize)> = (0..trajs)
+            .flat_map(|tr| (0..=len).map(move |t| (tr, t)))
+            .collect();
+        let states = (0..frames.len()).filter(|&i| frames[i].1 < len).collect();
+        CandidateTable {
+            k: 1,
+            per_state: 1,
+            z: vec![0.0; frames.len()],
+            frames,
+            states,
+            next: Vec::new(),
+            actions: Vec::new(),
+            outcomes: Vec::new(),
+            flattest: vec![0],
+            traj_frames: len + 1,
+        }
+    }
+
+    #[test]
+    fn near_goals_lie_within_two_pulls_of_their_state_in_its_own_trajectory() {
+        let t = table(4, 10);
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let drawn = draw(&t, 2000, 1.0, &mut rng);
+        let mut offsets = std::collections::BTreeSet::new();
+        for (s, g) in drawn {
+            let (ts, fs) = t.frames[t.states[s]];
+            let (tg, fg) = t.frames[g];
+            assert_eq!(ts, tg, "same trajectory");
+            let d = fg as i64 - fs as i64;
+            assert!(d.unsigned_abs() as usize <= NEAR_FRAMES, "offset {d}");
+            offsets.insert(d);
+        }
+        assert_eq!(offsets.len(), 2 * NEAR_FRAMES + 1, "{offsets:?}");
+        // share 0 spends no draw on it: the goal mix of the shipped critics reproduces
+        let mut a = ChaCha8Rng::seed_from_u64(2);
+        let mut b = ChaCha8Rng::seed_from_u64(2);
+        let far = draw(&t, 500, 0.0, &mut a);
+        assert_eq!(far, draw(&t, 500, 0.0, &mut b));
+        let mixed = draw(&t, 500, 0.5, &mut ChaCha8Rng::seed_from_u64(2));
+        assert_ne!(far, mixed);
+    }
+
+    #[test]
+    fn bad_settings_are_refused_with_what_is_allowed() {
+        let share = CriticTrainConfig {
+            near_goals: 1.5,
+            ..CriticTrainConfig::default()
+        };
+        let err = share.validate().unwrap_err().to_string();
+        assert!(
+            err.contains("--near-goals") && err.contains("0 to 1"),
+            "{err}"
+        );
+        assert_eq!("hold".parse::<RankAgainst>(), Ok(RankAgainst::Hold));
+        let err = "median".parse::<RankAgainst>().unwrap_err();
+        assert!(err.contains("mean or hold"), "{err}");
+    }
+
+    #[test]
+    fn reports_written_before_the_near_goal_settings_still_load() {
+        let old = r#"{"hidden":256,"steps":4000,"batch_size":128,"lr":0.001,
+            "rank_weight":4.0,"eval_examples":4000,"seed":0}"#;
+        let config: CriticTrainConfig = serde_json::from_str(old).unwrap();
+        assert_eq!(config, CriticTrainConfig::default());
+    }
 }

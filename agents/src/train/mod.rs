@@ -18,7 +18,10 @@ pub mod trainer;
 
 pub use checkpoint::TrainedModel;
 pub use config::{Preset, TrainConfig};
-pub use critic::{CriticReport, CriticTrainConfig, ScorerReport, load_critic, train_critic};
+pub use critic::{
+    CriticReport, CriticTrainConfig, NEAR_FRAMES, NearReport, RankAgainst, ScorerReport,
+    load_critic, train_critic,
+};
 pub use device::DeviceKind;
 pub use error::TrainError;
 pub use eval::{EvalReport, eval_model};
