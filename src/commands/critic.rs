@@ -23,10 +23,11 @@ dataset's training split with the pulls tried from it (holding still, the record
 collect with --hard-negatives), and a goal drawn from the split's frames. The loss is the squared IoU error plus
 --rank-weight times the error of each candidate's deviation from its state's mean (the order of one state's
 pulls; --rank-against hold: from holding still). --near-goals S gives a share S of the examples a goal within two
-pulls of the state, where holding still often wins. At the end it scores held-out examples both ways and prints how often each picks the truly best pull;
-critic.json keeps the report. OUT becomes a complete model folder (the model's files are copied), so
-`drape bench --models` finds it by its name: keep the <scene>-k<K>-c<C> folder name. Planners use it with
-/cost=critic; `drape eval-model` reports a folder with a critic both ways.")]
+pulls of the state, where holding still often wins. At the end it scores held-out examples both ways (and again
+with near goals only) and prints how often each picks the truly best pull; critic.json keeps the report. OUT
+becomes a complete model folder (the model's files are copied), so `drape bench --models` finds it by its name:
+keep the <scene>-k<K>-c<C> folder name. Planners use it with /cost=critic; `drape eval-model` reports a folder
+with a critic both ways.")]
 pub struct CriticArgs {
     /// The model folder made by `drape train` (its encoder and forward model stay frozen).
     #[arg(long)]

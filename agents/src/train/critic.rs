@@ -186,14 +186,15 @@ pub struct CriticReport {
     /// The same comparison on held-out examples whose goals are all near their states
     /// (absent in reports written before it was measured).
     #[serde(default)]
-    pub near: Option<NearReport>,
+    pub near: Option<Comparison>,
     /// Wall-clock seconds of the Adam steps.
     pub train_seconds: f64,
 }
 
-/// The held-out comparison on near goals (module docs): where holding still often wins.
+/// The critic against the latent cost on a set of held-out examples; in a report, the set
+/// whose goals are all near their states (module docs), where holding still often wins.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct NearReport {
+pub struct Comparison {
     /// Held-out examples scored.
     pub eval_examples: usize,
     /// The critic's ordering.
@@ -286,9 +287,9 @@ pub fn train_critic(
     let critic = critic.valid();
     let mut eval_rng = ChaCha8Rng::seed_from_u64(config.seed ^ 0xE7A1);
     let examples = draw(&test, config.eval_examples, 0.0, &mut eval_rng);
-    let held_out = evaluate(&critic, &test, &ds, &examples, &device);
+    let (mse, held_out) = evaluate(&critic, &test, &ds, &examples, &device);
     let near_examples = draw(&test, config.eval_examples, 1.0, &mut eval_rng);
-    let near = evaluate(&critic, &test, &ds, &near_examples, &device);
+    let (_, near) = evaluate(&critic, &test, &ds, &near_examples, &device);
     let report = CriticReport {
         critic: critic_config,
         train: config.clone(),
@@ -297,20 +298,12 @@ pub fn train_critic(
         candidates: train.per_state,
         train_states: train.states.len(),
         eval_examples: examples.len(),
-        mse: held_out.mse,
+        mse,
         by_critic: held_out.by_critic,
         by_latent: held_out.by_latent,
         hold_iou: held_out.hold_iou,
         best_iou: held_out.best_iou,
-        near: Some(NearReport {
-            eval_examples: near_examples.len(),
-            by_critic: near.by_critic,
-            by_latent: near.by_latent,
-            hold_iou: near.hold_iou,
-            best_iou: near.best_iou,
-            hold_is_best: near.hold_is_best,
-            critic_holds: near.critic_holds,
-        }),
+        near: Some(near),
         train_seconds,
     };
     write_folder(model_dir, out)?;
@@ -401,25 +394,15 @@ fn forward(critic: &Critic, [z, next, u, goal]: [Tensor<2>; 4]) -> Tensor<1> {
     critic.forward(z, next, u, goal)
 }
 
-/// What [`evaluate`] measures (the held-out part of a [`CriticReport`]).
-struct Evaluation {
-    mse: f64,
-    by_critic: ScorerReport,
-    by_latent: ScorerReport,
-    hold_iou: f64,
-    best_iou: f64,
-    hold_is_best: f64,
-    critic_holds: f64,
-}
-
-/// Scores the held-out examples with the critic and with the latent cost.
+/// Scores the held-out examples with the critic and with the latent cost: the critic's mean
+/// squared IoU error, and the comparison.
 fn evaluate(
     critic: &Critic,
     table: &CandidateTable,
     ds: &Dataset,
     examples: &[(usize, usize)],
     device: &Device,
-) -> Evaluation {
+) -> (f64, Comparison) {
     let c = table.per_state;
     let (mut se, mut hold, mut best) = (0.0, 0.0, 0.0);
     let (mut hold_is_best, mut critic_holds) = (0.0, 0.0);
@@ -450,15 +433,16 @@ fn evaluate(
         }
     }
     let n = examples.len() as f64;
-    Evaluation {
-        mse: se / (n * c as f64),
+    let comparison = Comparison {
+        eval_examples: examples.len(),
         by_critic: critic_scores.report(n),
         by_latent: latent_scores.report(n),
         hold_iou: hold / n,
         best_iou: best / n,
         hold_is_best: hold_is_best / n,
         critic_holds: critic_holds / n,
-    }
+    };
+    (se / (n * c as f64), comparison)
 }
 
 /// The index of the largest score (the last of equals).
@@ -581,11 +565,22 @@ mod tests {
             offsets.insert(d);
         }
         assert_eq!(offsets.len(), 2 * NEAR_FRAMES + 1, "{offsets:?}");
-        // share 0 spends no draw on it: the goal mix of the shipped critics reproduces
-        let mut a = ChaCha8Rng::seed_from_u64(2);
-        let mut b = ChaCha8Rng::seed_from_u64(2);
-        let far = draw(&t, 500, 0.0, &mut a);
-        assert_eq!(far, draw(&t, 500, 0.0, &mut b));
+        // share 0 spends no draw on it: the same examples as the draw the shipped critics
+        // were trained with (before near goals), so they reproduce
+        let far = draw(&t, 500, 0.0, &mut ChaCha8Rng::seed_from_u64(2));
+        let mut rng = ChaCha8Rng::seed_from_u64(2);
+        let before: Vec<(usize, usize)> = (0..500)
+            .map(|_| {
+                let s = rng.random_range(0..t.states.len());
+                let goal = match rng.random_range(0..3) {
+                    0 => t.flattest[rng.random_range(0..t.flattest.len())],
+                    1 => t.states[s] - t.frames[t.states[s]].1 + rng.random_range(0..t.traj_frames),
+                    _ => rng.random_range(0..t.frames.len()),
+                };
+                (s, goal)
+            })
+            .collect();
+        assert_eq!(far, before);
         let mixed = draw(&t, 500, 0.5, &mut ChaCha8Rng::seed_from_u64(2));
         assert_ne!(far, mixed);
     }

@@ -19,7 +19,7 @@ pub mod trainer;
 pub use checkpoint::TrainedModel;
 pub use config::{Preset, TrainConfig};
 pub use critic::{
-    CriticReport, CriticTrainConfig, NEAR_FRAMES, NearReport, RankAgainst, ScorerReport,
+    Comparison, CriticReport, CriticTrainConfig, NEAR_FRAMES, RankAgainst, ScorerReport,
     load_critic, train_critic,
 };
 pub use device::DeviceKind;
