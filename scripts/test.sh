@@ -20,3 +20,11 @@ DRAPE_ROPE_ACTIONS="${DRAPE_ROPE_ACTIONS:-10000}" DRAPE_CLOTH_ACTIONS="${DRAPE_C
   cargo test -p drape-envs --test stability -- --ignored
 cargo test -p drape-envs --features python --test python_adapter
 .venv/bin/python -m pytest -q python/tests
+# burn's libtorch backend (and the libtorch half of vendor/drape.patch) against the f64
+# reference, whenever `setup.sh --torch` has put the torch wheel into the venv
+if [[ -e .venv/libtorch/lib ]]; then
+  echo "[test] libtorch found (.venv/libtorch): running agents/tests/backends.rs with --features libtorch"
+  CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-target}/libtorch" cargo test -p drape-agents --features libtorch --test backends
+else
+  echo "[test] SKIPPED the libtorch backend tests: no .venv/libtorch (run \`bash scripts/setup.sh --torch\` to include them)"
+fi

@@ -1067,8 +1067,8 @@ fn bench_plans_with_the_shipped_goal_critic_and_names_the_fix_where_a_folder_has
     let bench = |models: &std::path::Path, out: &std::path::Path| {
         drape()
             .args(["bench", "--suite", "short", "--tasks", "SmoothCloth"])
-            .args(["--agents", "mpc:8/cost=critic", "--trials", "1"])
-            .args(["--max-actions", "2", "--gifs", "0", "--workers", "1"])
+            .args(["--agents", "mpc:8,mpc:8/cost=critic", "--trials", "1"])
+            .args(["--max-actions", "3", "--gifs", "0", "--workers", "1"])
             .arg("--models")
             .arg(models)
             .arg("--out")
@@ -1083,11 +1083,52 @@ fn bench_plans_with_the_shipped_goal_critic_and_names_the_fix_where_a_folder_has
         String::from_utf8_lossy(&ran.stderr)
     );
     let text = std::fs::read_to_string(dir.join("results.jsonl")).unwrap();
-    let record: serde_json::Value = serde_json::from_str(text.lines().next().unwrap()).unwrap();
-    assert_eq!(record["agent"], "mpc:8/cost=critic");
+    let records: Vec<serde_json::Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let of = |agent: &str| {
+        records
+            .iter()
+            .find(|r| r["agent"] == agent)
+            .unwrap_or_else(|| panic!("no record of {agent}"))
+    };
+    let (plain, record) = (of("mpc:8"), of("mpc:8/cost=critic"));
     assert_eq!(
         record["agent_config"]["models"][0]["label"], "cloth-k8-c4+critic",
         "{record}"
+    );
+    // the record names the weights it planned with, critic included, by checksum
+    let sum = |file: &str| {
+        let out = std::process::Command::new("sha256sum")
+            .arg(models.join(file))
+            .output()
+            .unwrap();
+        String::from_utf8_lossy(&out.stdout)
+            .split_whitespace()
+            .next()
+            .unwrap()
+            .to_string()
+    };
+    for file in ["cloth-k8-c4/cfm.bpk", "cloth-k8-c4/critic.bpk"] {
+        assert_eq!(record["weights"][file], sum(file), "{file}: {record}");
+    }
+    assert!(plain["weights"].get("cloth-k8-c4/critic.bpk").is_none());
+    // the critic changes the plan: from the same start with the same planner seed, the
+    // chosen actions differ from the latent cost's
+    assert_eq!(plain["env_seed"], record["env_seed"]);
+    let actions = |r: &serde_json::Value| {
+        r["steps"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s["action"].clone())
+            .collect::<Vec<_>>()
+    };
+    assert_ne!(
+        actions(plain),
+        actions(record),
+        "/cost=critic chose the same actions as the latent cost"
     );
     // a models folder whose model has no critic: refused with the command that makes one
     let bare = dir.join("bare");

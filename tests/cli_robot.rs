@@ -357,6 +357,7 @@ fn ctrl_c_stops_between_actions_and_a_dead_cell_is_a_timeout_naming_its_topic() 
     // the cell dies during a run: a timeout that names the topic, nothing on file lost
     let mut run = spawn_run(robot_run(&config_path, &d, "random", "5", &out));
     wait_for_records(&mut run, &out, 4, Duration::from_secs(240));
+    let before = std::fs::read(out.join("results.jsonl")).unwrap();
     drop(cell);
     let status = run.wait().unwrap();
     let err = stderr_of(&mut run);
@@ -372,9 +373,16 @@ fn ctrl_c_stops_between_actions_and_a_dead_cell_is_a_timeout_naming_its_topic() 
                 .any(|topic| err.contains(topic)),
         "{err}"
     );
-    let after = records(&out);
-    assert_eq!(after[..4], records(&out)[..4]);
-    assert_eq!(after.len(), 4, "the trial the cell died in is not on file");
+    let after = std::fs::read(out.join("results.jsonl")).unwrap();
+    assert_eq!(
+        after, before,
+        "the records on file when the cell died are kept byte for byte, and the trial it died in is not added"
+    );
+    assert_eq!(
+        records(&out).len(),
+        4,
+        "the trial the cell died in is not on file"
+    );
     assert!(bags_read_back(&out, &config) >= 5);
     let _ = std::fs::remove_dir_all(&dir);
 }

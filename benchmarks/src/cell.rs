@@ -103,7 +103,7 @@ pub fn run_cell<E: PickPullEnv + ?Sized>(
         })
         .collect();
     let planned = units.len();
-    units.retain(|u| !done.contains(&key(&options.suite, u, Some(&options.cell))));
+    units.retain(|u| !done.contains(&key(&options.suite, u, options.seed, Some(&options.cell))));
     let todo: VecDeque<Unit> = units.into();
     let (skipped, total) = (planned - todo.len(), todo.len());
     let mut file = open_for_append(&path)?;
@@ -157,6 +157,8 @@ pub fn run_cell<E: PickPullEnv + ?Sized>(
             started.elapsed().as_secs_f64(),
             &provenance,
         );
+        record.weights =
+            crate::weights::weight_checksums(&options.context.models, &record.agent_config)?;
         record.backend = Backend::Real;
         record.cell = Some(CellRun {
             name: options.cell.clone(),

@@ -14,6 +14,7 @@ pub mod record;
 pub mod runner;
 pub mod spec;
 pub mod suite;
+pub mod weights;
 
 pub use error::{BenchError, Result};
 pub use record::{FORMAT_VERSION, TrialKey, TrialRecord};

@@ -6,6 +6,9 @@
 //! the trial's key (suite, task, agent spec, trial index, base seed) and the code, so two
 //! runs with the same seeds give equal [`TrialRecord::outcome_eq`] records.
 
+use std::collections::BTreeMap;
+
+use drape_envs::protocol::Split;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
@@ -40,6 +43,20 @@ pub struct TrialRecord {
     pub privileged: bool,
     /// Trial index within (task, agent): 0, 1, ...
     pub trial: usize,
+    /// The protocol split the start lies in (`dev`, `test`; absent when the env seed lies in
+    /// neither, and in records made before the splits, whose seeds from 0 are dev's: see
+    /// [`TrialRecord::split_of_start`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub split: Option<Split>,
+    /// The protocol version the trial ran under ([`drape_envs::protocol::PROTOCOL_VERSION`];
+    /// absent in records made before it was recorded).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub protocol: Option<u32>,
+    /// The sha256 of every model and critic file the agent planned with, by path in the
+    /// models folder (`cloth-k8-c4/cfm.bpk`); empty for agents without models and in records
+    /// made before they were recorded.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub weights: BTreeMap<String, String>,
     /// Seed of the environment's reset (derived from the base seed and the trial index).
     pub env_seed: u64,
     /// Seed of the agent's own draws.
@@ -186,14 +203,30 @@ impl TrialRecord {
             cell: self.cell.as_ref().map(|c| c.name.clone()),
             agent: self.agent.clone(),
             trial: self.trial,
+            split: self.split_of_start(),
         }
     }
 
-    /// Whether two records agree on everything but timing and provenance.
+    /// The split the trial's start lies in, from its env seed (so records made before the
+    /// splits are placed too).
+    pub fn split_of_start(&self) -> Option<Split> {
+        Split::of_seeds(self.env_seed, 1)
+    }
+
+    /// Whether two records agree on everything but timing and provenance (and the split
+    /// label, which older records lack; the env seed they share fixes it).
     pub fn outcome_eq(&self, other: &Self) -> bool {
         let strip = |r: &Self| Self {
             timing: Timing::default(),
             provenance: Provenance::default(),
+            split: None,
+            protocol: None,
+            // older records name no weights; where both do, different weights differ
+            weights: if self.weights.is_empty() || other.weights.is_empty() {
+                BTreeMap::new()
+            } else {
+                r.weights.clone()
+            },
             ..r.clone()
         };
         strip(self) == strip(other)
@@ -213,4 +246,6 @@ pub struct TrialKey {
     pub agent: String,
     /// Trial index.
     pub trial: usize,
+    /// The split of the trial's start (trial 0 of dev and of test are different trials).
+    pub split: Option<Split>,
 }

@@ -143,7 +143,7 @@ pub fn run(
     let planned = units.len();
     let todo: VecDeque<Unit> = units
         .into_iter()
-        .filter(|u| !done.contains(&key(&options.suite.name, u, None)))
+        .filter(|u| !done.contains(&key(&options.suite.name, u, options.seed, None)))
         .collect();
     let (skipped, total) = (planned - todo.len(), todo.len());
     let mut file = open_for_append(&path)?;
@@ -265,14 +265,16 @@ pub fn describe_not_applicable(pairs: &[(String, AgentSpec)]) -> String {
         .join("; ")
 }
 
-/// The key of unit `u` of `suite` on the simulator (`cell` `None`) or a robot cell.
-pub(crate) fn key(suite: &str, u: &Unit, cell: Option<&str>) -> TrialKey {
+/// The key of unit `u` of `suite`, in a run with base seed `seed`, on the simulator (`cell`
+/// `None`) or a robot cell.
+pub(crate) fn key(suite: &str, u: &Unit, seed: u64, cell: Option<&str>) -> TrialKey {
     TrialKey {
         suite: suite.into(),
         task: u.task.clone(),
         cell: cell.map(str::to_string),
         agent: u.agent.to_string(),
         trial: u.trial,
+        split: drape_envs::protocol::Split::of_seeds(seeds_of(seed, u.trial).env, 1),
     }
 }
 
@@ -307,7 +309,8 @@ fn run_unit(
 ) -> Result<TrialResult> {
     let started = std::time::Instant::now();
     if !envs.contains_key(&unit.task) {
-        let env = drape_oracle::make(&unit.task, &options.agents.env_config)?;
+        let starts = drape_envs::protocol::tracking_starts(&options.suite.name);
+        let env = drape_oracle::make_with_starts(&unit.task, &options.agents.env_config, starts)?;
         envs.insert(unit.task.clone(), env);
     }
     let env = envs.get_mut(&unit.task).expect("inserted above");
@@ -328,7 +331,7 @@ fn run_unit(
     } else {
         Vec::new()
     };
-    let record = to_record(
+    let mut record = to_record(
         &options.suite.name,
         unit,
         agent.as_ref(),
@@ -337,6 +340,8 @@ fn run_unit(
         started.elapsed().as_secs_f64(),
         provenance,
     );
+    record.weights =
+        crate::weights::weight_checksums(&options.agents.models, &record.agent_config)?;
     Ok(TrialResult {
         record,
         frames: outcome.frames,
@@ -390,6 +395,9 @@ pub(crate) fn to_record(
         agent_config: agent.config(),
         privileged: agent.privileged(),
         trial: unit.trial,
+        split: drape_envs::protocol::Split::of_seeds(seeds.env, 1),
+        protocol: Some(drape_envs::protocol::PROTOCOL_VERSION),
+        weights: Default::default(),
         env_seed: seeds.env,
         agent_seed: seeds.agent,
         start_iou: outcome.start_iou,

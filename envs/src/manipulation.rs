@@ -87,6 +87,11 @@ pub struct EnvState {
     pub tracking: Option<Tracking>,
 }
 
+/// Makes the reference start of a tracking episode for a reset seed (the oracle's
+/// demonstration on that seed: its own placement and sub-goals). Called on each seeded reset;
+/// it should cache.
+pub type ReferenceSource = std::sync::Arc<dyn Fn(u64) -> Result<EnvState> + Send + Sync>;
+
 /// A rope or cloth manipulation environment.
 pub struct ManipulationEnv {
     task: TaskSpec,
@@ -101,6 +106,9 @@ pub struct ManipulationEnv {
     goal: Option<(Observation, Vec<Vec3>)>,
     tracking: Option<Tracking>,
     references: Vec<EnvState>,
+    reference_source: Option<ReferenceSource>,
+    /// The seed of the reset under way (a reference source makes the start of this seed).
+    reset_seed: Option<u64>,
     obs: Option<Observation>,
     elapsed: usize,
     needs_reset: bool,
@@ -156,6 +164,8 @@ impl ManipulationEnv {
             goal: None,
             tracking: None,
             references: Vec::new(),
+            reference_source: None,
+            reset_seed: None,
             obs: None,
             elapsed: 0,
             needs_reset: true,
@@ -180,6 +190,18 @@ impl ManipulationEnv {
             self.check_state(r)?;
         }
         self.references = references;
+        Ok(self)
+    }
+
+    /// Starts every seeded reset of a tracking task from `source`'s reference for that seed
+    /// (an unseeded reset draws the seed), instead of one of a fixed list of references.
+    pub fn with_reference_source(mut self, source: ReferenceSource) -> Result<Self> {
+        if self.task.tracking.is_none() {
+            return Err(EnvError::Config(
+                "a reference source was given to a short-horizon task; only tracking tasks start from references".into(),
+            ));
+        }
+        self.reference_source = Some(source);
         Ok(self)
     }
 
@@ -248,6 +270,7 @@ impl ManipulationEnv {
     /// Reseeds the RNG for a reset (`None`: continue the stream, or draw a seed from the
     /// operating system on the first reset of an env never seeded, as Gymnasium does).
     fn reseed(&mut self, seed: Option<u64>) {
+        self.reset_seed = seed;
         match seed {
             Some(s) => self.rng = ChaCha8Rng::seed_from_u64(s),
             None if !self.seeded => self.rng = ChaCha8Rng::seed_from_u64(rand::rng().random()),
@@ -258,7 +281,14 @@ impl ManipulationEnv {
 
     /// Draws and places the start of a new episode (and its goal).
     fn place_start(&mut self) -> Result<()> {
-        if self.task.start == Start::Reference {
+        if let (Start::Reference, Some(source)) = (self.task.start, &self.reference_source) {
+            let seed = match self.reset_seed {
+                Some(seed) => seed,
+                None => self.rng.random(),
+            };
+            let state = source(seed)?;
+            self.set_state(&state)?;
+        } else if self.task.start == Start::Reference {
             if self.references.is_empty() {
                 let name = self
                     .task

@@ -187,6 +187,26 @@ pub fn make_with_references(
     Ok(standard_stack(base, max_steps))
 }
 
+/// Builds a tracking env whose every seeded reset starts from `source`'s reference for that
+/// seed (`drape_oracle::make` gives it the oracle's demonstration of the seed).
+pub fn make_with_reference_source(
+    id: &str,
+    config: &EnvConfig,
+    source: crate::manipulation::ReferenceSource,
+) -> Result<SimEnv> {
+    let spec = spec(id)?;
+    if spec.task.start != Start::Reference {
+        return Err(EnvError::Config(format!(
+            "{id} does not start from oracle demonstrations; build it with drape_envs::make"
+        )));
+    }
+    let max_steps = config.max_episode_steps.unwrap_or(spec.task.horizon);
+    let base = ManipulationEnv::new(spec.task.clone(), config.clone())?
+        .with_spec(spec)
+        .with_reference_source(source)?;
+    Ok(standard_stack(base, max_steps))
+}
+
 /// The standard stack of [`make`] around a task that has no id, e.g. a registered task with
 /// another start (data collection's flat starts).
 pub fn make_task(task: TaskSpec, config: &EnvConfig) -> Result<SimEnv> {

@@ -28,4 +28,4 @@ pub mod view;
 
 pub use demo::{Demonstration, generate};
 pub use error::{OracleError, Result};
-pub use make::{make, make_from_demos};
+pub use make::{make, make_from_demos, make_with_starts};

@@ -118,7 +118,7 @@ def _done_keys(path: Path) -> set[tuple[str, str, str, int]]:
             continue
         try:
             r = json.loads(line)
-            keys.add((r["suite"], r["task"], r["agent"], r["trial"]))
+            keys.add((r["suite"], r["task"], r["agent"], r["trial"], _drape.split_of_seed(r["env_seed"])))
         except (json.JSONDecodeError, KeyError) as e:
             raise ValueError(f"{path} line {n}: {e}; delete the line (or the file) to run those trials again") from e
     return keys
@@ -129,10 +129,11 @@ def run(
     suite: str = "quick",
     trials: int = 3,
     out: str | os.PathLike = "out/python-bench",
-    seed: int = 0,
+    seed: int | None = None,
     max_actions: int | None = None,
     tasks: list[str] | None = None,
     dynamics: str | None = None,
+    split: str = "dev",
 ) -> Path:
     """Plays ``trials`` episodes of ``agent`` on every task of ``suite`` and appends one record
     per trial to ``out/results-python.jsonl`` (skipping trials already there). Returns the file.
@@ -140,11 +141,16 @@ def run(
     ``tasks`` (short names such as ``"SmoothCloth"``) narrows the suite; ``max_actions`` cuts
     episodes short, as ``drape bench --max-actions`` does; ``dynamics`` (``"v0"`` to ``"v4"``;
     default :data:`DYNAMICS`) picks the cloth's version, as ``drape bench --dynamics`` does.
+    ``split`` (``"dev"``, the default, where settings are chosen, or ``"test"``, the board of
+    record) picks the starts, as ``drape bench --split`` does; ``seed`` (default: the split's
+    first seed) must keep every trial's start inside the split.
     """
     if suite not in SUITES:
         raise ValueError(f"unknown suite {suite!r}; use one of {', '.join(SUITES)}")
     if trials < 1:
         raise ValueError("trials must be at least 1")
+    seed = _drape.run_base_seed(split, seed, trials)
+    split_name = _drape.split_of_seed(seed)
     ids = {_short_name(t): t for t in _drape.suite_tasks(suite, dynamics)}
     names = SUITES[suite] if tasks is None else tasks
     unknown = [t for t in names if t not in SUITES[suite]]
@@ -168,7 +174,7 @@ def run(
             task = ids[name]
             env = None
             for trial in range(trials):
-                if (suite, task, spec, trial) in done:
+                if (suite, task, spec, trial, split_name) in done:
                     continue
                 if env is None:
                     env = gym.make(task)
@@ -227,6 +233,8 @@ def _trial(env, agent, suite, task, spec, config, trial, seed, max_actions, prov
         "agent_config": config,
         "privileged": False,
         "trial": trial,
+        "split": _drape.split_of_seed(env_seed),
+        "protocol": _drape.protocol_version(),
         "env_seed": env_seed,
         "agent_seed": agent_seed,
         "start_iou": start_iou,

@@ -82,6 +82,31 @@ fn trial_seeds(seed: u64, trial: u64) -> (u64, u64) {
     drape_envs::protocol::trial_seeds(seed, trial)
 }
 
+/// The base seed of a benchmark run of `trials` trials on `split` (`"dev"` or `"test"`):
+/// `seed` if given, else the split's first seed (`drape_envs::protocol::run_base_seed`). A
+/// `ValueError` names the allowed splits, or the split's range when the seeds would leave it.
+#[pyfunction]
+#[pyo3(signature = (split, seed, trials))]
+fn run_base_seed(split: &str, seed: Option<u64>, trials: u64) -> PyResult<u64> {
+    let split: drape_envs::protocol::Split = split
+        .parse()
+        .map_err(pyo3::exceptions::PyValueError::new_err)?;
+    drape_envs::protocol::run_base_seed(split, seed, trials)
+        .map_err(pyo3::exceptions::PyValueError::new_err)
+}
+
+/// The protocol version records carry (`drape_envs::protocol::PROTOCOL_VERSION`).
+#[pyfunction]
+fn protocol_version() -> u32 {
+    drape_envs::protocol::PROTOCOL_VERSION
+}
+
+/// The split (`"dev"`, `"test"`) whose range holds env seed `seed`, or `None`.
+#[pyfunction]
+fn split_of_seed(seed: u64) -> Option<&'static str> {
+    drape_envs::protocol::Split::of_seeds(seed, 1).map(|s| s.name())
+}
+
 /// The Python module `drape._drape`.
 #[pymodule]
 fn _drape(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -93,6 +118,9 @@ fn _drape(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(suite_names, m)?)?;
     m.add_function(wrap_pyfunction!(suite_dynamics, m)?)?;
     m.add_function(wrap_pyfunction!(trial_seeds, m)?)?;
+    m.add_function(wrap_pyfunction!(run_base_seed, m)?)?;
+    m.add_function(wrap_pyfunction!(split_of_seed, m)?)?;
+    m.add_function(wrap_pyfunction!(protocol_version, m)?)?;
     m.add_function(wrap_pyfunction!(bench::rust_step_loop, m)?)?;
     Ok(())
 }

@@ -26,6 +26,26 @@ impl Time {
     pub fn as_secs_f64(&self) -> f64 {
         f64::from(self.sec) + f64::from(self.nanosec) * 1e-9
     }
+
+    /// Nanoseconds since zero, exactly (a float of seconds since the epoch keeps only about
+    /// a quarter of a microsecond).
+    pub fn as_nanos(&self) -> i64 {
+        i64::from(self.sec) * 1_000_000_000 + i64::from(self.nanosec)
+    }
+
+    /// The time `nanos` nanoseconds after zero (negative times clamp to zero).
+    pub fn from_nanos(nanos: i64) -> Self {
+        let nanos = nanos.max(0);
+        Self {
+            sec: (nanos / 1_000_000_000) as i32,
+            nanosec: (nanos % 1_000_000_000) as u32,
+        }
+    }
+
+    /// This time plus `seconds`, rounded to the nanosecond.
+    pub fn after_secs(&self, seconds: f64) -> Self {
+        Self::from_nanos(self.as_nanos() + (seconds * 1e9).round() as i64)
+    }
 }
 
 /// `std_msgs/Header`.
@@ -150,7 +170,8 @@ pub struct GripperCommand {
 }
 
 /// `drape_msgs/MotionEnd`: the agent's mark after the last target of a motion, so the robot
-/// knows how many targets the motion had.
+/// knows how many targets and gripper commands the motion had, and where each gripper command
+/// belongs among the targets (messages on different topics may arrive in any order).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MotionEnd {
     /// Stamp (when the last target was published) and the robot base frame.
@@ -159,6 +180,9 @@ pub struct MotionEnd {
     pub motion: u32,
     /// Targets published for this motion on the target topic.
     pub targets: u32,
+    /// For each gripper command of this motion, in the order published: how many of the
+    /// motion's targets were published before it (it applies once they have run).
+    pub grippers: Vec<u32>,
 }
 
 /// `drape_msgs/RobotStatus`: what the robot reports, idle (a few times a second) and once when
@@ -291,7 +315,7 @@ ros_message!(
     MotionEnd,
     "drape_msgs",
     "MotionEnd",
-    "std_msgs/Header header\nuint32 motion\nuint32 targets\n",
+    "std_msgs/Header header\nuint32 motion\nuint32 targets\nuint32[] grippers\n",
     [HEADER, TIME]
 );
 ros_message!(

@@ -483,18 +483,23 @@ impl RealEnv {
     }
 
     /// Streams a trajectory in real time, then its end mark; returns the motion number.
+    /// Each target is stamped with the time it is due (the motion's start plus the sample's
+    /// time, to the nanosecond), not when a busy machine got round to sending it, so a cell
+    /// that plays the stamps plays the planned motion.
     fn stream(&mut self, traj: &Trajectory) -> Result<u32> {
         self.motions += 1;
         let t = self.config.topics.clone();
         let start = Instant::now();
-        for s in &traj.samples {
+        let start_stamp = now();
+        let mut grippers = Vec::new();
+        for (k, s) in traj.samples.iter().enumerate() {
             let at = start + Duration::from_secs_f64(s.t);
             if let Some(wait) = at.checked_duration_since(Instant::now()) {
                 std::thread::sleep(wait);
             }
             let target = PoseStamped {
                 header: Header {
-                    stamp: now(),
+                    stamp: start_stamp.after_secs(s.t),
                     frame_id: BASE_FRAME.into(),
                 },
                 pose: Pose {
@@ -515,6 +520,7 @@ impl RealEnv {
                 };
                 publish(&self.gripper_pub, &t.gripper, cmd)?;
                 self.record(Channel::Gripper, &cmd)?;
+                grippers.push(k as u32 + 1);
             }
         }
         let end = MotionEnd {
@@ -524,6 +530,7 @@ impl RealEnv {
             },
             motion: self.motions,
             targets: traj.samples.len() as u32,
+            grippers,
         };
         publish(&self.motion_pub, &t.motion, end.clone())?;
         self.record(Channel::Motion, &end)?;

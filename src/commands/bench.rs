@@ -39,9 +39,15 @@ pub struct BenchArgs {
     /// Trials per task and agent; trial t starts from env seed SEED + t for every agent.
     #[arg(long, default_value_t = 3)]
     pub trials: usize,
-    /// Base seed.
-    #[arg(long, default_value_t = 0)]
-    pub seed: u64,
+    /// Which starts: dev (env seeds from 0; every choice of settings is made here) or test
+    /// (env seeds from 1000000000; the board of record, run once with the settings chosen on
+    /// dev). Records say which.
+    #[arg(long, default_value = "dev")]
+    pub split: drape_envs::protocol::Split,
+    /// Base seed (default: the split's first seed); the trials' env seeds must lie in the
+    /// split.
+    #[arg(long)]
+    pub seed: Option<u64>,
     /// Worker threads running trials in parallel.
     #[arg(long, default_value_t = std::thread::available_parallelism().map_or(1, |n| n.get()))]
     pub workers: usize,
@@ -67,6 +73,7 @@ fn after_help() -> String {
     format!(
         "Examples:
   drape bench --suite quick --trials 3 --out out/bench
+  drape bench --suite short --split test --trials 30 --workers 2 --out out/short-test
   drape bench --suite short --agents random,mpc:8,hybrid-prox:8,32 --trials 20 --workers 2 --out out/short
   drape bench --suite tracking --trials 50 --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT --out shared/tracking
 
@@ -118,10 +125,12 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         }
         suite.entries.retain(|(t, _)| ids.contains(t));
     }
+    let seed = drape_envs::protocol::run_base_seed(args.split, args.seed, args.trials as u64)
+        .map_err(anyhow::Error::msg)?;
     let options = RunOptions {
         suite,
         trials: args.trials,
-        seed: args.seed,
+        seed,
         workers: args.workers,
         shard: args.shard,
         out: args.out.clone(),

@@ -57,8 +57,11 @@ pub struct EvalModelArgs {
     /// random reachable goal.
     #[arg(long, value_delimiter = ',')]
     pub plan_tasks: Option<Vec<String>>,
-    /// Seed of the planning states and candidates.
-    #[arg(long, default_value_t = 0)]
+    /// Seed of the planning states and candidates: the states start from env seeds SEED,
+    /// SEED + 1, ... The default is the start of the protocol's plan-set range, apart from
+    /// the benchmark's dev and test starts (the diagnostics kept before the splits used 0,
+    /// which lies in dev).
+    #[arg(long, default_value_t = drape_envs::protocol::PLAN_SET_SEEDS.start)]
     pub plan_seed: u64,
     #[arg(long, default_value = "cpu", help = super::DEVICE_HELP)]
     pub device: DeviceKind,

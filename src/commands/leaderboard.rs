@@ -13,6 +13,7 @@ use drape_bench::leaderboard;
   drape leaderboard out/shard-0 out/shard-1 --out out/leaderboard
   drape leaderboard out/short --against mpc:8 --out out/short/leaderboard
   drape leaderboard out/new-models --against-run out/old-models --out out/new-models/leaderboard
+  drape leaderboard out/short-test out/tracking-test --publish --out out/board
 Each folder is a `drape bench --out` folder (all its *.jsonl files are read) or a results file.
 A trial found in several places is counted once; the same trial with two different records
 (runs with other models, say) is refused: give each run its own folder and use --against-run.")]
@@ -33,6 +34,11 @@ pub struct LeaderboardArgs {
     /// in both are compared.
     #[arg(long, value_name = "RESULTS")]
     pub against_run: Vec<PathBuf>,
+    /// Build the board of record: refuse (naming each fix) any record from the dev split,
+    /// from a build with uncommitted changes, from more than one agent-code commit, from
+    /// another protocol version, or of a learned agent without the sha256 of its weights.
+    #[arg(long)]
+    pub publish: bool,
 }
 
 /// Builds the leaderboard and prints it.
@@ -43,6 +49,24 @@ pub fn run(args: &LeaderboardArgs) -> Result<()> {
         "no trial records in {:?}; run `drape bench` first",
         args.results
     );
+    let mut splits: Vec<String> = records
+        .iter()
+        .map(|r| {
+            r.split_of_start()
+                .map_or("no split".into(), |s| s.to_string())
+        })
+        .collect();
+    splits.sort();
+    splits.dedup();
+    anyhow::ensure!(
+        splits.len() == 1,
+        "the records in {:?} start on more than one split ({}): a board ranks one split; give each its own folder (`drape bench --split ... --out`)",
+        args.results,
+        splits.join(", ")
+    );
+    if args.publish {
+        leaderboard::publish::check(&records)?;
+    }
     let mut board = leaderboard::rank(&records, duplicates);
     if let Some(baseline) = &args.against {
         board.paired = leaderboard::pair_against(&records, baseline)?;

@@ -365,7 +365,10 @@ fn collect_shard(
     for _ in 0..n {
         let mut attempts = 0;
         loop {
-            let episode_seed = splitmix(seed ^ splitmix(episode));
+            // every env seed of the episode (its reset, its demonstration start) is this one,
+            // so collection never starts where a benchmark split or a plan set does
+            let episode_seed =
+                drape_envs::protocol::training_seed(splitmix(seed ^ splitmix(episode)));
             episode += 1;
             let picked = envs.for_episode(config, episode_seed).map_err(env_err)?;
             let trajectory = match picked {
@@ -524,4 +527,26 @@ fn write_shard(
         discarded_episodes: data.discarded,
         files,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{shard_seed, splitmix};
+    use drape_envs::protocol::{TRAINING_SEEDS, training_seed};
+
+    #[test]
+    fn the_shipped_datasets_episode_seeds_were_already_training_seeds() {
+        // seeds 11 (rope) and 12 (cloth), 63 shards of up to 32 trajectories, with room for
+        // retries: moving the hashes into the training range changes none of their starts
+        for seed in [11, 12] {
+            for shard in 0..63 {
+                let base = shard_seed(seed, shard);
+                for episode in 0..256u64 {
+                    let hash = splitmix(base ^ splitmix(episode));
+                    assert!(TRAINING_SEEDS.contains(hash), "seed {seed} shard {shard}");
+                    assert_eq!(training_seed(hash), hash);
+                }
+            }
+        }
+    }
 }

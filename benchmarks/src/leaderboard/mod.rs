@@ -6,6 +6,7 @@
 mod html;
 mod paired;
 mod plots;
+pub mod publish;
 mod stages;
 mod stats;
 mod tables;
@@ -402,6 +403,9 @@ pub(super) mod tests {
             agent_config: serde_json::json!({}),
             privileged: false,
             trial,
+            split: None,
+            protocol: None,
+            weights: Default::default(),
             env_seed: trial as u64,
             agent_seed: 0,
             start_iou: start,

@@ -10,16 +10,21 @@
 //! each target by differential inverse kinematics within their speed and position limits
 //! ([`panda`](crate::panda)), the grasp happens at its fingertips, and the camera sees it
 //! (white capsule links, a grey hand and fingers), occluding the object while it moves over
-//! it. A close command grasps the
-//! cloth or rope vertex nearest the gripper if it lies within the scene's grasp radius; while
-//! it holds, each target advances the physics by the targets' stamp difference. An open command
-//! releases. (Targets while nothing is held move the gripper without stepping the physics, as
-//! the simulator's own pick-and-pull does.) A gripper command applies after the targets received
-//! before it. On a motion's end mark, once all of its targets have run (or 2 s passed), the scene
-//! settles by the simulator's rule, a frame is published and then a done status stamped like it.
+//! it. A close command grasps the cloth or rope vertex nearest the gripper if it lies within
+//! the scene's grasp radius; an open command releases and lets the scene settle by the
+//! simulator's rule. (Targets while nothing is held move the gripper without stepping the
+//! physics, as the simulator's own pick-and-pull does.)
+//!
+//! Timing: the cell gathers a motion's targets, gripper commands and end mark, and plays the
+//! motion once all have arrived (or 2 s after its end mark, with what came) on its own
+//! simulated clock ([`play`]): each target runs from the physics step nearest its due stamp,
+//! each gripper command after the targets its end mark names. The outcome is therefore a
+//! function of the start and the commands alone, bit for bit, whatever the messages' arrival
+//! times or the machine's load; [`SimRobot::play`] plays a trajectory the same way without ROS.
+//! After the motion, a frame is published and then a done status stamped like it.
 //! The camera streams a frame and the camera info every [`SimRobotOptions::frame_period`],
 //! during motions too; whenever it has nothing to execute the node also publishes its status
-//! (`done` is false while a motion's targets are still arriving). A `SceneReset` request on
+//! (`done` is false while a motion's messages are still arriving). A `SceneReset` request on
 //! `topics.scene_reset` lays out the start of its seed, drops any motion under way, and is
 //! answered by a frame, a done status and a `SceneReset` on `topics.scene_ready` (the request's
 //! seed), all with one stamp after the request.
@@ -27,9 +32,10 @@
 //! Everything is bounded: [`SimRobot::serve`] returns after [`SimRobotOptions::run_for`] or when
 //! its stop flag is set.
 
-use std::collections::VecDeque;
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::time::{Duration, Instant};
+pub mod play;
+mod serve;
+
+use std::time::Duration;
 
 use drape_envs::physics::Physics;
 use drape_envs::render::{Geometry, Renderer, Shape, object_shapes, table_shape};
@@ -40,17 +46,15 @@ use drape_envs::{
 
 use crate::actions::base_t_task;
 use crate::config::{ArmModel, RealConfig};
-use crate::contract;
 use crate::error::{RealError, Result};
 use crate::geometry::{Pose, Vec3};
 use crate::motion::Trajectory;
-use crate::msgs::{
-    CameraInfo, GripperCommand, Header, Image, MotionEnd, Point, PoseStamped, RobotStatus,
-    SceneReset, Time,
-};
+use crate::msgs::{GripperCommand, Header, Point, RobotStatus, Time};
 use crate::panda::{Panda, Q_READY};
-use crate::ros::{Endpoint, LinkOptions, RosLink, drain, now, publish};
-use crate::sim_camera::{camera_info, color_image, depth_image, native_camera, tag_shapes};
+use crate::ros::{Endpoint, LinkOptions};
+use crate::sim_camera::{native_camera, tag_shapes};
+
+pub use play::{CellMotion, Played};
 
 /// How the simulated cell runs.
 #[derive(Debug, Clone, PartialEq)]
@@ -89,13 +93,6 @@ pub struct ServeReport {
     pub resets: u32,
     /// The publishers and subscriptions the cell served (the contract test checks them).
     pub endpoints: Vec<Endpoint>,
-}
-
-/// A gripper command waiting for the targets received before it to run.
-#[derive(Debug, Clone, Copy)]
-struct PendingGripper {
-    after_targets: u64,
-    command: GripperCommand,
 }
 
 /// The simulated cell.
@@ -267,39 +264,24 @@ impl SimRobot {
         shapes
     }
 
-    /// Plays a trajectory without ROS: every sample is executed as a streamed target would be
-    /// (gripper commands included), and every `every`-th sample the native frame is rendered
-    /// twice, with the arm and without it (the same object state), and after the last sample.
-    /// For measuring perception's robot removal on real occlusions.
+    /// Plays a trajectory without ROS, as the cell plays it streamed
+    /// ([`play_motion`](Self::play_motion) of [`CellMotion::of_trajectory`]); every `every`-th
+    /// sample the native frame is rendered twice, with the arm and without it (the same object
+    /// state), and after the last sample. For measuring perception's robot removal on real
+    /// occlusions, and as the reference the streamed cell must match bit for bit.
     pub fn play(&mut self, traj: &Trajectory, every: usize) -> Vec<(Observation, Observation)> {
         let mut pairs = Vec::new();
-        let mut last_t = 0.0;
-        for (k, s) in traj.samples.iter().enumerate() {
-            let target = PoseStamped {
-                header: Header::default(),
-                pose: crate::msgs::Pose {
-                    position: Point {
-                        x: s.position[0],
-                        y: s.position[1],
-                        z: s.position[2],
-                    },
-                    orientation: crate::real_env::DOWN,
-                },
-            };
-            self.execute_target(&target, s.t - last_t);
-            last_t = s.t;
-            if let Some(g) = s.gripper {
-                self.execute_gripper(&GripperCommand {
-                    position: g.width,
-                    max_effort: g.force,
-                });
-            }
-            if every > 0 && (k % every == 0 || k + 1 == traj.samples.len()) {
-                let with_arm = self.frame();
-                let without = self.render(false);
+        let last = traj.samples.len().saturating_sub(1);
+        let motion = CellMotion::of_trajectory(traj);
+        let played = self.play_motion(&motion, |robot, k| {
+            if every > 0 && (k % every == 0 || k == last) {
+                let with_arm = robot.frame();
+                let without = robot.render(false);
                 pairs.push((with_arm, without));
             }
-        }
+            Ok::<(), std::convert::Infallible>(())
+        });
+        let Ok(_) = played;
         pairs
     }
 
@@ -403,15 +385,16 @@ impl SimRobot {
         }
     }
 
-    /// Moves the gripper to a target (base frame), stepping the physics for `dt` seconds while
-    /// it holds the object.
-    fn execute_target(&mut self, target: &PoseStamped, dt: f64) {
-        let p = target.pose.position;
-        let mut reached = [p.x, p.y, p.z];
+    /// Moves the gripper to a target (base frame), stepping the physics `steps` times while it
+    /// holds the object (a free gripper moves without stepping, as the simulator's pick-pull).
+    fn execute_target(&mut self, target: Vec3, steps: usize) {
+        let mut reached = target;
         if let Some(arm) = self.arm.as_mut() {
-            // a joint velocity controller: the fingertips go where the joints' speed allows
-            let period = if dt > 0.0 {
-                dt.min(0.1)
+            // a joint velocity controller: the fingertips go where the joints' speed allows in
+            // the simulated time the target covers (a target due with its predecessor gets one
+            // period of the stream)
+            let period = if steps > 0 {
+                steps as f64 * self.physics.spec().timestep
             } else {
                 1.0 / self.config.motion.rate_hz
             };
@@ -423,7 +406,6 @@ impl SimRobot {
             let g = self.gripper;
             self.physics
                 .set_gripper([g[0] + offset[0], g[1] + offset[1], g[2] + offset[2]]);
-            let steps = (dt.clamp(0.0, 0.1) / self.physics.spec().timestep).round() as usize;
             self.physics.step(steps);
         }
     }
@@ -459,199 +441,6 @@ impl SimRobot {
             pickpull::settle(&mut self.physics, &pull);
         }
         false
-    }
-
-    /// Serves the topic contract until `options.run_for` has passed or `stop` is set.
-    pub fn serve(mut self, stop: &AtomicBool) -> Result<ServeReport> {
-        let t = self.config.topics.clone();
-        let mut link = RosLink::new(&self.options.link)?;
-        let color_pub = link.publisher::<Image>(&t.color, contract::COLOR.qos)?;
-        let depth_pub = link.publisher::<Image>(&t.depth, contract::DEPTH.qos)?;
-        let info_pub = link.publisher::<CameraInfo>(&t.camera_info, contract::CAMERA_INFO.qos)?;
-        let status_pub = link.publisher::<RobotStatus>(&t.status, contract::STATUS.qos)?;
-        let target_sub = link.subscription::<PoseStamped>(&t.ee_target, contract::EE_TARGET.qos)?;
-        let gripper_sub = link.subscription::<GripperCommand>(&t.gripper, contract::GRIPPER.qos)?;
-        let motion_sub = link.subscription::<MotionEnd>(&t.motion, contract::MOTION.qos)?;
-        let reset_sub = t
-            .scene_reset
-            .as_ref()
-            .map(|topic| link.subscription::<SceneReset>(topic, contract::SCENE_RESET.qos))
-            .transpose()?;
-        let ready_pub = t
-            .scene_ready
-            .as_ref()
-            .map(|topic| link.publisher::<SceneReset>(topic, contract::SCENE_READY.qos))
-            .transpose()?;
-        let start = Instant::now();
-        let mut report = ServeReport::default();
-        let mut targets: VecDeque<PoseStamped> = VecDeque::new();
-        let mut grippers: VecDeque<PendingGripper> = VecDeque::new();
-        let mut ends: VecDeque<MotionEnd> = VecDeque::new();
-        let (mut received, mut executed_motion, mut last_stamp) = (0u64, 0u32, None::<Time>);
-        let (mut last_motion, mut last_targets, mut grasped) = (0u32, 0u32, false);
-        let mut end_seen_at: Option<Instant> = None;
-        // the stamp of the last scene reset's request, and of its answer
-        let (mut last_reset, mut last_reset_done) = (None::<Time>, Time::default());
-        let mut next_frame = Instant::now();
-        let publish_frame = |robot: &mut Self, report: &mut ServeReport| -> Result<Time> {
-            let frame = robot.frame();
-            let stamp = now();
-            publish(
-                &info_pub,
-                &t.camera_info,
-                camera_info(&robot.camera, stamp, "camera_color_optical_frame"),
-            )?;
-            publish(
-                &color_pub,
-                &t.color,
-                color_image(&frame, stamp, "camera_color_optical_frame"),
-            )?;
-            publish(
-                &depth_pub,
-                &t.depth,
-                depth_image(
-                    &frame,
-                    robot.config.depth_scale,
-                    stamp,
-                    "camera_color_optical_frame",
-                ),
-            )?;
-            report.frames += 1;
-            Ok(stamp)
-        };
-        while start.elapsed() < self.options.run_for && !stop.load(Ordering::Relaxed) {
-            for m in drain(&target_sub, &t.ee_target)? {
-                received += 1;
-                targets.push_back(m);
-            }
-            for command in drain(&gripper_sub, &t.gripper)? {
-                grippers.push_back(PendingGripper {
-                    after_targets: received,
-                    command,
-                });
-            }
-            ends.extend(drain(&motion_sub, &t.motion)?);
-            if let (Some(sub), Some(topic)) = (&reset_sub, &t.scene_reset) {
-                // a reset drops whatever motion was under way and starts the episode afresh
-                // a request sent again (same stamp) is answered again but laid out once
-                if let Some(request) = drain(sub, topic)?.pop() {
-                    if last_reset == Some(request.header.stamp) {
-                        if let (Some(p), Some(topic)) = (&ready_pub, &t.scene_ready) {
-                            let ready = SceneReset {
-                                header: Header {
-                                    stamp: last_reset_done,
-                                    frame_id: String::new(),
-                                },
-                                seed: request.seed,
-                            };
-                            publish(p, topic, ready)?;
-                        }
-                        continue;
-                    }
-                    last_reset = Some(request.header.stamp);
-                    self.reset_scene(request.seed)?;
-                    report.resets += 1;
-                    targets.clear();
-                    grippers.clear();
-                    ends.clear();
-                    (executed_motion, last_stamp, grasped) = (0, None, false);
-                    end_seen_at = None;
-                    let stamp = publish_frame(&mut self, &mut report)?;
-                    last_reset_done = stamp;
-                    publish(
-                        &status_pub,
-                        &t.status,
-                        self.status(stamp, last_motion, last_targets, true, false),
-                    )?;
-                    if let (Some(p), Some(topic)) = (&ready_pub, &t.scene_ready) {
-                        let ready = SceneReset {
-                            header: Header {
-                                stamp,
-                                frame_id: String::new(),
-                            },
-                            seed: request.seed,
-                        };
-                        publish(p, topic, ready)?;
-                    }
-                    next_frame = Instant::now() + self.options.frame_period;
-                    continue;
-                }
-            }
-            let executed_total = report.targets;
-            let busy = !targets.is_empty() || !grippers.is_empty() || !ends.is_empty();
-            if busy && Instant::now() >= next_frame {
-                // the camera streams while the arm moves (in view, over the object)
-                publish_frame(&mut self, &mut report)?;
-                next_frame = Instant::now() + self.options.frame_period;
-            }
-            if let Some(g) = grippers
-                .front()
-                .copied()
-                .filter(|g| g.after_targets <= executed_total)
-            {
-                grippers.pop_front();
-                if self.execute_gripper(&g.command) {
-                    grasped = true;
-                    report.grasps += 1;
-                }
-                continue;
-            }
-            if let Some(target) = targets.pop_front() {
-                let dt = last_stamp.map_or(0.0, |s: Time| {
-                    target.header.stamp.as_secs_f64() - s.as_secs_f64()
-                });
-                last_stamp = Some(target.header.stamp);
-                self.execute_target(&target, dt);
-                report.targets += 1;
-                executed_motion += 1;
-                continue;
-            }
-            if let Some(end) = ends.front().cloned() {
-                // every target of the motion has run, or its stragglers are given up after 2 s
-                let since = *end_seen_at.get_or_insert_with(Instant::now);
-                let complete = executed_motion >= end.targets && grippers.is_empty();
-                if complete || since.elapsed() > Duration::from_secs(2) {
-                    ends.pop_front();
-                    end_seen_at = None;
-                    if self.held.is_some() {
-                        // a motion that ends holding lets go, so the scene can settle
-                        self.execute_gripper(&GripperCommand {
-                            position: self.config.gripper.open_width,
-                            max_effort: 0.0,
-                        });
-                    }
-                    grippers.clear();
-                    let stamp = publish_frame(&mut self, &mut report)?;
-                    last_motion = end.motion;
-                    last_targets = executed_motion;
-                    report.motions += 1;
-                    publish(
-                        &status_pub,
-                        &t.status,
-                        self.status(stamp, end.motion, executed_motion, true, grasped),
-                    )?;
-                    executed_motion = 0;
-                    grasped = false;
-                    last_stamp = None;
-                    next_frame = Instant::now() + self.options.frame_period;
-                    continue;
-                }
-            }
-            if !busy && Instant::now() >= next_frame {
-                let stamp = publish_frame(&mut self, &mut report)?;
-                // between the targets of a motion still arriving the robot is not idle
-                let idle = executed_motion == 0;
-                publish(
-                    &status_pub,
-                    &t.status,
-                    self.status(stamp, last_motion, last_targets, idle, false),
-                )?;
-                next_frame = Instant::now() + self.options.frame_period;
-            }
-            std::thread::sleep(Duration::from_millis(1));
-        }
-        report.endpoints = link.endpoints().to_vec();
-        Ok(report)
     }
 }
 
