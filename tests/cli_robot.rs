@@ -29,10 +29,10 @@ use drape_sim2real::recorder::EPISODE_TOPIC;
 /// frames, recomputed from the bag) and the direct simulator's after the same actions from the
 /// same start. As in sim2real/tests/e2e.rs: the arm's path (approach, lift, carry at height,
 /// descend) differs from the simulator's pick-pull, and perception's IoU on still frames is
-/// ≥ 0.9; the cell's physics runs on the received targets' stamps, so runs differ. Measured
-/// (printed as `robot run: mask IoU ...`): 0.998, 0.950, 0.799, 0.799 in three runs, and once
-/// 0.692 after the second action.
-const MASK_IOU_BOUND: f64 = 0.6;
+/// ≥ 0.9. The cell plays each motion on its own simulated clock, so a run gives the same
+/// numbers every time on one kind of CPU: measured (printed as `robot run: mask IoU ...`)
+/// 0.998, 0.998, 0.956, 0.956.
+const MASK_IOU_BOUND: f64 = 0.9;
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))

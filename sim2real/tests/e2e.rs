@@ -34,15 +34,17 @@ const ENV_ID: &str = "drape/SmoothCloth-v0";
 const SEED: u64 = 3;
 
 /// Smallest mask IoU between `RealEnv`'s observation (perception of the simulated cell's
-/// 640×480 frames) and the direct simulator's, at reset and after each action. Measured: see
-/// the test's output (`e2e: mask IoU ...`); the gap after an action comes from the arm's path
-/// (approach, lift, carry at height, descend) differing from the simulator's (lift, diagonal
-/// descent), and from perception (IoU ≥ 0.9 on still frames, tests/perception.rs).
-const MASK_IOU_TOLERANCE: f64 = 0.75;
+/// 640×480 frames) and the direct simulator's, at reset and after each action. The cell plays
+/// each motion on its own simulated clock, so the numbers are the same on every run on one
+/// kind of CPU, idle or busy: measured 1.000, 0.897, 0.867 (see the test's output,
+/// `e2e: mask IoU ...`). What remains is the arm's path (approach, lift, carry at height,
+/// descend) differing from the simulator's (lift, diagonal descent), and perception (IoU ≥ 0.9
+/// on still frames, tests/perception.rs); the bound leaves room for another CPU's rounding.
+const MASK_IOU_TOLERANCE: f64 = 0.85;
 
-/// The same for the rope, at reset and after one pull (a thin mask: a shift of a pixel costs
-/// much more IoU than on the cloth).
-const ROPE_MASK_IOU_TOLERANCE: f64 = 0.5;
+/// The same for the rope, at reset and after one pull: measured 0.959, 0.785 (a thin mask: a
+/// shift of a pixel costs much more IoU than on the cloth).
+const ROPE_MASK_IOU_TOLERANCE: f64 = 0.75;
 
 /// A domain per test process (DDS domains go up to 232 with the default ports).
 fn domain() -> u16 {
