@@ -85,7 +85,7 @@ fn jitter(state: &mut u64) -> Duration {
         .wrapping_add(1442695040888963407);
     // half the targets go at once (a bunch), the rest after 0-15 ms
     let r = (*state >> 33) % 32;
-    Duration::from_millis(if r < 16 { 0 } else { r - 16 })
+    Duration::from_millis(r.saturating_sub(16))
 }
 
 /// The agent's command writers.
@@ -127,7 +127,7 @@ fn stream_irregularly(commands: &Commands, config: &RealConfig, traj: &Trajector
                 position: g.width,
                 max_effort: g.force,
             };
-            publish(&grippers, &t.gripper, command).unwrap();
+            publish(grippers, &t.gripper, command).unwrap();
             places.push(k as u32 + 1);
         }
         let target = PoseStamped {
@@ -144,7 +144,7 @@ fn stream_irregularly(commands: &Commands, config: &RealConfig, traj: &Trajector
                 orientation: DOWN,
             },
         };
-        publish(&targets, &t.ee_target, target).unwrap();
+        publish(targets, &t.ee_target, target).unwrap();
     }
     let end = MotionEnd {
         header: Header {
@@ -155,7 +155,7 @@ fn stream_irregularly(commands: &Commands, config: &RealConfig, traj: &Trajector
         targets: traj.samples.len() as u32,
         grippers: places,
     };
-    publish(&ends, &t.motion, end).unwrap();
+    publish(ends, &t.motion, end).unwrap();
 }
 
 #[test]
