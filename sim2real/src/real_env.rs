@@ -150,6 +150,25 @@ pub const DOWN: Quaternion = Quaternion {
     w: 0.0,
 };
 
+/// An end-effector target of the stream: `position` in the base frame, fingertips pointing
+/// down, due at `stamp`.
+pub fn ee_target(stamp: Time, position: Vec3) -> PoseStamped {
+    PoseStamped {
+        header: Header {
+            stamp,
+            frame_id: BASE_FRAME.into(),
+        },
+        pose: Pose {
+            position: Point {
+                x: position[0],
+                y: position[1],
+                z: position[2],
+            },
+            orientation: DOWN,
+        },
+    }
+}
+
 fn secs(t: Time) -> f64 {
     t.as_secs_f64()
 }
@@ -497,20 +516,7 @@ impl RealEnv {
             if let Some(wait) = at.checked_duration_since(Instant::now()) {
                 std::thread::sleep(wait);
             }
-            let target = PoseStamped {
-                header: Header {
-                    stamp: start_stamp.after_secs(s.t),
-                    frame_id: BASE_FRAME.into(),
-                },
-                pose: Pose {
-                    position: Point {
-                        x: s.position[0],
-                        y: s.position[1],
-                        z: s.position[2],
-                    },
-                    orientation: DOWN,
-                },
-            };
+            let target = ee_target(start_stamp.after_secs(s.t), s.position);
             publish(&self.target_pub, &t.ee_target, target.clone())?;
             self.record(Channel::Target, &target)?;
             if let Some(g) = s.gripper {

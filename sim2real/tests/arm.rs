@@ -8,15 +8,15 @@ use drape_envs::metrics::iou;
 use drape_sim2real::camera_msgs;
 use drape_sim2real::config::RealConfig;
 use drape_sim2real::geometry::Intrinsics;
-use drape_sim2real::motion::pick_and_place;
 use drape_sim2real::msgs::Time;
 use drape_sim2real::panda::{JOINTS, Panda, Q_MAX, Q_MIN, Q_READY};
 use drape_sim2real::perception::{Segmentation, observe};
 use drape_sim2real::ros::LinkOptions;
-use drape_sim2real::safety::Envelope;
 use drape_sim2real::sim_camera::{color_image, depth_image};
 use drape_sim2real::sim_robot::{SimRobot, SimRobotOptions};
 use opencv::core::Rect;
+
+mod common;
 
 const CONFIG: &str = include_str!("../config/sim.toml");
 
@@ -96,33 +96,7 @@ fn the_arm_moves_the_cloth_within_its_limits_and_perception_removes_it() {
     );
 
     // pick the vertex farthest from the cloth's centre, pull it 8 cm outward
-    let vertices = robot.vertices_in_base();
-    let n = vertices.len() as f64;
-    let centre = [0, 1].map(|k| vertices.iter().map(|v| v[k]).sum::<f64>() / n);
-    let corner = *vertices
-        .iter()
-        .max_by(|a, b| {
-            let d = |v: &[f64; 3]| (v[0] - centre[0]).powi(2) + (v[1] - centre[1]).powi(2);
-            d(a).total_cmp(&d(b))
-        })
-        .unwrap();
-    let out = [corner[0] - centre[0], corner[1] - centre[1]];
-    let len = (out[0] * out[0] + out[1] * out[1]).sqrt();
-    let place = [
-        corner[0] + 0.08 * out[0] / len,
-        corner[1] + 0.08 * out[1] / len,
-        corner[2],
-    ];
-    let traj = pick_and_place(
-        home,
-        corner,
-        place,
-        0.04,
-        &config.motion,
-        &config.gripper,
-        &Envelope::new(config.workspace),
-    )
-    .unwrap();
+    let traj = common::corner_pull(&config, &mut robot);
     let points: Vec<[f64; 3]> = traj.samples.iter().map(|s| s.position).collect();
     Panda::check_path(&points, &Q_READY).expect("the arm reaches the whole path");
     let before = robot.vertices_in_base();

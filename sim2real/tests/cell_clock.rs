@@ -11,16 +11,16 @@ use std::time::{Duration, Instant};
 
 use drape_sim2real::config::RealConfig;
 use drape_sim2real::contract;
-use drape_sim2real::motion::{Trajectory, pick_and_place};
-use drape_sim2real::msgs::{
-    GripperCommand, Header, Image, MotionEnd, Point, Pose, PoseStamped, RobotStatus,
-};
-use drape_sim2real::real_env::{BASE_FRAME, DOWN};
+use drape_sim2real::motion::Trajectory;
+use drape_sim2real::msgs::{GripperCommand, Header, Image, MotionEnd, PoseStamped, RobotStatus};
+use drape_sim2real::real_env::{BASE_FRAME, ee_target};
 use drape_sim2real::ros::{LinkOptions, RosLink, drain, now, publish};
-use drape_sim2real::safety::Envelope;
 use drape_sim2real::sim_camera::{color_image, depth_image};
 use drape_sim2real::sim_robot::{SimRobot, SimRobotOptions};
 use ros2_client::Publisher;
+
+mod common;
+use common::corner_pull;
 
 const CONFIG: &str = include_str!("../config/sim.toml");
 const ENV_ID: &str = "drape/SmoothCloth-v0";
@@ -45,37 +45,6 @@ fn link(domain: u16, name: &str) -> LinkOptions {
         loopback_only: true,
         node_name: name.into(),
     }
-}
-
-/// The corner farthest from the cloth's centre, pulled 8 cm outward.
-fn corner_pull(config: &RealConfig, robot: &mut SimRobot) -> Trajectory {
-    let vertices = robot.vertices_in_base();
-    let n = vertices.len() as f64;
-    let centre = [0, 1].map(|k| vertices.iter().map(|v| v[k]).sum::<f64>() / n);
-    let d = |v: &[f64; 3]| (v[0] - centre[0]).powi(2) + (v[1] - centre[1]).powi(2);
-    let corner = *vertices
-        .iter()
-        .max_by(|a, b| d(a).total_cmp(&d(b)))
-        .unwrap();
-    let out = [corner[0] - centre[0], corner[1] - centre[1]];
-    let len = (out[0] * out[0] + out[1] * out[1]).sqrt();
-    let place = [
-        corner[0] + 0.08 * out[0] / len,
-        corner[1] + 0.08 * out[1] / len,
-        corner[2],
-    ];
-    let envelope = Envelope::new(config.workspace);
-    let home = robot.gripper_position();
-    pick_and_place(
-        home,
-        corner,
-        place,
-        0.04,
-        &config.motion,
-        &config.gripper,
-        &envelope,
-    )
-    .unwrap()
 }
 
 /// A small deterministic generator for the sender's irregular pauses.
@@ -130,20 +99,7 @@ fn stream_irregularly(commands: &Commands, config: &RealConfig, traj: &Trajector
             publish(grippers, &t.gripper, command).unwrap();
             places.push(k as u32 + 1);
         }
-        let target = PoseStamped {
-            header: Header {
-                stamp: start.after_secs(s.t),
-                frame_id: BASE_FRAME.into(),
-            },
-            pose: Pose {
-                position: Point {
-                    x: s.position[0],
-                    y: s.position[1],
-                    z: s.position[2],
-                },
-                orientation: DOWN,
-            },
-        };
+        let target = ee_target(start.after_secs(s.t), s.position);
         publish(targets, &t.ee_target, target).unwrap();
     }
     let end = MotionEnd {
