@@ -2,6 +2,7 @@
 
 use std::path::Path;
 
+use drape_envs::protocol::TrackingStarts;
 use drape_envs::scenes::Dynamics;
 use drape_envs::tasks::{TaskSpec, TrackingTask};
 use drape_envs::{Env, EnvConfig, GoalEnv, ManipulationEnv, StatefulEnv};
@@ -169,14 +170,22 @@ fn tracking_ids_without_references_are_refused_with_the_fix() {
 }
 
 fn conform(id: &str) {
-    let mut env = drape_oracle::make(id, &EnvConfig::default()).unwrap();
+    // the rope with a reference per seed (every seed its own start); the cloth tasks with the
+    // single reference, since each cloth reference costs an oracle run (tests/starts.rs checks
+    // the per-seed starts); the time limit is checked on the rope (80 actions), the cloth's
+    // 4 × 40 would take minutes
+    let rope = id.contains("Rope");
+    let starts = if rope {
+        TrackingStarts::PerSeed
+    } else {
+        TrackingStarts::Single
+    };
+    let mut env = drape_oracle::make_with_starts(id, &EnvConfig::default(), starts).unwrap();
     let spec = env.spec().unwrap().clone();
-    // one reference: every seed starts from the same state; the time limit is checked on the
-    // rope (80 actions), the cloth's 4 × 40 would take minutes
     let opts = drape_envs::CheckOptions {
         seed: 2,
         steps: 3,
-        random_start: false,
+        random_start: rope,
         horizon: (spec.task.scene == drape_envs::scenes::SceneKind::Rope)
             .then_some(spec.task.horizon),
     };

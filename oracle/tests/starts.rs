@@ -27,7 +27,11 @@ fn each_seed_starts_from_its_own_reference_and_single_keeps_one() {
     assert!(state.tracking.is_some());
 
     let mut single = make_with_starts(ID, &config, TrackingStarts::Single).unwrap();
-    assert_eq!(start(&mut single, 1), start(&mut single, 2), "one reference");
+    assert_eq!(
+        start(&mut single, 1),
+        start(&mut single, 2),
+        "one reference"
+    );
     // the single reference is the per-seed start of its seed
     assert_eq!(
         start(&mut single, 1),
