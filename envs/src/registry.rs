@@ -180,11 +180,7 @@ pub fn make_with_references(
             "{id} starts from oracle demonstrations and none were given: build it with drape_oracle::make (the oracle makes its reference demonstration), or with drape_envs::make_with_references and the start states of demonstrations written by `drape oracle generate`"
         )));
     }
-    let max_steps = config.max_episode_steps.unwrap_or(spec.task.horizon);
-    let base = ManipulationEnv::new(spec.task.clone(), config.clone())?
-        .with_spec(spec)
-        .with_references(references)?;
-    Ok(standard_stack(base, max_steps))
+    registered_stack(spec, config, |env| env.with_references(references))
 }
 
 /// Builds a tracking env whose every seeded reset starts from `source`'s reference for that
@@ -200,10 +196,17 @@ pub fn make_with_reference_source(
             "{id} does not start from oracle demonstrations; build it with drape_envs::make"
         )));
     }
+    registered_stack(spec, config, |env| env.with_reference_source(source))
+}
+
+/// The standard stack around the env of a registered `spec`, its starts set by `starts`.
+fn registered_stack(
+    spec: EnvSpec,
+    config: &EnvConfig,
+    starts: impl FnOnce(ManipulationEnv) -> Result<ManipulationEnv>,
+) -> Result<SimEnv> {
     let max_steps = config.max_episode_steps.unwrap_or(spec.task.horizon);
-    let base = ManipulationEnv::new(spec.task.clone(), config.clone())?
-        .with_spec(spec)
-        .with_reference_source(source)?;
+    let base = starts(ManipulationEnv::new(spec.task.clone(), config.clone())?.with_spec(spec))?;
     Ok(standard_stack(base, max_steps))
 }
 
