@@ -21,6 +21,7 @@ use crate::runner::{
     read_keys_repairing, seeds_of, to_record,
 };
 use crate::spec::{AgentContext, AgentSpec};
+use crate::weights::WeighedAgent;
 
 /// Settings of a run on a cell.
 #[derive(Debug, Clone)]
@@ -117,15 +118,15 @@ pub fn run_cell<E: PickPullEnv + ?Sized>(
         let started = std::time::Instant::now();
         let name = unit.agent.to_string();
         if !agents.contains_key(&name) {
-            let agent = unit.agent.build(&spec, &options.context)?;
-            if agent.privileged() {
+            let built = WeighedAgent::build(&unit.agent, &spec, &options.context)?;
+            if built.agent.privileged() {
                 return Err(BenchError::Usage(format!(
                     "agent {name} is privileged (it reads the simulator's state) and a robot cell has none; run it with `drape bench`"
                 )));
             }
-            agents.insert(name.clone(), agent);
+            agents.insert(name.clone(), built);
         }
-        let agent = agents.get_mut(&name).expect("inserted above");
+        let WeighedAgent { agent, weights } = agents.get_mut(&name).expect("inserted above");
         let seeds = seeds_of(options.seed, unit.trial);
         let planned_trial = PlannedTrial {
             agent: name.clone(),
@@ -157,8 +158,7 @@ pub fn run_cell<E: PickPullEnv + ?Sized>(
             started.elapsed().as_secs_f64(),
             &provenance,
         );
-        record.weights =
-            crate::weights::weight_checksums(&options.context.models, &record.agent_config)?;
+        record.weights = weights.clone();
         record.backend = Backend::Real;
         record.cell = Some(CellRun {
             name: options.cell.clone(),

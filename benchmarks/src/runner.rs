@@ -21,6 +21,7 @@ use crate::record::{
 };
 use crate::spec::{AgentContext, AgentSpec};
 use crate::suite::Suite;
+use crate::weights::WeighedAgent;
 
 /// One part of a run split over machines: trials `j` with `j % count == index`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -287,7 +288,7 @@ fn worker(
     tx: &mpsc::Sender<Result<TrialResult>>,
 ) {
     let mut envs: HashMap<String, SimEnv> = HashMap::new();
-    let mut agents: HashMap<(String, String), Box<dyn Agent>> = HashMap::new();
+    let mut agents: HashMap<(String, String), WeighedAgent> = HashMap::new();
     loop {
         let Some(unit) = queue.lock().expect("queue lock").pop_front() else {
             return;
@@ -305,7 +306,7 @@ fn run_unit(
     unit: &Unit,
     provenance: &Provenance,
     envs: &mut HashMap<String, SimEnv>,
-    agents: &mut HashMap<(String, String), Box<dyn Agent>>,
+    agents: &mut HashMap<(String, String), WeighedAgent>,
 ) -> Result<TrialResult> {
     let started = std::time::Instant::now();
     if !envs.contains_key(&unit.task) {
@@ -317,9 +318,10 @@ fn run_unit(
     let spec = env.spec().expect("registered envs have a spec").clone();
     let agent_key = (unit.task.clone(), unit.agent.to_string());
     if !agents.contains_key(&agent_key) {
-        agents.insert(agent_key.clone(), unit.agent.build(&spec, &options.agents)?);
+        let built = WeighedAgent::build(&unit.agent, &spec, &options.agents)?;
+        agents.insert(agent_key.clone(), built);
     }
-    let agent = agents.get_mut(&agent_key).expect("inserted above");
+    let WeighedAgent { agent, weights } = agents.get_mut(&agent_key).expect("inserted above");
     let seeds = seeds_of(options.seed, unit.trial);
     let episode = EpisodeOptions {
         max_actions: options.max_actions,
@@ -340,8 +342,7 @@ fn run_unit(
         started.elapsed().as_secs_f64(),
         provenance,
     );
-    record.weights =
-        crate::weights::weight_checksums(&options.agents.models, &record.agent_config)?;
+    record.weights = weights.clone();
     Ok(TrialResult {
         record,
         frames: outcome.frames,

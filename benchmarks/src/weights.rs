@@ -5,9 +5,12 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
+use drape_agents::control::Agent;
+use drape_envs::EnvSpec;
 use serde_json::Value;
 
 use crate::error::{BenchError, Result};
+use crate::spec::{AgentContext, AgentSpec};
 
 /// The file of a model folder that holds the encoder and forward model.
 pub const MODEL_FILE: &str = "cfm.bpk";
@@ -57,6 +60,24 @@ pub fn weight_checksums(models: &Path, agent_config: &Value) -> Result<BTreeMap<
             Ok((file, sum))
         })
         .collect()
+}
+
+/// An agent built for a task, with the checksums of the weights it loaded, read once when it
+/// loaded them (every trial it plays names the same files).
+pub struct WeighedAgent {
+    /// The agent.
+    pub agent: Box<dyn Agent>,
+    /// [`weight_checksums`] of its config.
+    pub weights: BTreeMap<String, String>,
+}
+
+impl WeighedAgent {
+    /// Builds `spec` for `task` and checksums the weights it names.
+    pub fn build(spec: &AgentSpec, task: &EnvSpec, context: &AgentContext) -> Result<Self> {
+        let agent = spec.build(task, context)?;
+        let weights = weight_checksums(&context.models, &agent.config())?;
+        Ok(Self { agent, weights })
+    }
 }
 
 #[cfg(test)]

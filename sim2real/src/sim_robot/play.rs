@@ -52,12 +52,12 @@ impl CellMotion {
 
     /// The motion of received messages: the targets in the order received (one reliable topic
     /// keeps its order), due at their stamps; the gripper commands placed by the end mark.
-    /// Gripper commands without a place (an end mark from an older agent) run after the
-    /// targets received before them.
+    /// A gripper command the end mark does not place (more commands came than it names) runs
+    /// after the targets received before it.
     pub fn of_messages(
         targets: &[PoseStamped],
         grippers: &[(usize, GripperCommand)],
-        end: Option<&MotionEnd>,
+        end: &MotionEnd,
     ) -> Self {
         let t0 = targets.first().map_or(0, |t| t.header.stamp.as_nanos());
         let targets = targets
@@ -67,7 +67,7 @@ impl CellMotion {
                 (t.header.stamp.as_nanos() - t0, [p.x, p.y, p.z])
             })
             .collect();
-        let places = end.map(|e| e.grippers.as_slice()).unwrap_or_default();
+        let places = &end.grippers;
         let grippers = grippers
             .iter()
             .enumerate()

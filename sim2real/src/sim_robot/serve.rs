@@ -159,7 +159,7 @@ impl Cell {
     fn on_motion(&mut self) -> Result<()> {
         let incoming = std::mem::take(&mut self.incoming);
         let (end, _) = incoming.end.expect("a ready motion has its end mark");
-        let motion = CellMotion::of_messages(&incoming.targets, &incoming.grippers, Some(&end));
+        let motion = CellMotion::of_messages(&incoming.targets, &incoming.grippers, &end);
         let (out, report) = (&self.out, &mut self.report);
         let period = self.robot.options.frame_period;
         let next_frame = &mut self.next_frame;
