@@ -2,23 +2,27 @@
 # Sets up what is missing, then runs every test: unit, integration, CLI end-to-end, doc tests,
 # examples (compiled), a type-check of the CUDA feature, the long random-action stability runs,
 # the Python adapter of drape-envs (feature `python`) and the Python package's pytest suite.
-#   DRAPE_ROPE_ACTIONS (default 10000) and DRAPE_CLOTH_ACTIONS (default 300) size the
-#   stability runs (each cloth version gets DRAPE_CLOTH_ACTIONS); the cloth runs at about 2-5
-#   actions/s on one core, so its default is short (`drape perf stability` is the long cloth run).
+#   DRAPE_ROPE_ACTIONS (default 2000) and DRAPE_CLOTH_ACTIONS (default 60) size the stability
+#   runs (each cloth version gets DRAPE_CLOTH_ACTIONS). In this build the rope takes about 16
+#   random actions/s and the cloth 2-5, so the defaults are short; the long runs behind the
+#   numbers in docs/testing.md are `drape perf stability` and the release command given there.
+#   DRAPE_CUDA_CHECK_TARGET (default <target>/check-cuda) is the target folder of the CUDA
+#   type-check; CI points it at its own target folder, whose dependencies clippy has checked.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+step() { echo "[test] $(date -u +%H:%M:%S) after $((SECONDS / 60)) min: $*"; }
 bash scripts/setup.sh
+step "unit, integration and CLI tests"
 cargo test --workspace --all-targets
+step "doc tests"
 cargo test --workspace --doc
-# Type-check the CUDA backend of the models (no GPU or CUDA toolkit needed). DOCS_RS=1 makes
-# cubecl's build scripts skip their build-time LLVM download, which offline machines cannot
-# reach; it also makes mujoco-rs's build script skip its link setup, so the check gets its own
-# target folder (sharing one would rerun that build script and rebuild every crate above it on
-# each switch between this line and the plain builds).
-DOCS_RS=1 CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-target}/check-cuda" cargo check -p drape-agents --features cuda
-DRAPE_ROPE_ACTIONS="${DRAPE_ROPE_ACTIONS:-10000}" DRAPE_CLOTH_ACTIONS="${DRAPE_CLOTH_ACTIONS:-300}" \
-  cargo test -p drape-envs --test stability -- --ignored
-cargo test -p drape-envs --features python --test python_adapter
+step "long random runs"
+# `--workspace` keeps the features of every dependency as in the builds above (with `-p` cargo
+# resolves them for one crate alone and rebuilds the dependencies whose features differ)
+DRAPE_ROPE_ACTIONS="${DRAPE_ROPE_ACTIONS:-2000}" DRAPE_CLOTH_ACTIONS="${DRAPE_CLOTH_ACTIONS:-60}" \
+  cargo test --workspace --test stability -- --ignored
+step "the Python adapter and the Python package"
+cargo test --workspace --features drape-envs/python --test python_adapter
 .venv/bin/python -m pytest -q python/tests
 # burn's libtorch backend (and the libtorch half of vendor/drape.patch) against the f64
 # reference, whenever `setup.sh --torch` has put the torch wheel into the venv
@@ -28,3 +32,11 @@ if [[ -e .venv/libtorch/lib ]]; then
 else
   echo "[test] SKIPPED the libtorch backend tests: no .venv/libtorch (run \`bash scripts/setup.sh --torch\` to include them)"
 fi
+step "type-check of the CUDA feature"
+# Type-check the CUDA backend of the models (no GPU or CUDA toolkit needed). DOCS_RS=1 makes
+# cubecl's build scripts skip their build-time LLVM download, which offline machines cannot
+# reach; it also makes mujoco-rs's build script skip its link setup. It comes last: in a shared
+# target folder the next plain build reruns that build script and rebuilds the crates above it.
+DOCS_RS=1 CARGO_TARGET_DIR="${DRAPE_CUDA_CHECK_TARGET:-${CARGO_TARGET_DIR:-target}/check-cuda}" \
+  cargo check -p drape-agents --features cuda
+step "done"

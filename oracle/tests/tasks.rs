@@ -2,6 +2,7 @@
 //! sub-goals differ from each other, and the last sub-goal is the task's target.
 
 use drape_envs::metrics::iou;
+use drape_envs::protocol::SUITE_DYNAMICS;
 use drape_envs::scenes::{Dynamics, SceneKind};
 use drape_envs::tasks::{Direction, TrackingTask};
 use drape_envs::{EnvConfig, Observation};
@@ -142,12 +143,17 @@ fn cloth_unfold_one() {
     unfold_one(Dynamics::V0);
 }
 
-/// The cloth versions after v0, oldest first: every tracking task is checked on each as soon as
-/// it is registered.
+/// The faster cloths the tasks are checked on besides v0: the suites' version and the newest.
+/// The versions between them were checked here when each was the newest; their ids stay
+/// loadable and conform (tests/demos.rs, envs/tests/conformance.rs), and checking every task on
+/// every version cost CI a quarter of its test time.
 fn faster_cloths() -> impl Iterator<Item = Dynamics> {
-    Dynamics::of_scene(SceneKind::Cloth)
-        .into_iter()
-        .filter(|d| *d != Dynamics::V0)
+    let newest = *Dynamics::of_scene(SceneKind::Cloth)
+        .last()
+        .expect("the cloth has versions");
+    let mut versions = vec![SUITE_DYNAMICS, newest];
+    versions.dedup();
+    versions.into_iter()
 }
 
 #[test]
