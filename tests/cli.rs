@@ -361,6 +361,26 @@ fn bench_refuses_an_unknown_agent_and_says_what_is_allowed() {
 }
 
 #[test]
+fn bench_refuses_an_unknown_task_and_lists_the_suites_tasks_once() {
+    let err = refused(&[
+        "bench",
+        "--suite",
+        "quick",
+        "--tasks",
+        "Nope",
+        "--out",
+        "/tmp/never-written",
+    ]);
+    assert!(
+        err.contains("drape/Nope-v0 is not a task of the quick suite"),
+        "{err}"
+    );
+    for task in ["drape/FlattenRope-v0", "drape/SmoothCloth-v1"] {
+        assert_eq!(err.matches(task).count(), 1, "{task} once: {err}");
+    }
+}
+
+#[test]
 fn sim_robot_serves_for_the_given_seconds_then_stops() {
     let config = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("sim2real/config/sim.toml");
     let domain = (std::process::id() % 200 + 15).to_string();

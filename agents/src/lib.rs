@@ -9,6 +9,8 @@
 //!   a privileged true-dynamics CEM and the oracle — and the episode loop.
 //! - [`diagnostics`]: can a model plan? Its ranking of simulated candidate pulls against the
 //!   simulator's (`drape eval-model --plan-states`).
+//! - [`rank`]: Spearman's rank correlation, which the critic's training and the diagnostics
+//!   share.
 //! - [`train`]: `drape train` / `drape eval-model` — checkpointed, resumable training with
 //!   CSV and PNG curves.
 //!
@@ -24,6 +26,7 @@ pub mod dataset;
 pub mod diagnostics;
 pub mod model;
 pub mod progress;
+pub mod rank;
 pub mod train;
 
 pub use progress::{NoProgress, Progress};

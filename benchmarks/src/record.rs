@@ -33,7 +33,7 @@ pub struct TrialRecord {
     /// The cell of a `real` trial: its name and the episode's bag.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cell: Option<CellRun>,
-    /// The agent as given to the runner, e.g. `mpc:k8` (what the leaderboard ranks).
+    /// The agent as given to the runner, e.g. `mpc:8` (what the leaderboard ranks).
     pub agent: String,
     /// The agent's own name, e.g. `mpc-k8`.
     pub agent_name: String,

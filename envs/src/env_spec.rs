@@ -18,7 +18,6 @@ pub struct EnvSpec {
 impl EnvSpec {
     /// The task's name: the id without `drape/` and the version (`SmoothCloth`).
     pub fn name(&self) -> &str {
-        let id = self.id.strip_prefix("drape/").unwrap_or(&self.id);
-        id.rsplit_once("-v").map_or(id, |(name, _)| name)
+        crate::ids::task_name(&self.id)
     }
 }

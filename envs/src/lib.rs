@@ -23,6 +23,7 @@ pub mod checker;
 pub mod env;
 pub mod env_spec;
 pub mod error;
+pub mod ids;
 pub mod layers;
 pub mod manipulation;
 pub mod metrics;

@@ -2,7 +2,8 @@
 //! The Rust runner (`drape-bench`) and the Python harness (`drape.bench`, through the
 //! `drape._drape` module) both read it from here, so the two cannot drift apart.
 
-use crate::registry::{env_id, registry};
+use crate::ids::env_id;
+use crate::registry::registry;
 use crate::scenes::Dynamics;
 use crate::tasks::{Start, TrackingTask};
 

@@ -5,6 +5,7 @@
 
 pub use crate::env_spec::EnvSpec;
 use crate::error::{EnvError, Result};
+use crate::ids::env_id;
 use crate::manipulation::{EnvConfig, EnvState, ManipulationEnv};
 use crate::pickpull_env::SimEnv;
 use crate::scenes::{Dynamics, SceneKind};
@@ -13,11 +14,6 @@ use crate::wrappers::{ActionChecker, TimeLimit};
 
 /// Seed of the fixed start of the "-X" variants.
 pub const FIXED_START_SEED: u64 = 2020;
-
-/// The env id of the task called `name` on `dynamics`: `drape/<name>-v<N>`.
-pub fn env_id(name: &str, dynamics: Dynamics) -> String {
-    format!("drape/{name}-{dynamics}")
-}
 
 /// One short-horizon task, before it is paired with the dynamics versions of its scene.
 struct ShortTask {

@@ -6,6 +6,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{RealError, Result};
 use crate::geometry::{Intrinsics, Pose};
+// the workspace box is defined with the safety check that enforces it
+pub use crate::safety::Workspace;
 
 /// ROS 2 topic names.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -88,18 +90,6 @@ impl PoseConfig {
     pub fn pose(&self) -> Result<Pose> {
         Pose::from_quaternion(self.quaternion, self.translation)
     }
-}
-
-/// The box the end effector must stay inside (robot base frame).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Workspace {
-    /// Lower corner (metres).
-    pub min: [f64; 3],
-    /// Upper corner (metres).
-    pub max: [f64; 3],
-    /// Height of the table surface (metres); no target may go below it.
-    pub table_z: f64,
 }
 
 /// Motion generation limits.

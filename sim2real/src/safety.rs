@@ -1,9 +1,22 @@
 //! The safety envelope: every target the robot is sent lies inside the workspace box and not
 //! below the table. A trajectory is checked as a whole before anything of it is published.
 
-use crate::config::Workspace;
+use serde::{Deserialize, Serialize};
+
 use crate::error::{RealError, Result};
 use crate::geometry::Vec3;
+
+/// The box the end effector must stay inside (robot base frame).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Workspace {
+    /// Lower corner (metres).
+    pub min: [f64; 3],
+    /// Upper corner (metres).
+    pub max: [f64; 3],
+    /// Height of the table surface (metres); no target may go below it.
+    pub table_z: f64,
+}
 
 /// The region targets must stay in.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -111,14 +111,21 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         let ids: Vec<String> = tasks
             .iter()
             .map(|t| {
-                let v0 = drape_envs::registry::env_id(t.trim(), Dynamics::V0);
+                let v0 = drape_envs::ids::env_id(t.trim(), Dynamics::V0);
                 drape_envs::registry::on_dynamics(&v0, args.dynamics).unwrap_or(v0)
             })
             .collect();
-        let known: Vec<&str> = suite.entries.iter().map(|(t, _)| t.as_str()).collect();
+        // each task once, in the suite's order (the entries pair every task with every agent)
+        let mut known: Vec<&str> = Vec::new();
+        for (task, _) in &suite.entries {
+            if !known.contains(&task.as_str()) {
+                known.push(task);
+            }
+        }
         if let Some(bad) = ids.iter().find(|id| !known.contains(&id.as_str())) {
             anyhow::bail!(
-                "{bad} is not a task of the {} suite ({})",
+                "{bad} is not a task of the {} suite; its tasks are {} (give their names, as in \
+                 `--tasks FlattenRope`)",
                 suite.name,
                 known.join(", ")
             );

@@ -163,7 +163,7 @@ pub fn run(command: &RobotCommand) -> Result<()> {
 
 /// The registered id of a task named on the command line (short names are the v0 task).
 fn task_id(name: &str) -> Result<String> {
-    let id = drape_envs::registry::env_id(name.trim(), Dynamics::V0);
+    let id = drape_envs::ids::env_id(name.trim(), Dynamics::V0);
     let spec = drape_envs::registry::spec(&id)?;
     if spec.task.tracking.is_some() {
         bail!(
@@ -355,7 +355,7 @@ fn run_trials(args: &RunArgs) -> Result<()> {
 
 fn capture_goal(args: &CaptureArgs) -> Result<()> {
     let config = args.cell.config()?;
-    let task = drape_envs::registry::env_id(args.task.trim(), Dynamics::V0);
+    let task = drape_envs::ids::env_id(args.task.trim(), Dynamics::V0);
     let spec = drape_envs::registry::spec(&task)?;
     let image_size = config.image_size as usize;
     let mut env = RealEnv::new(

@@ -9,8 +9,9 @@ use burn::tensor::{Device, Tensor, TensorData};
 use drape_envs::Observation;
 
 use super::error::{AgentError, Result};
-use super::trace::squared_distance;
-use crate::model::{Cfm, Critic, Frame, ModelConfig, actions_to_tensor, frames_to_tensor};
+use crate::model::{
+    Cfm, Critic, Frame, ModelConfig, actions_to_tensor, frames_to_tensor, squared_distance,
+};
 use crate::train::{TrainedModel, load_critic};
 
 /// An encoder and a forward model over latents of size k, evaluated in batches.

@@ -18,8 +18,9 @@ use super::latent::LatentModel;
 use super::picks::MaskPicks;
 use super::search::{SearchConfig, search};
 use super::selector::ModeSelector;
-use super::trace::{PlanTiming, StepTrace, squared_distance};
-use super::zero::{ZERO_ACTION, ZeroAction};
+use super::trace::{PlanTiming, StepTrace};
+use super::zero::ZeroAction;
+use crate::model::{ZERO_ACTION, squared_distance};
 
 /// A planner over one or more latent models (coarse → fine).
 pub struct LatentAgent {

@@ -4,16 +4,7 @@
 use drape_envs::{Observation, PickPull};
 use rand::Rng;
 
-/// A pull shrunk to this fraction of its length is a "small pull" (the datasets'
-/// `--small-pulls`, the planners' small candidates).
-pub const SMALL_PULL_SCALE: f32 = 0.1;
-
-/// Shrinks the pull of the action encoding `action` (its Δv, Δu; the pick and the height stay)
-/// to a small pull.
-pub fn shrink_to_small_pull(action: &mut [f32; 6]) {
-    action[3] *= SMALL_PULL_SCALE;
-    action[4] *= SMALL_PULL_SCALE;
-}
+use crate::model::shrink_to_small_pull;
 
 /// The object pixels of one observation, ready for sampling and snapping picks.
 #[derive(Debug, Clone)]

@@ -5,7 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::error::{AgentError, Result};
-use super::trace::squared_distance;
+use crate::model::squared_distance;
 
 /// When the selector moves to a finer model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]

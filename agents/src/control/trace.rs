@@ -58,9 +58,3 @@ impl StepTrace {
         }
     }
 }
-
-/// ‖a − b‖² of two latents of equal size.
-pub fn squared_distance(a: &[f32], b: &[f32]) -> f32 {
-    debug_assert_eq!(a.len(), b.len());
-    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum()
-}

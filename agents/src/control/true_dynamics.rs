@@ -20,7 +20,8 @@ use super::error::{AgentError, Result};
 use super::latent::LatentModel;
 use super::picks::MaskPicks;
 use super::search::search;
-use super::trace::{PlanTiming, StepTrace, squared_distance};
+use super::trace::{PlanTiming, StepTrace};
+use crate::model::squared_distance;
 
 /// What the simulated outcome of a candidate is scored by.
 enum Score {

@@ -14,9 +14,6 @@ use serde::{Deserialize, Serialize};
 
 use super::error::AgentError;
 
-/// The action encoding `{0}⁶` of Algorithm 2: a pick at the image centre, no pull.
-pub const ZERO_ACTION: [f32; 6] = [0.0; 6];
-
 /// How the zero action is scored (see the module docs).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]

@@ -37,7 +37,7 @@ use super::manifest::{
 };
 use super::npy::{self, DType};
 use super::part::Part;
-use crate::control::shrink_to_small_pull;
+use crate::model::shrink_to_small_pull;
 use crate::progress::Progress;
 
 /// Most episodes thrown away per trajectory before the collection gives up.

@@ -143,7 +143,7 @@ impl CollectConfig {
     /// The registered environment whose random starts and dynamics the dataset samples
     /// (`drape/FlattenRope-v0`, `drape/SmoothCloth-v1`, …).
     pub fn env_id(&self) -> String {
-        drape_envs::registry::env_id(self.scene.task_name(), self.dynamics)
+        drape_envs::ids::env_id(self.scene.task_name(), self.dynamics)
     }
 
     /// Checks the values.

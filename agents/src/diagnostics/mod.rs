@@ -14,9 +14,8 @@
 //! serves every model of a scene.
 
 mod plan_set;
-mod rank;
 mod report;
 
+pub use crate::rank::{Correlation, spearman};
 pub use plan_set::{PlanSet, PlanSetConfig, PlanState};
-pub use rank::{Correlation, spearman};
 pub use report::{PlanningReport, TaskReport, planning_report};

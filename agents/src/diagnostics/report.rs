@@ -3,8 +3,8 @@
 use serde::{Deserialize, Serialize};
 
 use super::plan_set::PlanSet;
-use super::rank::{Correlation, spearman};
 use crate::control::{LatentModel, Result, squared_distance};
+use crate::rank::{Correlation, spearman};
 
 /// How well one model plans on one task's plan set. Costs: the model's planning cost
 /// ([`LatentModel::cost`]: ‖f(z, u) − z_g‖², or 1 − its goal critic's predicted IoU), the true

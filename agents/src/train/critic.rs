@@ -34,9 +34,9 @@ use super::critic_data::CandidateTable;
 use super::device::DeviceKind;
 use super::error::TrainError;
 use crate::dataset::Dataset;
-use crate::diagnostics::spearman;
 use crate::model::{Critic, CriticConfig, actions_to_tensor};
 use crate::progress::Progress;
+use crate::rank::spearman;
 
 /// The critic's weights in a model folder.
 pub const CRITIC_FILE: &str = "critic.bpk";

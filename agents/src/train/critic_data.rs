@@ -5,9 +5,9 @@
 
 use burn::tensor::{Device, Tensor, TensorData};
 
-use crate::control::{ZERO_ACTION, squared_distance};
 use crate::dataset::Dataset;
 use crate::model::{Cfm, Frame, ModelConfig, actions_to_tensor, frames_to_tensor};
+use crate::model::{ZERO_ACTION, squared_distance};
 
 /// Frames encoded per batch.
 const ENCODE_BATCH: usize = 256;

@@ -149,12 +149,7 @@ impl TrackingTask {
 
     /// Parses a task name (`RopeUnloop`) or env id (`drape/RopeUnloop-v0`).
     pub fn parse(text: &str) -> Option<Self> {
-        let name = text
-            .strip_prefix("drape/")
-            .unwrap_or(text)
-            .split("-v")
-            .next()
-            .unwrap_or(text);
+        let name = crate::ids::task_name(text);
         Self::ALL.into_iter().find(|t| t.name() == name)
     }
 
@@ -165,7 +160,7 @@ impl TrackingTask {
 
     /// The env id of the task on `dynamics` (registered where the scene has that version).
     pub fn id_at(self, dynamics: Dynamics) -> String {
-        crate::registry::env_id(self.name(), dynamics)
+        crate::ids::env_id(self.name(), dynamics)
     }
 
     /// The object.
