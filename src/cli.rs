@@ -72,24 +72,24 @@ pub enum Command {
 pub enum PerfCommand {
     /// Pick-pulls/s, physics steps/s, env overhead over raw mj_step and 64x64 render time, for
     /// the rope and for every version of the cloth's dynamics (v0 to v4) side by side, on one core.
-    Env(commands::perf::PerfEnvArgs),
+    Env(commands::perf::env::PerfEnvArgs),
     /// Training samples/s and single-image encode latency of the contrastive forward model on
     /// random inputs.
-    Model(commands::perf_model::PerfModelArgs),
+    Model(commands::perf::model::PerfModelArgs),
     /// Latency of one latent-MPC planning step (1000 candidates as one batch) and of encoding
     /// the observation, for latent sizes 8 to 64.
-    Planner(commands::perf_planner::PerfPlannerArgs),
+    Planner(commands::perf::planner::PerfPlannerArgs),
     /// Vector-env scaling: pick-pulls/s with 1 env and with one env per core on threads.
-    Vector(commands::perf_vector::PerfVectorArgs),
+    Vector(commands::perf::vector::PerfVectorArgs),
     /// Candidate changes to the cloth's (or rope's) dynamics against the unchanged scene, side
     /// by side from the same saved states with the same pulls: pulls/s, physics steps per pull,
     /// and how far the outcomes land from the unchanged scene's (vertex distance, mask IoU,
     /// drift after the pull).
-    Dynamics(commands::perf_dynamics::PerfDynamicsArgs),
+    Dynamics(commands::perf::dynamics::PerfDynamicsArgs),
     /// The long fidelity run of a scene's dynamics: random episodes of a short task, checking
     /// after every pick-pull for divergence and for cloth layers passing through each other;
     /// resumes from its episodes file.
-    Stability(commands::perf_stability::PerfStabilityArgs),
+    Stability(commands::perf::stability::PerfStabilityArgs),
 }
 
 /// Runs the parsed command line.
@@ -98,12 +98,12 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Envs => commands::envs::run(),
         Command::Rollout(a) => commands::rollout::run(&a)?,
         Command::Oracle(c) => commands::oracle::run(&c)?,
-        Command::Perf(PerfCommand::Env(a)) => commands::perf::run(&a)?,
-        Command::Perf(PerfCommand::Model(a)) => commands::perf_model::run(&a)?,
-        Command::Perf(PerfCommand::Planner(a)) => commands::perf_planner::run(&a)?,
-        Command::Perf(PerfCommand::Vector(a)) => commands::perf_vector::run(&a)?,
-        Command::Perf(PerfCommand::Dynamics(a)) => commands::perf_dynamics::run(&a)?,
-        Command::Perf(PerfCommand::Stability(a)) => commands::perf_stability::run(&a)?,
+        Command::Perf(PerfCommand::Env(a)) => commands::perf::env::run(&a)?,
+        Command::Perf(PerfCommand::Model(a)) => commands::perf::model::run(&a)?,
+        Command::Perf(PerfCommand::Planner(a)) => commands::perf::planner::run(&a)?,
+        Command::Perf(PerfCommand::Vector(a)) => commands::perf::vector::run(&a)?,
+        Command::Perf(PerfCommand::Dynamics(a)) => commands::perf::dynamics::run(&a)?,
+        Command::Perf(PerfCommand::Stability(a)) => commands::perf::stability::run(&a)?,
         Command::Collect(a) => commands::collect::run(&a)?,
         Command::CollectMerge(a) => commands::collect::merge_parts(&a)?,
         Command::Train(a) => commands::train::run(&a)?,

@@ -10,6 +10,7 @@ pub mod cell;
 pub mod error;
 pub mod leaderboard;
 pub mod model_dynamics;
+pub mod planner_options;
 pub mod record;
 pub mod runner;
 pub mod spec;

@@ -1,26 +1,17 @@
 //! Agents as named on the command line and in result records. Every agent `drape bench` can
 //! run is one row of [`AGENTS`] (its name, what its spec takes, a line of help and the function
 //! that builds it); parsing, printing, the error messages and `drape bench --help` all read that
-//! table. A spec is `NAME[=EPS][:K,…][/zero=MODE][/hold=F][/small=S][/aim=AIM][/cost=COST]`:
+//! table. A spec is `NAME[=EPS][:K,…][/OPTION=VALUE…]`:
 //!
 //! - `:K` picks the shipped model of latent size K for the task's scene (`mpc:8`), a hybrid
 //!   takes several, coarse first (`hybrid-prox:8,32`);
 //! - `=EPS` sets a hybrid's switching threshold (`hybrid-conv=1:8,64`, the thesis's value);
 //!   without it ε comes from the coarse model's `latent_scale.json`
 //!   ([`HybridConfig::calibrated`]);
-//! - the latent planners take `/zero=MODE`, how the zero action is scored ([`ZeroAction`]):
-//!   `exact` (the default, written without the suffix), `model` (the thesis's Algorithm 2) or
-//!   `relative`, e.g. `mpc:8/zero=model`;
-//! - `/hold=F`, a hold margin of F median one-action steps ([`AgentSpec::hold`]), e.g.
-//!   `mpc:8/hold=1`;
-//! - `/small=S`, the share S of candidate pulls drawn small ([`AgentSpec::small`]), e.g.
-//!   `mpc:8/small=0.3`;
-//! - and `/aim=AIM`, which sub-goal of a tracking task it plans for ([`Aim`]): `stage` (the
-//!   default, written without the suffix), `final`, or `ahead` (a sub-goal within one median
-//!   one-action step of the coarse model counts as reached), e.g. `mpc:8/aim=final`;
-//! - `/cost=COST`, what orders the candidates ([`AgentSpec::critic`]): `latent` (the default,
-//!   written without the suffix: ‖ẑ′ − z_g‖²) or `critic` (1 − the IoU the model folder's goal
-//!   critic predicts; `drape critic` trains one), e.g. `mpc:8/cost=critic`.
+//! - the latent planners take the options of
+//!   [`PLANNER_OPTIONS`](crate::planner_options::PLANNER_OPTIONS) (`/zero=MODE`, `/hold=F`,
+//!   `/small=S`, `/aim=AIM`, `/cost=COST`; e.g. `mpc:8/small=0.3/cost=critic`), each written
+//!   only when it is not its default, so the records of older agents keep their names.
 //!
 //! Adding an agent: write it in `drape-agents` (one file implementing
 //! [`Agent`]), then add its row to [`AGENTS`] with a build
@@ -32,13 +23,14 @@ use std::path::{Path, PathBuf};
 
 use drape_agents::control::{
     Agent, Aim, CemAgent, CemConfig, CfmLatent, Criterion, HybridAgent, HybridConfig, LatentModel,
-    MpcAgent, MpcConfig, OracleAgent, RandomAgent, TrueDynamicsCem, ZeroAction,
+    LatentPlanner, MpcAgent, MpcConfig, OracleAgent, RandomAgent, TrueDynamicsCem, ZeroAction,
 };
 use drape_agents::train::{LatentScale, SCALE_FILE};
 use drape_envs::scenes::SceneKind;
 use drape_envs::{EnvConfig, EnvSpec};
 
 use crate::error::{BenchError, Result};
+use crate::planner_options::{Cost, PlannerOptions, options_help, usages};
 
 /// How many models (latent sizes) an agent's spec names.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -64,8 +56,9 @@ pub struct AgentKind {
     pub models: Models,
     /// Whether it takes `=EPS`.
     pub epsilon: bool,
-    /// Whether it is a latent planner (it takes `/zero=MODE`).
-    pub zero: bool,
+    /// Whether it is a latent planner: it takes the options of
+    /// [`PLANNER_OPTIONS`](crate::planner_options::PLANNER_OPTIONS).
+    pub planner: bool,
     /// Whether it can run on a task (the oracle plays only the forward tracking task).
     pub applies_to: fn(&EnvSpec) -> bool,
     /// Builds it for a task.
@@ -80,7 +73,7 @@ pub const AGENTS: &[AgentKind] = &[
         help: "a random pick on the object, a uniform pull (the datasets' policy)",
         models: Models::None,
         epsilon: false,
-        zero: false,
+        planner: false,
         applies_to: any_task,
         build: build_random,
     },
@@ -90,7 +83,7 @@ pub const AGENTS: &[AgentKind] = &[
         help: "random-shooting latent MPC with model K (thesis Algorithm 2)",
         models: Models::One,
         epsilon: false,
-        zero: true,
+        planner: true,
         applies_to: any_task,
         build: build_mpc,
     },
@@ -100,7 +93,7 @@ pub const AGENTS: &[AgentKind] = &[
         help: "the cross-entropy method in model K's latent space",
         models: Models::One,
         epsilon: false,
-        zero: true,
+        planner: true,
         applies_to: any_task,
         build: build_cem,
     },
@@ -110,7 +103,7 @@ pub const AGENTS: &[AgentKind] = &[
         help: "the coarse-to-fine hybrid (thesis Algorithm 1), G-prox switching; ε from the coarse model's latent_scale.json unless =EPS",
         models: Models::CoarseToFine,
         epsilon: true,
-        zero: true,
+        planner: true,
         applies_to: any_task,
         build: build_hybrid,
     },
@@ -120,7 +113,7 @@ pub const AGENTS: &[AgentKind] = &[
         help: "the same hybrid with G-conv switching",
         models: Models::CoarseToFine,
         epsilon: true,
-        zero: true,
+        planner: true,
         applies_to: any_task,
         build: build_hybrid,
     },
@@ -130,7 +123,7 @@ pub const AGENTS: &[AgentKind] = &[
         help: "privileged upper bound: CEM over simulated outcomes, scored by IoU",
         models: Models::None,
         epsilon: false,
-        zero: false,
+        planner: false,
         applies_to: any_task,
         build: build_true_cem,
     },
@@ -140,7 +133,7 @@ pub const AGENTS: &[AgentKind] = &[
         help: "privileged latent oracle: CEM over simulated outcomes scored in model K's latent (what a perfect forward model would give)",
         models: Models::One,
         epsilon: false,
-        zero: false,
+        planner: false,
         applies_to: any_task,
         build: build_latent_cem,
     },
@@ -150,7 +143,7 @@ pub const AGENTS: &[AgentKind] = &[
         help: "the keypoint oracle's state machine (ClothFold, the forward tracking task)",
         models: Models::None,
         epsilon: false,
-        zero: false,
+        planner: false,
         applies_to: forward_tracking_task,
         build: build_oracle,
     },
@@ -175,40 +168,24 @@ pub struct AgentSpec {
     pub ks: Vec<usize>,
     /// A hybrid's ε, when given.
     pub epsilon: Option<f32>,
-    /// How a latent planner scores the zero action (`Exact` for the other agents).
-    pub zero: ZeroAction,
-    /// A latent planner's hold margin, in units of each model's median one-action step
-    /// (`latent_scale.json`), or with `/cost=critic` in IoU: it pulls only when a pull's
-    /// predicted cost beats the hold's by more than that (0: the lower cost wins; 0 for the
-    /// other agents).
-    pub hold: f32,
-    /// A latent planner's share of candidate pulls shrunk to a tenth of their length, so fine
-    /// corrections are proposed (0: every pull uniform, the thesis; 0 for the other agents).
-    pub small: f32,
-    /// Which sub-goal a latent planner plans for in a tracking task (`Stage` for the other
-    /// agents).
-    pub aim: Aim,
-    /// Whether a latent planner orders its candidates by the model folders' goal critics
-    /// (`/cost=critic`: 1 − the predicted IoU with the goal) instead of ‖ẑ′ − z_g‖².
-    pub critic: bool,
+    /// A latent planner's options (all default for the other agents).
+    pub options: PlannerOptions,
 }
-
-/// The spellings of `/cost=COST`: the default first.
-const COSTS: [&str; 2] = ["latent", "critic"];
 
 /// Every agent spelling, for messages: `random, mpc:K, … or oracle (…/zero=…)`.
 pub fn agent_spellings() -> String {
     let usages: Vec<&str> = AGENTS.iter().map(|a| a.usage).collect();
     let (last, rest) = usages.split_last().expect("AGENTS is not empty");
-    let planners: Vec<&str> = AGENTS.iter().filter(|a| a.zero).map(|a| a.name).collect();
-    let modes: Vec<&str> = ZeroAction::ALL.iter().map(|z| z.name()).collect();
+    let planners: Vec<&str> = AGENTS
+        .iter()
+        .filter(|a| a.planner)
+        .map(|a| a.name)
+        .collect();
     format!(
-        "{} or {last} (the latent planners {} take /zero={}, /hold=F, /small=S, /aim={} and /cost={})",
+        "{} or {last} (the latent planners {} take {})",
         rest.join(", "),
         planners.join(", "),
-        modes.join("|"),
-        Aim::ALL.map(Aim::name).join("|"),
-        COSTS.join("|")
+        usages().join(", ")
     )
 }
 
@@ -219,12 +196,7 @@ pub fn agents_help() -> String {
     for a in AGENTS {
         out.push_str(&format!("  {:width$}  {}\n", a.usage, a.help));
     }
-    out.push_str(
-        "The latent planners take /zero=MODE, how the zero action (leave the object alone) is scored: exact (default: the\nhold with the exact latent), model (the thesis: {0}^6 through the forward model), relative (every prediction as\nz + f(z,u) - f(z,0)), e.g. mpc:8/zero=model. They also take /hold=F: pull only when a pull's predicted cost beats\nthe hold's by more than F median one-action steps of the model (latent_scale.json; default 0), e.g. mpc:8/hold=1,\nand /small=S: draw a share S (0 to 1) of the candidate pulls a tenth as long, so fine corrections are proposed\n(default 0: every pull uniform, as the thesis), e.g. mpc:8/small=0.3, and /aim=AIM, the sub-goal a tracking task's\nplanner aims at: stage (default: the one the task schedules, the thesis), final (the last sub-goal from the first\nstep) or ahead (the scheduled one, or a later one once the latent is within one median one-action step of it),\ne.g. mpc:8/aim=ahead, and /cost=COST, what orders the candidates: latent (default: the squared latent distance of the
-prediction to the goal) or critic (1 - the IoU with the goal predicted by the model folder's goal critic, critic.bpk,
-made by drape critic), e.g. mpc:8/cost=critic; with it /hold=F is a margin in IoU (F < 1), e.g.
-mpc:8/hold=0.02/cost=critic. Options combine: mpc:8/hold=1/small=0.3.",
-    );
+    out.push_str(&options_help());
     out
 }
 
@@ -235,56 +207,10 @@ impl std::str::FromStr for AgentSpec {
         let bad = |why: &str| {
             BenchError::Usage(format!("agent '{text}': {why}; use {}", agent_spellings()))
         };
-        let mut options = text.split('/');
-        let spec_text = options.next().unwrap_or_default();
-        let (mut zero, mut hold, mut small, mut aim) = (None, None, None, None);
-        let mut critic = None;
-        for option in options {
-            match option.split_once('=') {
-                Some(("zero", mode)) if zero.is_none() => {
-                    zero = Some(
-                        mode.parse::<ZeroAction>()
-                            .map_err(|e| bad(&e.to_string()))?,
-                    );
-                }
-                Some(("hold", f)) if hold.is_none() => {
-                    hold = Some(f.parse::<f32>().ok().filter(|f| f.is_finite() && *f >= 0.0).ok_or_else(
-                        || bad("/hold=F takes a number ≥ 0 (the margin in median one-action steps)"),
-                    )?);
-                }
-                Some(("small", share)) if small.is_none() => {
-                    small = Some(
-                        share
-                            .parse::<f32>()
-                            .ok()
-                            .filter(|s| (0.0..=1.0).contains(s))
-                            .ok_or_else(|| {
-                                bad("/small=S takes a share between 0 and 1 (of the candidate pulls)")
-                            })?,
-                    );
-                }
-                Some(("aim", target)) if aim.is_none() => {
-                    aim = Some(target.parse::<Aim>().map_err(|e| bad(&e.to_string()))?);
-                }
-                Some(("cost", cost)) if critic.is_none() => {
-                    critic = Some(match cost {
-                        "latent" => false,
-                        "critic" => true,
-                        _ => {
-                            return Err(bad(&format!(
-                                "/cost={cost} is not a cost; use /cost={}",
-                                COSTS.join(" or /cost=")
-                            )));
-                        }
-                    });
-                }
-                _ => {
-                    return Err(bad(&format!(
-                        "'/{option}' is not an option (each once: /zero=MODE, /hold=F, /small=S, /aim=AIM, /cost=COST)"
-                    )));
-                }
-            }
-        }
+        let mut parts = text.split('/');
+        let spec_text = parts.next().unwrap_or_default();
+        let parts: Vec<&str> = parts.collect();
+        let options = PlannerOptions::parse(parts.iter().copied()).map_err(|e| bad(&e))?;
         let (head, ks) = match spec_text.split_once(':') {
             Some((h, ks)) => (h, Some(ks)),
             None => (spec_text, None),
@@ -314,16 +240,16 @@ impl std::str::FromStr for AgentSpec {
         if epsilon.is_some() && !kind.epsilon {
             return Err(bad(&format!("{name} takes no =EPS")));
         }
-        let any_option = zero.is_some() || hold.is_some() || small.is_some() || aim.is_some();
-        if (any_option || critic.is_some()) && !kind.zero {
-            return Err(bad(
-                "only the latent planners (mpc, cem, hybrid-…) take /zero=MODE, /hold=F, /small=S, /aim=AIM and /cost=COST",
-            ));
-        }
-        if critic == Some(true) && hold.is_some_and(|h| h >= 1.0) {
-            return Err(bad(
-                "with /cost=critic, /hold=F is a margin in IoU: give F below 1 (e.g. /hold=0.01)",
-            ));
+        if !parts.is_empty() && !kind.planner {
+            let planners: Vec<&str> = AGENTS
+                .iter()
+                .filter(|a| a.planner)
+                .map(|a| a.name)
+                .collect();
+            return Err(bad(&format!(
+                "only the latent planners ({}) take options",
+                planners.join(", ")
+            )));
         }
         let ks = match (kind.models, ks) {
             (Models::None, None) => Vec::new(),
@@ -346,11 +272,7 @@ impl std::str::FromStr for AgentSpec {
             kind: KindRef(kind),
             ks,
             epsilon,
-            zero: zero.unwrap_or_default(),
-            hold: hold.unwrap_or(0.0),
-            small: small.unwrap_or(0.0),
-            aim: aim.unwrap_or_default(),
-            critic: critic.unwrap_or(false),
+            options,
         })
     }
 }
@@ -366,22 +288,7 @@ impl fmt::Display for AgentSpec {
             let ks: Vec<String> = self.ks.iter().map(usize::to_string).collect();
             write!(f, ":{}", ks.join(","))?;
         }
-        if self.zero != ZeroAction::Exact {
-            write!(f, "/zero={}", self.zero)?;
-        }
-        if self.hold > 0.0 {
-            write!(f, "/hold={}", self.hold)?;
-        }
-        if self.small > 0.0 {
-            write!(f, "/small={}", self.small)?;
-        }
-        if self.aim != Aim::Stage {
-            write!(f, "/aim={}", self.aim)?;
-        }
-        if self.critic {
-            write!(f, "/cost={}", COSTS[1])?;
-        }
-        Ok(())
+        write!(f, "{}", self.options)
     }
 }
 
@@ -413,7 +320,7 @@ impl AgentSpec {
 
     /// How a latent planner scores the zero action (`None` for the other agents).
     pub fn zero(&self) -> Option<ZeroAction> {
-        self.kind.0.zero.then_some(self.zero)
+        self.kind.0.planner.then_some(self.options.zero)
     }
 
     /// Latent sizes of the models the agent needs.
@@ -429,18 +336,19 @@ impl AgentSpec {
     /// The hold margin of each model, coarse first, in squared latent distance: `hold` times
     /// the model's median one-action step (all 0 without `/hold`).
     fn hold_margins(&self, task: &EnvSpec, context: &AgentContext) -> Result<Vec<f32>> {
-        if self.hold == 0.0 {
+        let hold = self.options.hold;
+        if hold == 0.0 {
             return Ok(vec![0.0; self.ks.len()]);
         }
-        if self.critic {
+        if self.options.cost == Cost::Critic {
             // the critic's costs are 1 − IoU: the margin is an IoU
-            return Ok(vec![self.hold; self.ks.len()]);
+            return Ok(vec![hold; self.ks.len()]);
         }
         self.ks
             .iter()
             .map(|&k| {
                 let dir = find_model(&context.models, task.task.scene, k)?;
-                Ok(self.hold * latent_scale(&dir, self)?.step_sq_p50 as f32)
+                Ok(hold * latent_scale(&dir, self)?.step_sq_p50 as f32)
             })
             .collect()
     }
@@ -448,11 +356,23 @@ impl AgentSpec {
     /// The squared latent distance within which `/aim=ahead` counts a sub-goal as reached:
     /// the coarse model's median one-action step (0 for the other aims).
     fn reach(&self, task: &EnvSpec, context: &AgentContext) -> Result<f32> {
-        if self.aim != Aim::Ahead {
+        if self.options.aim != Aim::Ahead {
             return Ok(0.0);
         }
         let dir = find_model(&context.models, task.task.scene, self.ks[0])?;
         Ok(latent_scale(&dir, self)?.step_sq_p50 as f32)
+    }
+
+    /// `planner` with the spec's options set, resolved against the models for `task`.
+    fn with_options<P: LatentPlanner + Agent + 'static>(
+        &self,
+        planner: P,
+        task: &EnvSpec,
+        context: &AgentContext,
+    ) -> Result<Box<dyn Agent>> {
+        let margins = self.hold_margins(task, context)?;
+        let reach = self.reach(task, context)?;
+        Ok(Box::new(self.options.apply(planner, margins, reach)?))
     }
 
     /// The shipped model of latent size `k` for `task`'s scene.
@@ -463,7 +383,7 @@ impl AgentSpec {
         context: &AgentContext,
     ) -> Result<Box<dyn LatentModel>> {
         let dir = find_model(&context.models, task.task.scene, k)?;
-        Ok(Box::new(if self.critic {
+        Ok(Box::new(if self.options.cost == Cost::Critic {
             CfmLatent::load_with_critic(&dir)?
         } else {
             CfmLatent::load(&dir)?
@@ -487,24 +407,12 @@ fn build_random(_: &AgentSpec, _: &EnvSpec, _: &AgentContext) -> Result<Box<dyn 
 
 fn build_mpc(spec: &AgentSpec, task: &EnvSpec, context: &AgentContext) -> Result<Box<dyn Agent>> {
     let model = spec.model(spec.ks[0], task, context)?;
-    Ok(Box::new(
-        MpcAgent::new(model, MpcConfig::default())?
-            .with_zero(spec.zero)
-            .with_hold_margin(spec.hold_margins(task, context)?)?
-            .with_small_pulls(spec.small)?
-            .with_aim(spec.aim, spec.reach(task, context)?)?,
-    ))
+    spec.with_options(MpcAgent::new(model, MpcConfig::default())?, task, context)
 }
 
 fn build_cem(spec: &AgentSpec, task: &EnvSpec, context: &AgentContext) -> Result<Box<dyn Agent>> {
     let model = spec.model(spec.ks[0], task, context)?;
-    Ok(Box::new(
-        CemAgent::new(model, CemConfig::default())?
-            .with_zero(spec.zero)
-            .with_hold_margin(spec.hold_margins(task, context)?)?
-            .with_small_pulls(spec.small)?
-            .with_aim(spec.aim, spec.reach(task, context)?)?,
-    ))
+    spec.with_options(CemAgent::new(model, CemConfig::default())?, task, context)
 }
 
 fn build_hybrid(
@@ -532,13 +440,7 @@ fn build_hybrid(
         .iter()
         .map(|&k| spec.model(k, task, context))
         .collect::<Result<Vec<_>>>()?;
-    Ok(Box::new(
-        HybridAgent::new(models, config)?
-            .with_zero(spec.zero)
-            .with_hold_margin(spec.hold_margins(task, context)?)?
-            .with_small_pulls(spec.small)?
-            .with_aim(spec.aim, spec.reach(task, context)?)?,
-    ))
+    spec.with_options(HybridAgent::new(models, config)?, task, context)
 }
 
 fn build_true_cem(_: &AgentSpec, task: &EnvSpec, context: &AgentContext) -> Result<Box<dyn Agent>> {
@@ -576,10 +478,11 @@ fn latent_scale(dir: &Path, spec: &AgentSpec) -> Result<LatentScale> {
             "write it with `drape eval-model --model {} --data DATA --calibrate` (DATA: the model's dataset)",
             dir.display()
         );
-        BenchError::Usage(if spec.hold > 0.0 || spec.aim == Aim::Ahead {
+        let (hold, aim) = (spec.options.hold, spec.options.aim);
+        BenchError::Usage(if hold > 0.0 || aim == Aim::Ahead {
             format!(
                 "{spec} measures its {} in the models' median one-action step, and {} has no {SCALE_FILE}: {fix}",
-                if spec.hold > 0.0 { "hold margin" } else { "reach radius (/aim=ahead)" },
+                if hold > 0.0 { "hold margin" } else { "reach radius (/aim=ahead)" },
                 dir.display()
             )
         } else {
@@ -680,28 +583,34 @@ mod tests {
         assert_eq!("true-cem".parse::<AgentSpec>().unwrap().zero(), None);
         // options in either order; a zero margin is the default and is not written
         let held: AgentSpec = "mpc:8/hold=1.5/zero=model".parse().unwrap();
-        assert_eq!((held.hold, held.zero), (1.5, ZeroAction::Model));
+        assert_eq!(
+            (held.options.hold, held.options.zero),
+            (1.5, ZeroAction::Model)
+        );
         assert_eq!(held.to_string(), "mpc:8/zero=model/hold=1.5");
         assert_eq!(
             "mpc:8/hold=0".parse::<AgentSpec>().unwrap().to_string(),
             "mpc:8"
         );
         let small: AgentSpec = "mpc:8/small=0.25/zero=model".parse().unwrap();
-        assert_eq!((small.small, small.zero), (0.25, ZeroAction::Model));
+        assert_eq!(
+            (small.options.small, small.options.zero),
+            (0.25, ZeroAction::Model)
+        );
         assert_eq!(small.to_string(), "mpc:8/zero=model/small=0.25");
         assert_eq!(
             "mpc:8/small=0".parse::<AgentSpec>().unwrap().to_string(),
             "mpc:8"
         );
         let aimed: AgentSpec = "mpc:8/aim=final/small=0.3".parse().unwrap();
-        assert_eq!((aimed.aim, aimed.small), (Aim::Final, 0.3));
+        assert_eq!((aimed.options.aim, aimed.options.small), (Aim::Final, 0.3));
         assert_eq!(aimed.to_string(), "mpc:8/small=0.3/aim=final");
         assert_eq!(
             "mpc:8/aim=stage".parse::<AgentSpec>().unwrap().to_string(),
             "mpc:8"
         );
         let scored: AgentSpec = "mpc:8/cost=critic/small=0.3".parse().unwrap();
-        assert!(scored.critic);
+        assert_eq!(scored.options.cost, Cost::Critic);
         assert_eq!(scored.to_string(), "mpc:8/small=0.3/cost=critic");
         assert_eq!(
             "mpc:8/cost=latent"

@@ -1,4 +1,4 @@
-//! The `drape` subcommands, one file each.
+//! The `drape` subcommands, one file each (`perf/` one per `drape perf` subcommand).
 
 pub mod bench;
 pub mod collect;
@@ -8,14 +8,6 @@ pub mod eval_model;
 pub mod leaderboard;
 pub mod oracle;
 pub mod perf;
-pub mod perf_dynamics;
-pub mod perf_model;
-pub mod perf_model_profile;
-pub mod perf_planner;
-pub mod perf_profile;
-pub mod perf_resets;
-pub mod perf_stability;
-pub mod perf_vector;
 pub mod progress_bar;
 #[cfg(feature = "robot")]
 pub mod robot;

@@ -346,9 +346,28 @@ fn ms(since: Instant) -> f64 {
     since.elapsed().as_secs_f64() * 1e3
 }
 
-/// Implements [`Agent`](super::Agent) for a newtype over [`LatentAgent`].
+/// A planner built on a [`LatentAgent`] (MPC, CEM, the hybrid), whose planning settings
+/// (`with_zero`, `with_hold_margin`, `with_small_pulls`, `with_aim`) are its latent agent's:
+/// code that sets them for every such planner at once goes through [`map_latent`](Self::map_latent).
+pub trait LatentPlanner: Sized {
+    /// The same planner with its latent agent replaced by `f` of it.
+    fn map_latent(self, f: impl FnOnce(LatentAgent) -> Result<LatentAgent>) -> Result<Self>;
+}
+
+/// Implements [`Agent`](super::Agent) and [`LatentPlanner`] for a newtype over [`LatentAgent`].
 macro_rules! delegate_latent_agent {
     ($t:ty) => {
+        impl $crate::control::LatentPlanner for $t {
+            fn map_latent(
+                self,
+                f: impl FnOnce(
+                    $crate::control::LatentAgent,
+                ) -> $crate::control::Result<$crate::control::LatentAgent>,
+            ) -> $crate::control::Result<Self> {
+                Ok(Self(f(self.0)?))
+            }
+        }
+
         impl $t {
             /// The same agent scoring the zero action as `zero` says (default:
             /// [`ZeroAction::Exact`](crate::control::ZeroAction::Exact)).

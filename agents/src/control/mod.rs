@@ -53,7 +53,7 @@ pub use episode::{
 pub use error::{AgentError, Result};
 pub use hybrid::{HybridAgent, HybridConfig};
 pub use latent::{CfmLatent, LatentModel};
-pub use latent_agent::LatentAgent;
+pub use latent_agent::{LatentAgent, LatentPlanner};
 pub use mpc::{MpcAgent, MpcConfig};
 pub use oracle::OracleAgent;
 pub use picks::MaskPicks;

@@ -235,7 +235,7 @@ fn finish(
     );
     println!("       render 64x64: {:.3} ms", render * 1e3);
     if let Some((p, resets)) = &profile {
-        row["profile"] = super::perf_profile::report(&m.name, p, args.actions, *resets);
+        row["profile"] = super::env_profile::report(&m.name, p, args.actions, *resets);
     }
     println!(
         "       actions leaving the object unchanged (max vertex motion < 1 mm): uniform picks {:.1} %, picks on the mask {:.1} %",

@@ -36,7 +36,7 @@ pub struct PerfModelArgs {
     /// Timed single-image encodes (after warm-up).
     #[arg(long, default_value_t = 50)]
     pub encodes: usize,
-    #[arg(long, default_value = "cpu", help = super::DEVICE_HELP)]
+    #[arg(long, default_value = "cpu", help = crate::commands::DEVICE_HELP)]
     pub device: DeviceKind,
     /// Also time the phases of a step (forward, backward, optimizer) and each encoder layer's
     /// forward and forward + backward with its GFLOP/s: where the time goes.
@@ -106,7 +106,7 @@ pub fn run(args: &PerfModelArgs) -> Result<()> {
     );
     let profile = args
         .profile
-        .then(|| super::perf_model_profile::profile(&config, &batch, &device, &ad, args.steps));
+        .then(|| super::model_profile::profile(&config, &batch, &device, &ad, args.steps));
     if let Some(p) = &args.json {
         let j = json!({"framework": framework, "device": args.device.name(), "batch": b, "channels": c,
             "width": args.width, "step_s": step_s, "samples_per_s": b as f64 / step_s, "encode_ms": enc_ms,

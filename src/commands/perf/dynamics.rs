@@ -221,7 +221,11 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
             .filter(|v| !v.nudge)
             .map(|v| (v.name.clone(), v.spec.clone()))
             .collect();
-        Some(super::perf_resets::measure(&specs, &mut env, args.resets)?)
+        Some(super::dynamics_resets::measure(
+            &specs,
+            &mut env,
+            args.resets,
+        )?)
     } else {
         None
     };

@@ -1,0 +1,57 @@
+//! `drape leaderboard`: each agent paired with itself in another run.
+
+use crate::{refused, run_ok};
+
+#[test]
+fn leaderboard_pairs_each_agent_with_itself_in_another_run() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let records = |set: &str| root.join("docs/records").join(set);
+    let out = std::env::temp_dir().join(format!("drape-against-run-{}", std::process::id()));
+    // mpc:8 on FlattenRope with the same model from the same 30 starts, in two runs made days
+    // apart: the paired difference is exactly 0 (bit-identical episodes)
+    let (small, rope22k) = (
+        records("2026-12-20-small-pulls"),
+        records("2026-12-18-rope22k"),
+    );
+    let md = run_ok(
+        &[
+            "leaderboard",
+            small.to_str().unwrap(),
+            "--against-run",
+            rope22k.to_str().unwrap(),
+            "--out",
+        ],
+        &out,
+    );
+    assert!(
+        md.contains("## Paired against the same agents in")
+            && md.contains("| drape/FlattenRope-v0 | mpc:8 | +0.000 ± 0.000 | +0 pp | 30 |"),
+        "{md}"
+    );
+    // runs that share no agent on a task are refused with what each holds
+    let err = refused(&[
+        "leaderboard",
+        records("2026-12-15-smoothcloth").to_str().unwrap(),
+        "--against-run",
+        rope22k.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        err.contains("no agent ran the same task") && err.contains("that run holds"),
+        "{err}"
+    );
+    // one baseline at a time
+    let err = refused(&[
+        "leaderboard",
+        rope22k.to_str().unwrap(),
+        "--against",
+        "mpc:8",
+        "--against-run",
+        rope22k.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(err.contains("cannot be used with"), "{err}");
+    std::fs::remove_dir_all(&out).ok();
+}

@@ -1,0 +1,50 @@
+//! End-to-end tests of the `drape` command line.
+
+use std::process::Command;
+
+#[path = "../browser/mod.rs"]
+mod browser;
+
+mod bench;
+mod collect;
+mod envs;
+mod eval_model;
+mod kept_records;
+mod leaderboard;
+mod oracle;
+mod perf;
+mod rollout;
+mod sim_robot;
+
+fn drape() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_drape"))
+}
+
+/// Runs `drape` with `args` and `path` appended, asserts success and returns its stdout.
+fn run_ok(args: &[&str], path: &std::path::Path) -> String {
+    run_ok_with_stderr(args, path).0
+}
+
+/// [`run_ok`], returning what it wrote to stderr too (notes and progress).
+fn run_ok_with_stderr(args: &[&str], path: &std::path::Path) -> (String, String) {
+    let out = drape().args(args).arg(path).output().unwrap();
+    assert!(
+        out.status.success(),
+        "drape {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    (
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// Runs `drape` with `args`, asserts that it fails and returns what it wrote to stderr.
+fn refused(args: &[&str]) -> String {
+    let out = drape().args(args).output().unwrap();
+    assert!(
+        !out.status.success(),
+        "drape {args:?} should have been refused"
+    );
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}

@@ -1,0 +1,321 @@
+//! `drape perf`: dynamics candidates, their resets, env throughput and the long stability run.
+
+use crate::{drape, refused, run_ok};
+
+#[test]
+fn perf_dynamics_compares_a_change_with_the_unchanged_cloth_from_the_same_states() {
+    let json = std::env::temp_dir().join(format!("drape-dynamics-{}.json", std::process::id()));
+    run_ok(
+        &[
+            "perf",
+            "dynamics",
+            "--states",
+            "2",
+            "--variants",
+            "tolerance-1e-6",
+            "--rest-steps",
+            "20",
+            "--fold-seeds",
+            "1",
+            "--json",
+        ],
+        &json,
+    );
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let variants = report["variants"].as_array().unwrap();
+    // v0, the chaos floor (v0 from starts moved 0.1 mm), then the change
+    assert_eq!(variants.len(), 3, "{report}");
+    assert_eq!(variants[0]["speedup_vs_v0"], 1.0);
+    assert_eq!(variants[0]["mean_mask_iou_to_v0"], 1.0);
+    assert!(
+        variants[1]["variant"]
+            .as_str()
+            .unwrap()
+            .contains("chaos floor")
+    );
+    assert_eq!(variants[2]["variant"], "tolerance-1e-6");
+    // the oracle's fold: v0 folds as itself, the chaos floor is not folded
+    assert_eq!(variants[0]["folds_as_v0"], 1);
+    assert!(variants[1]["folds_as_v0"].is_null());
+    for v in &variants[1..] {
+        let iou = v["mean_mask_iou_to_v0"].as_f64().unwrap();
+        assert!((0.0..=1.0).contains(&iou), "{report}");
+        assert_eq!(v["pulls"], 2);
+        assert!(v["physics_steps_per_pull"].as_f64().unwrap() > 20.0);
+    }
+    std::fs::remove_file(&json).unwrap();
+    let err = refused(&["perf", "dynamics", "--variants", "tolerance-1e-6+faster"]);
+    assert!(
+        err.contains("'faster'") && err.contains("timestep-4ms"),
+        "{err}"
+    );
+    let err = refused(&["perf", "dynamics", "--scene", "ropes"]);
+    assert!(
+        err.contains("'ropes'") && err.contains("rope or cloth"),
+        "{err}"
+    );
+}
+
+#[test]
+fn perf_dynamics_resets_make_every_variants_starts_from_the_same_draws() {
+    let json = std::env::temp_dir().join(format!("drape-perf-resets-{}.json", std::process::id()));
+    run_ok(
+        &[
+            "perf",
+            "dynamics",
+            "--states",
+            "0",
+            "--resets",
+            "2",
+            "--variants",
+            "reset-settle-last",
+            "--json",
+        ],
+        &json,
+    );
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    std::fs::remove_file(&json).unwrap();
+    // no pulls were asked for: only the resets of v0 and the change (no chaos floor)
+    assert_eq!(report["variants"].as_array().unwrap().len(), 0, "{report}");
+    let rows = report["reset_variants"].as_array().unwrap();
+    assert_eq!(rows.len(), 2, "{report}");
+    assert_eq!(rows[0]["mean_mask_iou_to_v0_start"], 1.0);
+    assert_eq!(rows[0]["start_iou_minus_v0_mean"], 0.0);
+    assert_eq!(rows[1]["variant"], "reset-settle-last");
+    for r in rows {
+        let starts = r["start_iou"].as_array().unwrap();
+        assert_eq!(starts.len(), 2, "{report}");
+        // a crumpled start covers part of the flat cloth, never none or all of it
+        assert!(
+            starts
+                .iter()
+                .all(|x| (0.05..0.99).contains(&x.as_f64().unwrap())),
+            "{report}"
+        );
+    }
+    let steps = |r: &serde_json::Value| r["physics_steps_per_reset"].as_f64().unwrap();
+    assert!(steps(&rows[1]) < steps(&rows[0]), "{report}");
+    let err = refused(&["perf", "dynamics", "--scene", "rope", "--resets", "3"]);
+    assert!(
+        err.contains("--scene cloth") && err.contains("--resets 0"),
+        "{err}"
+    );
+    let err = refused(&["perf", "dynamics", "--states", "0"]);
+    assert!(err.contains("--states 0 --resets 0"), "{err}");
+}
+
+#[test]
+fn perf_env_measures_every_version_in_interleaved_rounds_against_its_v0() {
+    let json = std::env::temp_dir().join(format!("drape-perf-env-{}.json", std::process::id()));
+    let out = run_ok(
+        &[
+            "perf",
+            "env",
+            "--actions",
+            "3",
+            "--rounds",
+            "2",
+            "--renders",
+            "1",
+            "--raw-steps",
+            "10",
+            "--json",
+        ],
+        &json,
+    );
+    assert!(out.contains("in 2 rounds"), "{out}");
+    let rows: Vec<serde_json::Value> =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    std::fs::remove_file(&json).unwrap();
+    let names: Vec<String> = rows
+        .iter()
+        .map(|r| {
+            format!(
+                "{}-{}",
+                r["scene"].as_str().unwrap(),
+                r["dynamics"].as_str().unwrap()
+            )
+        })
+        .collect();
+    let cloth_versions =
+        drape_envs::scenes::Dynamics::of_scene(drape_envs::scenes::SceneKind::Cloth);
+    assert_eq!(names.len(), 1 + cloth_versions.len(), "{names:?}");
+    assert_eq!(names[0], "rope-v0");
+    for (row, name) in rows.iter().zip(&names) {
+        assert_eq!(row["rounds"], 2, "{name}");
+        let ratio = row["pulls_per_s_vs_v0"].as_f64().unwrap();
+        if name.ends_with("-v0") {
+            assert_eq!(ratio, 1.0, "{name} is its own baseline");
+        } else {
+            assert!(ratio > 0.0, "{name}: {ratio}");
+        }
+        assert!(
+            row["physics_steps_per_pull"].as_f64().unwrap() > 0.0,
+            "{name}"
+        );
+    }
+    let err = refused(&["perf", "env", "--actions", "3", "--rounds", "4"]);
+    assert!(
+        err.contains("--rounds 4") && err.contains("at most --actions"),
+        "{err}"
+    );
+}
+
+#[test]
+fn perf_stability_checks_every_pull_and_resumes_from_its_episodes_file() {
+    let dir = std::env::temp_dir().join(format!("drape-stability-{}", std::process::id()));
+    let out = dir.join("v1.jsonl");
+    let args = |o: &std::path::Path| {
+        vec![
+            "perf".to_string(),
+            "stability".into(),
+            "--env".into(),
+            "drape/SmoothCloth-v1".into(),
+            "--actions".into(),
+            "40".into(),
+            "--out".into(),
+            o.display().to_string(),
+        ]
+    };
+    // what a run prints, which must succeed; and what a refused one says
+    let ok = |args: &[String]| {
+        let run = drape().args(args).output().unwrap();
+        let text = String::from_utf8_lossy(&run.stdout).into_owned();
+        assert!(
+            run.status.success(),
+            "{text}{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        text
+    };
+    let refused = |args: &[String]| {
+        let run = drape().args(args).output().unwrap();
+        assert!(!run.status.success(), "{args:?} ran");
+        String::from_utf8_lossy(&run.stderr).into_owned()
+    };
+    let text = ok(&args(&out));
+    assert!(
+        text.contains("1 episodes, 40 pick-pulls; diverged in 0 episodes"),
+        "{text}"
+    );
+    assert!(
+        text.contains("one layer through another (parts >= 3 edges apart) after 0 pick-pulls"),
+        "{text}"
+    );
+    let lines = std::fs::read_to_string(&out).unwrap();
+    let episode: serde_json::Value = serde_json::from_str(lines.trim()).unwrap();
+    assert_eq!(
+        (episode["episode"].as_u64(), episode["actions"].as_u64()),
+        (Some(0), Some(40))
+    );
+    // a second run finds the episode done and plays nothing
+    let text = ok(&args(&out));
+    assert!(
+        text.contains("1 already in") && text.contains("0 to play"),
+        "{text}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(&out).unwrap(),
+        lines,
+        "nothing is appended"
+    );
+    // the file of another env is refused, and so is a tracking task
+    let mut other = args(&out);
+    other[3] = "drape/SmoothCloth-v0".into();
+    let err = refused(&other);
+    assert!(
+        err.contains("holds episodes of drape/SmoothCloth-v1"),
+        "{err}"
+    );
+    other[3] = "drape/ClothFold-v1".into();
+    let err = refused(&other);
+    assert!(err.contains("tracking task"), "{err}");
+    // a candidate on top of the version is played with its changes, under its own label
+    let steps = |line: &str| {
+        let v: serde_json::Value = serde_json::from_str(line).unwrap();
+        (
+            v["env"].as_str().unwrap().to_string(),
+            v["physics_steps"].as_u64().unwrap(),
+        )
+    };
+    let with_changes = |file: &str, changes: &str| {
+        let mut a = args(&dir.join(file));
+        a.extend(["--changes".into(), changes.into()]);
+        a
+    };
+    let text = ok(&with_changes("capped.jsonl", "settle-cap-0.2s"));
+    assert!(
+        text.contains("drape/SmoothCloth-v1+settle-cap-0.2s: 1 episodes"),
+        "{text}"
+    );
+    let (label, capped_steps) = steps(&std::fs::read_to_string(dir.join("capped.jsonl")).unwrap());
+    let (_, plain_steps) = steps(lines.trim());
+    assert_eq!(label, "drape/SmoothCloth-v1+settle-cap-0.2s");
+    assert!(
+        capped_steps < plain_steps * 4 / 5,
+        "the cap settles in fewer steps: {capped_steps} vs {plain_steps}"
+    );
+    // the plain env's file refuses the candidate, and an unknown change names the known ones
+    let err = refused(&with_changes("v1.jsonl", "settle-cap-0.2s"));
+    assert!(
+        err.contains("not drape/SmoothCloth-v1+settle-cap-0.2s"),
+        "{err}"
+    );
+    let err = refused(&with_changes("unknown.jsonl", "faster"));
+    assert!(
+        err.contains("'faster'") && err.contains("timestep-4ms"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The suites' cloth and the newest leave the cloth where -v0 leaves it, from the same states
+/// with the same pulls, about as closely as -v0 agrees with itself from starts moved 0.1 mm (the
+/// chaos floor, measured in the same run): the faster versions change the speed, not the cloth.
+#[test]
+fn the_faster_cloths_agree_with_v0_about_as_well_as_v0_agrees_with_itself() {
+    use drape_envs::scenes::{Dynamics, SceneKind};
+    let versions = [drape_envs::protocol::SUITE_DYNAMICS, Dynamics::V4];
+    let variants: Vec<String> = versions
+        .iter()
+        .map(|d| d.change_names(SceneKind::Cloth).unwrap().join("+"))
+        .collect();
+    let json = std::env::temp_dir().join(format!("drape-agreement-{}.json", std::process::id()));
+    run_ok(
+        &[
+            "perf",
+            "dynamics",
+            "--states",
+            "8",
+            "--variants",
+            &variants.join(","),
+            "--rest-steps",
+            "20",
+            "--fold-seeds",
+            "1",
+            "--json",
+        ],
+        &json,
+    );
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    std::fs::remove_file(&json).unwrap();
+    let rows = report["variants"].as_array().unwrap();
+    let iou = |row: &serde_json::Value| row["mean_mask_iou_to_v0"].as_f64().unwrap();
+    let floor = iou(&rows[1]);
+    assert!(floor > 0.85, "the chaos floor itself: {report}");
+    for ((version, name), row) in versions.iter().zip(&variants).zip(&rows[2..]) {
+        assert_eq!(row["variant"], name.as_str());
+        assert!(
+            iou(row) >= floor - AGREEMENT_MARGIN,
+            "-{version}: mean mask IoU to -v0 {:.3} against the chaos floor's {floor:.3} over 8 states",
+            iou(row)
+        );
+        assert_eq!(row["folds_as_v0"], 1, "-{version} folds as -v0: {report}");
+    }
+}
+
+/// How far below the chaos floor a faster cloth's agreement with -v0 may fall over 8 states.
+const AGREEMENT_MARGIN: f64 = 0.1;
