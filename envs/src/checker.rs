@@ -9,7 +9,7 @@ use rand_chacha::ChaCha8Rng;
 use crate::env::{Env, StatefulEnv};
 use crate::error::{EnvError, Result};
 use crate::obs::Observation;
-use crate::pickpull::PickPull;
+use crate::primitive::PickPull;
 use crate::space::{PickPullSpace, Space};
 
 /// What `check_env` should check.

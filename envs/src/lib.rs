@@ -12,8 +12,8 @@
 //!
 //! Layout (one concept per module): [`env`](mod@env) (the traits), [`pickpull_env`] (the pick-pull
 //! bundles agents run on), [`env_spec`], [`space`], [`registry`](mod@registry) (`make`), [`wrappers`],
-//! [`vector`], [`checker`], [`protocol`] (the benchmark's suites and trial seeds); the simulation: [`scenes`], [`physics`], [`pickpull`],
-//! [`profile`], [`mujoco_log`], [`randomisation`] (domain randomisation), [`tasks`], [`manipulation`] (the
+//! [`vector`], [`checker`], [`protocol`] (the benchmark's suites and trial seeds); the simulation: [`scenes`], [`physics`], [`primitive`],
+//! [`physics_profile`], [`mujoco_log`], [`randomisation`] (domain randomisation), [`tasks`], [`manipulation`] (the
 //! environment itself); the camera and pictures: [`camera`], [`render`], [`obs`]; scores:
 //! [`metrics`].
 #![deny(missing_docs)]
@@ -23,19 +23,19 @@ pub mod checker;
 pub mod env;
 pub mod env_spec;
 pub mod error;
+#[cfg(feature = "python")]
+pub mod gymnasium;
 pub mod ids;
-pub mod layers;
+pub mod layer_crossings;
 pub mod manipulation;
 pub mod metrics;
 pub mod mujoco_log;
 pub mod obs;
 pub mod physics;
-pub mod pickpull;
+pub mod physics_profile;
 pub mod pickpull_env;
-pub mod profile;
+pub mod primitive;
 pub mod protocol;
-#[cfg(feature = "python")]
-pub mod python;
 pub mod randomisation;
 pub mod registry;
 pub mod render;
@@ -52,8 +52,8 @@ pub use env_spec::EnvSpec;
 pub use error::{EnvError, Result};
 pub use manipulation::{EnvConfig, EnvState, ManipulationEnv, ReferenceSource};
 pub use obs::Observation;
-pub use pickpull::PickPull;
 pub use pickpull_env::{PickPullEnv, SimEnv, SimPickPullEnv};
+pub use primitive::PickPull;
 pub use registry::{make, make_with_reference_source, make_with_references, registry};
 pub use space::{BoxSpace, ObservationSpace, PickPullSpace, Space};
 pub use vector::{AutoReset, VectorEnv, VectorStep};

@@ -17,7 +17,7 @@ use crate::error::{EnvError, Result};
 use crate::metrics::{iou, shape_distance};
 use crate::obs::Observation;
 use crate::physics::{Physics, PhysicsState};
-use crate::pickpull::{self, PickPull};
+use crate::primitive::{self, PickPull};
 use crate::randomisation::DomainParams;
 use crate::render::{Geometry, Renderer, Shape, object_shapes, table_shape};
 use crate::scenes::{SceneSpec, TABLE_HALF};
@@ -484,7 +484,7 @@ impl Env for ManipulationEnv {
         }
         action.validate()?;
         let before = self.obs.as_ref().expect("observation exists after reset");
-        let outcome = pickpull::execute(&mut self.physics, &self.camera, before, action);
+        let outcome = primitive::execute(&mut self.physics, &self.camera, before, action);
         self.elapsed += 1;
         let mut info = Info::new();
         let divergence = self.physics.divergence();

@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::camera::Vec3;
 use crate::error::{EnvError, Result};
-use crate::profile::{self, Phase, PhaseStats, StepProfile};
+use crate::physics_profile::{self, Phase, PhaseStats, StepProfile};
 use crate::scenes::SceneSpec;
 
 /// The MuJoCo state components that `get_state`/`set_state` save: everything MuJoCo integrates
@@ -199,7 +199,7 @@ impl Physics {
     /// restore, since MuJoCo has already thrown the state away.
     pub fn step(&mut self, n: usize) {
         let profiling = self.profile.is_some();
-        let timers_before = profiling.then(|| profile::timer_seconds(self.data.timer()));
+        let timers_before = profiling.then(|| physics_profile::timer_seconds(self.data.timer()));
         let mut counts = PhaseStats::default();
         let t = std::time::Instant::now();
         for _ in 0..n {
@@ -218,7 +218,7 @@ impl Physics {
         let elapsed = t.elapsed();
         self.step_time += elapsed;
         if let (Some(before), Some(p)) = (timers_before, self.profile.as_mut()) {
-            let after = profile::timer_seconds(self.data.timer());
+            let after = physics_profile::timer_seconds(self.data.timer());
             counts.step_seconds = elapsed.as_secs_f64();
             counts.mj_step_seconds = after[0] - before[0];
             counts.collision_seconds = after[1] - before[1];
@@ -228,7 +228,7 @@ impl Physics {
         }
     }
 
-    /// Starts (or restarts) profiling where the steps go, per [`Phase`]; see [`crate::profile`].
+    /// Starts (or restarts) profiling where the steps go, per [`Phase`]; see [`crate::physics_profile`].
     pub fn start_profile(&mut self) {
         self.profile = Some(Box::default());
     }

@@ -6,7 +6,7 @@
 use crate::env::{Env, GoalEnv, StatefulEnv};
 use crate::manipulation::EnvState;
 use crate::obs::Observation;
-use crate::pickpull::PickPull;
+use crate::primitive::PickPull;
 use crate::space::{ObservationSpace, PickPullSpace};
 
 /// A goal-conditioned pick-and-pull environment with RGB-D observations: every env an agent

@@ -6,7 +6,7 @@
 use std::path::Path;
 use std::sync::Once;
 
-use drape_envs::python::{
+use drape_envs::gymnasium::{
     GymCodec, GymSpace, GymValue, ManipulationCodec, PythonEnv, activate_venv,
 };
 use drape_envs::{

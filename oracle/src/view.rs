@@ -153,7 +153,7 @@ mod tests {
                 let plan = view.pull(pick, to, -1.0, 0.0);
                 plan.action.validate().unwrap();
                 let (_, place, (col, row)) =
-                    drape_envs::pickpull::targets(&plan.action, &obs, view.camera(), &scene.pull);
+                    drape_envs::primitive::targets(&plan.action, &obs, view.camera(), &scene.pull);
                 assert_eq!((col, row), (pick.col, pick.row));
                 assert!(
                     (place[0] - plan.place[0]).abs() < 1e-5

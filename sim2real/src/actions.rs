@@ -4,9 +4,9 @@
 //! centre (the place point is clamped to a square around it). The real cell's equivalent is the
 //! *task frame*: origin at the centre (x, y) of the configured workspace box at table height,
 //! axes those of the robot base. The observation camera is expressed in the task frame and
-//! `drape_envs::pickpull::targets` runs unchanged on it; the points then go to the base frame.
+//! `drape_envs::primitive::targets` runs unchanged on it; the points then go to the base frame.
 
-use drape_envs::pickpull::{self, PickPull};
+use drape_envs::primitive::{self, PickPull};
 use drape_envs::scenes::PullParams;
 use drape_envs::{Camera, Observation};
 use serde::{Deserialize, Serialize};
@@ -72,7 +72,7 @@ pub fn pick_place(
     pull: &PullParams,
     workspace: &Workspace,
 ) -> PickPlace {
-    let (pick, place, pixel) = pickpull::targets(action, obs, camera, pull);
+    let (pick, place, pixel) = primitive::targets(action, obs, camera, pull);
     let to_base = base_t_task(workspace);
     let lift =
         pull.lift_min + (pull.lift_max - pull.lift_min) * (f64::from(action.dd()) + 1.0) * 0.5;

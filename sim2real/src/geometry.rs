@@ -263,7 +263,7 @@ impl Calibration {
 
     /// The camera of the observation image (the crop of `map`, downsized to `size`×`size`) in
     /// the *tag frame*, as a [`drape_envs::Camera`]: the simulator's pick-and-pull code
-    /// (`drape_envs::pickpull::targets`) then turns an action into pick and place points on the
+    /// (`drape_envs::primitive::targets`) then turns an action into pick and place points on the
     /// real table exactly as it does in simulation, with the tag where the simulator has its
     /// table centre. [`Calibration::base_t_tag`] takes those points to the robot.
     pub fn observation_camera(&self, map: &ImageMap, size: usize) -> drape_envs::Camera {

@@ -2,7 +2,7 @@
 //! simulator's view, and with the true calibration an action's pick and place in the base frame
 //! are the simulator's points moved by the task frame.
 
-use drape_envs::pickpull::{PickPull, targets};
+use drape_envs::primitive::{PickPull, targets};
 use drape_envs::scenes::SceneKind;
 use drape_envs::{Env, EnvConfig, make};
 use drape_sim2real::actions::{base_t_task, pick_place, task_camera};

@@ -211,7 +211,7 @@ pub fn save_rollout(out: &Path, board: &str, r: &TrialResult) -> Result<()> {
             let action = drape_envs::PickPull(step.action);
             let camera = scene.camera(obs.height());
             let (pick, place, _) =
-                drape_envs::pickpull::targets(&action, obs, &camera, &scene.pull);
+                drape_envs::primitive::targets(&action, obs, &camera, &scene.pull);
             if let (Some(a), Some(b)) = (camera.project(pick), camera.project(place)) {
                 let s = f64::from(scale);
                 let color = if step.stay {

@@ -402,7 +402,7 @@ mod tests {
             spec.pull.settle_max_steps = spec.pull.settle_min_steps;
             let mut p = crate::physics::Physics::new(spec).unwrap();
             let before = p.total_steps();
-            crate::pickpull::pull_vertex(&mut p, 0, [0.1, 0.1, 0.004], 0.1);
+            crate::primitive::pull_vertex(&mut p, 0, [0.1, 0.1, 0.004], 0.1);
             (p.total_steps() - before, p.vertices()[0])
         };
         let (lift_first, at_a) = steps(PullPath::LiftThenCarry);
@@ -460,7 +460,7 @@ mod tests {
             let mut p = crate::physics::Physics::new(spec.clone()).unwrap();
             p.displace_vertex(40, [0.0, 0.0, 0.05]);
             let before = p.total_steps();
-            crate::pickpull::settle(&mut p, &spec.pull);
+            crate::primitive::settle(&mut p, &spec.pull);
             (p.total_steps() - before, p)
         };
         assert_eq!(full_settle(false).0, 150);

@@ -11,7 +11,7 @@
 use rand::Rng;
 
 use crate::physics::Physics;
-use crate::pickpull;
+use crate::primitive;
 use crate::scenes::{ResetSettle, SceneKind};
 
 /// Physics steps the perturbing forces act on the rope.
@@ -37,7 +37,7 @@ pub fn randomize<R: Rng + ?Sized>(physics: &mut Physics, rng: &mut R) {
             physics.step(ROPE_PUSH_STEPS);
             physics.clear_forces();
             let p = physics.spec().pull.clone();
-            pickpull::settle(physics, &p);
+            primitive::settle(physics, &p);
         }
         SceneKind::Cloth => {
             let p = physics.spec().pull.clone();
@@ -54,9 +54,9 @@ pub fn randomize<R: Rng + ?Sized>(physics: &mut Physics, rng: &mut R) {
                 ];
                 // each pull ends with the settle rule, or only the last one
                 if settle_each || k + 1 == CLOTH_PULLS {
-                    pickpull::pull_vertex(physics, i, to, lift);
+                    primitive::pull_vertex(physics, i, to, lift);
                 } else {
-                    pickpull::carry_vertex(physics, i, to, lift);
+                    primitive::carry_vertex(physics, i, to, lift);
                 }
             }
         }

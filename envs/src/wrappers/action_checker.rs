@@ -3,7 +3,7 @@
 
 use crate::env::{Env, Info, StatefulEnv, Step};
 use crate::error::{EnvError, Result};
-use crate::pickpull::PickPull;
+use crate::primitive::PickPull;
 use crate::space::Space;
 
 /// Actions that can say whether they are well-formed.

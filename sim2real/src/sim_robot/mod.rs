@@ -41,7 +41,7 @@ use drape_envs::physics::Physics;
 use drape_envs::render::{Geometry, Renderer, Shape, object_shapes, table_shape};
 use drape_envs::scenes::TABLE_HALF;
 use drape_envs::{
-    Camera, Env, EnvConfig, EnvState, Observation, SimEnv, StatefulEnv, make, pickpull,
+    Camera, Env, EnvConfig, EnvState, Observation, SimEnv, StatefulEnv, make, primitive,
 };
 
 use crate::actions::base_t_task;
@@ -438,7 +438,7 @@ impl SimRobot {
             self.physics.release();
             self.held = None;
             let pull = self.physics.spec().pull.clone();
-            pickpull::settle(&mut self.physics, &pull);
+            primitive::settle(&mut self.physics, &pull);
         }
         false
     }

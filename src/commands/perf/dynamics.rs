@@ -9,7 +9,7 @@ use anyhow::{Result, bail};
 use clap::Args;
 use drape_envs::metrics::iou;
 use drape_envs::physics::{Physics, PhysicsState};
-use drape_envs::pickpull::pull_vertex;
+use drape_envs::primitive::pull_vertex;
 use drape_envs::scenes::changes::{DynamicsChange, change_names, parse_combination};
 use drape_envs::scenes::{SceneKind, SceneSpec};
 use drape_envs::tasks::{Goal, Start, TaskSpec, TrackingTask};

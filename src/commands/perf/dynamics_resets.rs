@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 
 use anyhow::Result;
 use drape_bench::leaderboard::summarise;
-use drape_envs::layers::{crossings_with, hop_distances};
+use drape_envs::layer_crossings::{crossings_with, hop_distances};
 use drape_envs::metrics::iou;
 use drape_envs::physics::Physics;
 use drape_envs::scenes::SceneSpec;

@@ -116,7 +116,7 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
         );
     }
     if args.profile {
-        drape_envs::profile::enable_mujoco_timers();
+        drape_envs::physics_profile::enable_mujoco_timers();
     }
     let mut measured = SceneKind::ALL
         .into_iter()

@@ -1,7 +1,7 @@
 //! `drape perf env --profile`: where the physics time of a pick-pull goes, per phase (lift,
 //! carry, descend, settle) and for resets, with MuJoCo's own timers.
 
-use drape_envs::profile::{Phase, StepProfile};
+use drape_envs::physics_profile::{Phase, StepProfile};
 use serde_json::{Value, json};
 
 /// Prints the profile of `actions` pulls and `resets` resets of one scene and returns it as

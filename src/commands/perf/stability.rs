@@ -1,7 +1,7 @@
 //! `drape perf stability`: the long fidelity run of a scene's dynamics. Random episodes of a
 //! short task (random picks on the mask, uniform pulls, the task's horizon, then a reset), and
 //! after every pick-pull: did the simulation diverge, and does a layer of the cloth pass
-//! through another ([`drape_envs::layers`])? One JSON line per finished episode goes to
+//! through another ([`drape_envs::layer_crossings`])? One JSON line per finished episode goes to
 //! `--out`, so an interrupted run resumes where it stopped. `--changes` plays a candidate
 //! version: the env's dynamics with measured changes on top (as `drape perf dynamics` names
 //! them), so a candidate's stability is known before it is registered.
@@ -15,7 +15,7 @@ use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use drape_envs::layers::{LAYER_HOPS, crossing_vertices, crossings_with, hop_distances};
+use drape_envs::layer_crossings::{LAYER_HOPS, crossing_vertices, crossings_with, hop_distances};
 use drape_envs::scenes::changes::parse_combination;
 use drape_envs::{Env, EnvConfig, ManipulationEnv, PickPullSpace};
 use rand::SeedableRng;

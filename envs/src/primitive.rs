@@ -32,7 +32,7 @@ use crate::camera::{Camera, Vec3};
 use crate::error::{EnvError, Result};
 use crate::obs::Observation;
 use crate::physics::Physics;
-use crate::profile::Phase;
+use crate::physics_profile::Phase;
 use crate::scenes::{PullParams, PullPath, SettleMeasure, steps_lasting};
 
 /// Names of the six action components, in order.

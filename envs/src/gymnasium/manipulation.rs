@@ -8,7 +8,7 @@ use super::gym::GymSpace;
 use super::{Codec, py_err};
 use crate::error::{EnvError, Result};
 use crate::obs::Observation;
-use crate::pickpull::PickPull;
+use crate::primitive::PickPull;
 use crate::space::{ObservationSpace, PickPullSpace};
 
 /// drape's manipulation envs, with the native [`Observation`] and [`PickPull`].

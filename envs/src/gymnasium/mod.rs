@@ -20,7 +20,7 @@
 //!
 //! ```no_run
 //! use drape_envs::Env;
-//! use drape_envs::python::{GymCodec, PythonEnv, activate_venv};
+//! use drape_envs::gymnasium::{GymCodec, PythonEnv, activate_venv};
 //! pyo3::Python::initialize();
 //! activate_venv(std::path::Path::new(".venv"))?;
 //! let mut env = PythonEnv::<GymCodec>::make("CartPole-v1")?;

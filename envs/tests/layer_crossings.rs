@@ -2,7 +2,7 @@
 //! on each cloth version neither diverges nor lets a layer of the cloth pass through another
 //! (`drape perf stability` runs the long version: 10,000 pick-pulls).
 
-use drape_envs::layers::{crossing_vertices, crossings_with, hop_distances};
+use drape_envs::layer_crossings::{crossing_vertices, crossings_with, hop_distances};
 use drape_envs::scenes::{Dynamics, SceneKind};
 use drape_envs::tasks::{Goal, Start, TaskSpec};
 use drape_envs::{Env, EnvConfig, ManipulationEnv, PickPullSpace};

@@ -2,7 +2,7 @@
 //! a reset's steps (the random start's pulls included) count as the reset, and profiling does
 //! not change what the env does.
 
-use drape_envs::profile::{Phase, enable_mujoco_timers};
+use drape_envs::physics_profile::{Phase, enable_mujoco_timers};
 use drape_envs::scenes::SceneKind;
 use drape_envs::tasks::{Goal, Start, TaskSpec};
 use drape_envs::{Env, EnvConfig, ManipulationEnv, PickPullSpace};
