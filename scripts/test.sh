@@ -37,6 +37,7 @@ step "type-check of the CUDA feature"
 # cubecl's build scripts skip their build-time LLVM download, which offline machines cannot
 # reach; it also makes mujoco-rs's build script skip its link setup. It comes last: in a shared
 # target folder the next plain build reruns that build script and rebuilds the crates above it.
+# (`-p`, not `--workspace`: opencv's build script takes DOCS_RS to mean a documentation build.)
 DOCS_RS=1 CARGO_TARGET_DIR="${DRAPE_CUDA_CHECK_TARGET:-${CARGO_TARGET_DIR:-target}/check-cuda}" \
   cargo check -p drape-agents --features cuda
 step "done"

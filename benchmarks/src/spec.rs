@@ -30,7 +30,7 @@ use drape_envs::scenes::SceneKind;
 use drape_envs::{EnvConfig, EnvSpec};
 
 use crate::error::{BenchError, Result};
-use crate::planner_options::{Cost, PlannerOptions, options_help, usages};
+use crate::planner_options::{self, Cost, PlannerOptions, options_help};
 
 /// How many models (latent sizes) an agent's spec names.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -185,7 +185,7 @@ pub fn agent_spellings() -> String {
         "{} or {last} (the latent planners {} take {})",
         rest.join(", "),
         planners.join(", "),
-        usages().join(", ")
+        planner_options::usages().join(", ")
     )
 }
 
