@@ -1,13 +1,12 @@
 #!/usr/bin/env bash
 # Sets up what is missing, then runs every test: unit, integration, CLI end-to-end, doc tests,
-# examples (compiled), a type-check of the CUDA feature, the long random-action stability runs,
-# the Python adapter of drape-envs (feature `python`) and the Python package's pytest suite.
+# examples (compiled), short random-action stability runs, the Python adapter of drape-envs
+# (feature `python`) and the Python package's pytest suite; the CUDA type-check when asked.
 #   DRAPE_ROPE_ACTIONS (default 2000) and DRAPE_CLOTH_ACTIONS (default 60) size the stability
-#   runs (each cloth version gets DRAPE_CLOTH_ACTIONS). In this build the rope takes about 16
-#   random actions/s and the cloth 2-5, so the defaults are short; the long runs behind the
-#   numbers in docs/testing.md are `drape perf stability` and the release command given there.
-#   DRAPE_CUDA_CHECK_TARGET (default <target>/check-cuda) is the target folder of the CUDA
-#   type-check; CI points it at its own target folder, whose dependencies clippy has checked.
+#   runs (each cloth version gets DRAPE_CLOTH_ACTIONS; together about 2.5 minutes on two cores);
+#   the long runs behind the numbers in docs/testing.md are `drape perf stability` and the
+#   release command given there.
+#   DRAPE_CHECK_CUDA=1 adds the type-check of the CUDA feature (8-11 minutes; CI leaves it out).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 step() { echo "[test] $(date -u +%H:%M:%S) after $((SECONDS / 60)) min: $*"; }
@@ -32,12 +31,17 @@ if [[ -e .venv/libtorch/lib ]]; then
 else
   echo "[test] SKIPPED the libtorch backend tests: no .venv/libtorch (run \`bash scripts/setup.sh --torch\` to include them)"
 fi
-step "type-check of the CUDA feature"
-# Type-check the CUDA backend of the models (no GPU or CUDA toolkit needed). DOCS_RS=1 makes
-# cubecl's build scripts skip their build-time LLVM download, which offline machines cannot
-# reach; it also makes mujoco-rs's build script skip its link setup. It comes last: in a shared
-# target folder the next plain build reruns that build script and rebuilds the crates above it.
-# (`-p`, not `--workspace`: opencv's build script takes DOCS_RS to mean a documentation build.)
-DOCS_RS=1 CARGO_TARGET_DIR="${DRAPE_CUDA_CHECK_TARGET:-${CARGO_TARGET_DIR:-target}/check-cuda}" \
-  cargo check -p drape-agents --features cuda
+# Type-check the CUDA backend of the models (no GPU or CUDA toolkit needed), when asked: it checks
+# burn's CUDA and CubeCL crates and everything above mujoco-rs again, 8-11 minutes on two cores,
+# more than CI's time allows. DOCS_RS=1 makes cubecl's build scripts skip their build-time LLVM
+# download, which offline machines cannot reach; it also makes mujoco-rs's build script skip its
+# link setup, hence its own target folder (`-p`, not `--workspace`: opencv's build script takes
+# DOCS_RS to mean a documentation build).
+if [[ "${DRAPE_CHECK_CUDA:-0}" == 1 ]]; then
+  step "type-check of the CUDA feature"
+  DOCS_RS=1 CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-target}/check-cuda" \
+    cargo check -p drape-agents --features cuda
+else
+  echo "[test] SKIPPED the type-check of the CUDA feature (8-11 min; run with DRAPE_CHECK_CUDA=1 to include it)"
+fi
 step "done"

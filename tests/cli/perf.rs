@@ -2,27 +2,35 @@
 
 use crate::{drape, refused, run_ok};
 
-#[test]
-fn perf_dynamics_compares_a_change_with_the_unchanged_cloth_from_the_same_states() {
-    let json = std::env::temp_dir().join(format!("drape-dynamics-{}.json", std::process::id()));
+/// The JSON report of `drape perf dynamics` for `variants` on `states` states (20 more physics
+/// steps to measure drift, one oracle fold), written to a temporary file named after `tag`.
+fn perf_dynamics(variants: &str, states: usize, tag: &str) -> serde_json::Value {
+    let json = std::env::temp_dir().join(format!("drape-{tag}-{}.json", std::process::id()));
+    let states = states.to_string();
+    let args = [
+        "perf",
+        "dynamics",
+        "--states",
+        &states,
+        "--variants",
+        variants,
+    ];
     run_ok(
         &[
-            "perf",
-            "dynamics",
-            "--states",
-            "2",
-            "--variants",
-            "tolerance-1e-6",
-            "--rest-steps",
-            "20",
-            "--fold-seeds",
-            "1",
-            "--json",
-        ],
+            &args[..],
+            &["--rest-steps", "20", "--fold-seeds", "1", "--json"],
+        ]
+        .concat(),
         &json,
     );
-    let report: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let report = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    std::fs::remove_file(&json).unwrap();
+    report
+}
+
+#[test]
+fn perf_dynamics_compares_a_change_with_the_unchanged_cloth_from_the_same_states() {
+    let report = perf_dynamics("tolerance-1e-6", 2, "dynamics");
     let variants = report["variants"].as_array().unwrap();
     // v0, the chaos floor (v0 from starts moved 0.1 mm), then the change
     assert_eq!(variants.len(), 3, "{report}");
@@ -44,7 +52,6 @@ fn perf_dynamics_compares_a_change_with_the_unchanged_cloth_from_the_same_states
         assert_eq!(v["pulls"], 2);
         assert!(v["physics_steps_per_pull"].as_f64().unwrap() > 20.0);
     }
-    std::fs::remove_file(&json).unwrap();
     let err = refused(&["perf", "dynamics", "--variants", "tolerance-1e-6+faster"]);
     assert!(
         err.contains("'faster'") && err.contains("timestep-4ms"),
@@ -282,29 +289,14 @@ fn the_faster_cloths_agree_with_v0_about_as_well_as_v0_agrees_with_itself() {
         .iter()
         .map(|d| d.change_names(SceneKind::Cloth).unwrap().join("+"))
         .collect();
-    let json = std::env::temp_dir().join(format!("drape-agreement-{}.json", std::process::id()));
-    run_ok(
-        &[
-            "perf",
-            "dynamics",
-            "--states",
-            "8",
-            "--variants",
-            &variants.join(","),
-            "--rest-steps",
-            "20",
-            "--fold-seeds",
-            "1",
-            "--json",
-        ],
-        &json,
-    );
-    let report: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
-    std::fs::remove_file(&json).unwrap();
+    let report = perf_dynamics(&variants.join(","), 8, "agreement");
     let rows = report["variants"].as_array().unwrap();
     let iou = |row: &serde_json::Value| row["mean_mask_iou_to_v0"].as_f64().unwrap();
     let floor = iou(&rows[1]);
+    eprintln!(
+        "mean mask IoU to -v0 over 8 states: chaos floor {floor:.3}, {versions:?} {:?}",
+        rows[2..].iter().map(iou).collect::<Vec<_>>()
+    );
     assert!(floor > 0.85, "the chaos floor itself: {report}");
     for ((version, name), row) in versions.iter().zip(&variants).zip(&rows[2..]) {
         assert_eq!(row["variant"], name.as_str());
