@@ -102,6 +102,14 @@ impl PlannerOption {
     }
 }
 
+/// `text` parsed as a `T`, the parse error as text.
+fn parsed<T: FromStr>(text: &str) -> Result<T, String>
+where
+    T::Err: fmt::Display,
+{
+    text.parse().map_err(|e: T::Err| e.to_string())
+}
+
 /// A number from `text`, kept if `ok` holds for it; otherwise `why`.
 fn number(text: &str, ok: impl Fn(f32) -> bool, why: &str) -> Result<f32, String> {
     text.parse::<f32>()
@@ -120,9 +128,7 @@ pub const PLANNER_OPTIONS: &[PlannerOption] = &[
                relative (every prediction as z + f(z,u) - f(z,0))",
         example: "mpc:8/zero=model",
         parse: |text, o| {
-            o.zero = text
-                .parse()
-                .map_err(|e: drape_agents::control::AgentError| e.to_string())?;
+            o.zero = parsed(text)?;
             Ok(())
         },
         print: |o| (o.zero != ZeroAction::default()).then(|| o.zero.to_string()),
@@ -169,9 +175,7 @@ pub const PLANNER_OPTIONS: &[PlannerOption] = &[
                one-action step of it)",
         example: "mpc:8/aim=ahead",
         parse: |text, o| {
-            o.aim = text
-                .parse()
-                .map_err(|e: drape_agents::control::AgentError| e.to_string())?;
+            o.aim = parsed(text)?;
             Ok(())
         },
         print: |o| (o.aim != Aim::default()).then(|| o.aim.to_string()),
@@ -184,7 +188,7 @@ pub const PLANNER_OPTIONS: &[PlannerOption] = &[
                model folder's goal critic, critic.bpk, made by drape critic)",
         example: "mpc:8/cost=critic",
         parse: |text, o| {
-            o.cost = text.parse()?;
+            o.cost = parsed(text)?;
             Ok(())
         },
         print: |o| (o.cost != Cost::default()).then(|| o.cost.to_string()),
