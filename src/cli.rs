@@ -26,8 +26,9 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// List the registered environment ids with their horizons and one-line descriptions.
-    Envs,
+    /// List the environment ids with their horizons and one-line descriptions: each task's
+    /// current id, and the thesis's -v0 reference where the task has a newer version.
+    Envs(commands::envs::EnvsArgs),
     /// Run one episode with a simple agent and save episode.gif, frames.png and summary.json
     /// (per-step IoU and shape distance, final IoU).
     Rollout(commands::rollout::RolloutArgs),
@@ -95,7 +96,7 @@ pub enum PerfCommand {
 /// Runs the parsed command line.
 pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
-        Command::Envs => commands::envs::run(),
+        Command::Envs(a) => commands::envs::run(&a),
         Command::Rollout(a) => commands::rollout::run(&a)?,
         Command::Oracle(c) => commands::oracle::run(&c)?,
         Command::Perf(PerfCommand::Env(a)) => commands::perf::env::run(&a)?,

@@ -218,14 +218,23 @@ fn the_scan_finds_block_inline_and_wrapped_commands_and_rejects_a_stale_one() {
 
 #[test]
 fn the_readme_env_table_is_the_registry() {
+    // one row per task: its name, the ids a user is shown (the current one, then the thesis's
+    // -v0 reference where there is a newer one) and the horizon
     let readme =
         std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap();
-    let rows: Vec<(String, usize)> = readme
+    let rows: Vec<(String, Vec<String>, usize)> = readme
         .lines()
-        .filter(|l| l.starts_with("| `drape/"))
+        .filter(|l| {
+            l.starts_with("| ") && l.split('|').nth(2).is_some_and(|c| c.contains("`drape/"))
+        })
         .map(|l| {
             let cells: Vec<&str> = l.split('|').map(str::trim).collect();
-            let horizon = cells[2]
+            let ids = cells[2]
+                .split('`')
+                .filter(|w| w.starts_with("drape/"))
+                .map(str::to_string)
+                .collect();
+            let horizon = cells[3]
                 .split('×')
                 .map(|n| {
                     n.trim()
@@ -233,16 +242,19 @@ fn the_readme_env_table_is_the_registry() {
                         .unwrap_or_else(|_| panic!("horizon in {l}"))
                 })
                 .product();
-            (cells[1].trim_matches('`').to_string(), horizon)
+            (cells[1].to_string(), ids, horizon)
         })
         .collect();
-    let registry: Vec<(String, usize)> = drape_envs::registry()
+    let registry: Vec<(String, Vec<String>, usize)> = drape_envs::registry::tasks()
         .into_iter()
-        .map(|s| (s.id, s.task.horizon))
+        .map(|t| {
+            let ids = t.listed().iter().map(|s| s.id.clone()).collect();
+            (t.name.clone(), ids, t.current().task.horizon)
+        })
         .collect();
     assert_eq!(
         rows, registry,
-        "README.md's environment table must list the registry's ids, in order, with their horizons (`drape envs` prints them)"
+        "README.md's environment table must list the registry's tasks, in order, with their current and reference ids and horizons (`drape envs` prints them)"
     );
 }
 

@@ -36,8 +36,8 @@ pub fn dynamics_mismatches(suite: &Suite, context: &AgentContext) -> Vec<String>
             }
             seen.push((dir.clone(), runs));
             notes.push(format!(
-                "{} was trained on {} data (its dataset.json) and plans here on {} tasks such as {task}; \
-                 give --dynamics {} to run it on the dynamics it learned, or --models with models trained on {runs}",
+                "{} was trained on {} data (its dataset.json) and plans here on {} tasks such as {task}: a transfer, which docs/models.md measures for the shipped models; \
+                 --dynamics {} runs it on the dynamics it learned, or --models takes models trained on {runs}",
                 dir.display(),
                 data.dynamics,
                 runs,

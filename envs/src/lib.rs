@@ -20,6 +20,7 @@
 
 pub mod camera;
 pub mod checker;
+pub mod deprecation;
 pub mod env;
 pub mod env_spec;
 pub mod error;

@@ -15,11 +15,11 @@ pub const PROTOCOL_VERSION: u32 = 1;
 pub const SUITE_NAMES: [&str; 4] = ["quick", "short", "tracking", "thesis"];
 
 /// The dynamics version the suites run their tasks on unless told otherwise (`drape bench
-/// --dynamics`, `drape.bench.run(..., dynamics=...)`): v1, the cloth the shipped cloth models
-/// were trained on. A scene
-/// without the version asked for (the rope has only v0) keeps v0. Records made on v0 stay
-/// reproducible with `--dynamics v0`.
-pub const SUITE_DYNAMICS: Dynamics = Dynamics::V1;
+/// --dynamics`, `drape.bench.run(..., dynamics=...)`): the current cloth, v4 (the shipped cloth
+/// models, trained on v1 data, plan on it as on v1: docs/models.md). A scene without the
+/// version asked for (the rope has only v0) keeps v0. Records made on older versions stay
+/// reproducible with `--dynamics v0` or `v1`.
+pub const SUITE_DYNAMICS: Dynamics = Dynamics::V4;
 
 /// Where the trials of a tracking task start.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -294,10 +294,14 @@ mod tests {
             suite_tasks_on("quick", Dynamics::V1).unwrap(),
             ["drape/FlattenRope-v0", "drape/SmoothCloth-v1"]
         );
-        // the default is the dynamics of the shipped cloth models
+        // the default is the current cloth
+        assert_eq!(
+            SUITE_DYNAMICS,
+            Dynamics::current(crate::scenes::SceneKind::Cloth)
+        );
         assert_eq!(
             suite_tasks_on("quick", SUITE_DYNAMICS).unwrap(),
-            ["drape/FlattenRope-v0", "drape/SmoothCloth-v1"]
+            ["drape/FlattenRope-v0", "drape/SmoothCloth-v4"]
         );
         assert_eq!(
             suite_tasks_on("short", Dynamics::V0).unwrap(),

@@ -8,7 +8,7 @@ use crate::error::{EnvError, Result};
 use crate::ids::env_id;
 use crate::manipulation::{EnvConfig, EnvState, ManipulationEnv};
 use crate::pickpull_env::SimEnv;
-use crate::scenes::{Dynamics, SceneKind};
+use crate::scenes::{Dynamics, SceneKind, Standing};
 use crate::tasks::{Goal, Start, TaskSpec, TrackingTask};
 use crate::wrappers::{ActionChecker, TimeLimit};
 
@@ -120,6 +120,58 @@ pub fn registry() -> Vec<EnvSpec> {
     short.chain(tracking).collect()
 }
 
+/// One task with the ids of its dynamics versions, as `drape envs` and the README list it.
+#[derive(Debug, Clone)]
+pub struct TaskIds {
+    /// The task's name (`SmoothCloth`).
+    pub name: String,
+    /// Its ids, oldest version first.
+    pub versions: Vec<EnvSpec>,
+}
+
+impl TaskIds {
+    /// The id on the scene's current dynamics.
+    pub fn current(&self) -> &EnvSpec {
+        self.versions
+            .iter()
+            .find(|s| s.standing() == Standing::Current)
+            .expect("every scene has a current version")
+    }
+
+    /// The ids a user is shown by default: the current one, then the thesis's reference where
+    /// the task has one (`-v0` of a cloth task).
+    pub fn listed(&self) -> Vec<&EnvSpec> {
+        let reference = self
+            .versions
+            .iter()
+            .filter(|s| s.standing() == Standing::Reference);
+        std::iter::once(self.current()).chain(reference).collect()
+    }
+
+    /// The deprecated ids, oldest first.
+    pub fn deprecated(&self) -> Vec<&EnvSpec> {
+        self.versions
+            .iter()
+            .filter(|s| s.standing() == Standing::Deprecated)
+            .collect()
+    }
+}
+
+/// Every task with its ids, in the registry's order.
+pub fn tasks() -> Vec<TaskIds> {
+    let mut tasks: Vec<TaskIds> = Vec::new();
+    for spec in registry() {
+        match tasks.iter_mut().find(|t| t.name == spec.name()) {
+            Some(task) => task.versions.push(spec),
+            None => tasks.push(TaskIds {
+                name: spec.name().to_string(),
+                versions: vec![spec],
+            }),
+        }
+    }
+    tasks
+}
+
 /// Looks up an id.
 pub fn spec(id: &str) -> Result<EnvSpec> {
     let all = registry();
@@ -201,6 +253,7 @@ fn registered_stack(
     config: &EnvConfig,
     starts: impl FnOnce(ManipulationEnv) -> Result<ManipulationEnv>,
 ) -> Result<SimEnv> {
+    crate::deprecation::warn_once(&spec);
     let max_steps = config.max_episode_steps.unwrap_or(spec.task.horizon);
     let base = starts(ManipulationEnv::new(spec.task.clone(), config.clone())?.with_spec(spec))?;
     Ok(standard_stack(base, max_steps))
@@ -248,6 +301,35 @@ mod tests {
                 s.id
             );
         }
+    }
+
+    #[test]
+    fn each_task_lists_its_current_id_then_v0_and_deprecates_the_rest() {
+        let tasks = tasks();
+        assert_eq!(tasks.len(), SHORT_TASKS.len() + TrackingTask::ALL.len());
+        let cloth = tasks.iter().find(|t| t.name == "SmoothCloth").unwrap();
+        let listed: Vec<_> = cloth.listed().iter().map(|s| s.id.as_str()).collect();
+        assert_eq!(listed, ["drape/SmoothCloth-v4", "drape/SmoothCloth-v0"]);
+        let deprecated: Vec<_> = cloth.deprecated().iter().map(|s| s.id.as_str()).collect();
+        assert_eq!(
+            deprecated,
+            [
+                "drape/SmoothCloth-v1",
+                "drape/SmoothCloth-v2",
+                "drape/SmoothCloth-v3"
+            ]
+        );
+        let rope = tasks.iter().find(|t| t.name == "FlattenRope").unwrap();
+        let listed: Vec<_> = rope.listed().iter().map(|s| s.id.as_str()).collect();
+        assert_eq!(listed, ["drape/FlattenRope-v0"]);
+        assert!(rope.deprecated().is_empty());
+        let old = spec("drape/ClothFold-v1").unwrap().deprecation().unwrap();
+        assert!(
+            old.contains("drape/ClothFold-v4 (current)") && old.contains("drape/ClothFold-v0"),
+            "{old}"
+        );
+        assert_eq!(spec("drape/ClothFold-v0").unwrap().deprecation(), None);
+        assert_eq!(spec("drape/ClothFold-v4").unwrap().deprecation(), None);
     }
 
     #[test]

@@ -35,7 +35,7 @@ FORMAT_VERSION = 1
 
 
 def _short_name(task_id: str) -> str:
-    """``drape/SmoothCloth-v1`` → ``SmoothCloth``."""
+    """``drape/SmoothCloth-v4`` → ``SmoothCloth``."""
     return task_id.removeprefix("drape/").rsplit("-v", 1)[0]
 
 
@@ -52,7 +52,7 @@ DYNAMICS: str = _drape.suite_dynamics()
 
 def tasks(suite: str, dynamics: str | None = None) -> list[str]:
     """The env ids ``suite`` runs on ``dynamics`` (default :data:`DYNAMICS`), as ``drape bench``
-    runs them: ``tasks("quick", "v1") == ["drape/FlattenRope-v0", "drape/SmoothCloth-v1"]``.
+    runs them: ``tasks("quick", "v4") == ["drape/FlattenRope-v0", "drape/SmoothCloth-v4"]``.
     Raises ``ValueError`` for an unknown suite or version, naming the allowed ones."""
     return _drape.suite_tasks(suite, dynamics)
 

@@ -8,6 +8,7 @@ import gymnasium as gym
 import numpy as np
 
 from drape import _drape
+from drape.registration import warn_if_deprecated
 from drape.spaces import action_space, as_action, as_seed, observation_space
 
 NO_LIMIT = 2**62
@@ -32,7 +33,7 @@ class DrapeEnv(gym.Env[dict, np.ndarray]):
     saved by :meth:`get_state`.
 
     Args:
-        env_id: the registered id, e.g. ``"drape/SmoothCloth-v0"``.
+        env_id: the registered id, e.g. ``"drape/SmoothCloth-v4"``.
         render_mode: ``None`` or ``"rgb_array"`` (:meth:`render` returns a
             ``(render_size, render_size, 3)`` uint8 image).
         image_size: observation size in pixels (16 to 1024; the thesis uses 64).
@@ -42,7 +43,7 @@ class DrapeEnv(gym.Env[dict, np.ndarray]):
     Example::
 
         >>> import gymnasium as gym, drape
-        >>> env = gym.make("drape/SmoothCloth-v0", render_mode="rgb_array")
+        >>> env = gym.make("drape/SmoothCloth-v4", render_mode="rgb_array")
         >>> obs, info = env.reset(seed=1)
         >>> env.render().shape
         (256, 256, 3)
@@ -65,6 +66,7 @@ class DrapeEnv(gym.Env[dict, np.ndarray]):
             )
         self.render_mode = render_mode
         self.render_size = int(render_size)
+        warn_if_deprecated(env_id)
         self._env = _drape.RustEnv(
             env_id,
             image_size=int(image_size),

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import gymnasium as gym
@@ -14,7 +15,7 @@ class EnvInfo:
     """One registered drape environment."""
 
     id: str
-    """The id, e.g. ``drape/SmoothCloth-v0``."""
+    """The id, e.g. ``drape/SmoothCloth-v4``."""
     description: str
     """What the task is, in one line."""
     horizon: int
@@ -23,6 +24,12 @@ class EnvInfo:
     """Number of sub-goals of a tracking task, ``None`` for short-horizon tasks."""
     stage_budget: int | None
     """Actions per sub-goal of a tracking task, ``None`` for short-horizon tasks."""
+    standing: str
+    """``"current"`` (the task's newest dynamics), ``"thesis reference"`` (``-v0`` of a task
+    with newer dynamics) or ``"deprecated"`` (an older version: it loads, so its records
+    rerun, but making it warns)."""
+    deprecation: str | None
+    """The warning a deprecated id gives when made, ``None`` for the others."""
 
 
 def envs() -> list[EnvInfo]:
@@ -30,9 +37,20 @@ def envs() -> list[EnvInfo]:
     return [EnvInfo(*entry) for entry in _drape.registry()]
 
 
-def env_ids() -> list[str]:
-    """Every drape id."""
-    return [e.id for e in envs()]
+def env_ids(deprecated: bool = True) -> list[str]:
+    """Every drape id; without the deprecated ones when ``deprecated=False``."""
+    return [e.id for e in envs() if deprecated or e.standing != "deprecated"]
+
+
+# shown once per id, as Gymnasium shows its own deprecations
+warnings.filterwarnings("once", "", DeprecationWarning, module=r"^drape\.")
+
+
+def warn_if_deprecated(env_id: str) -> None:
+    """Raises a ``DeprecationWarning`` naming the current id when ``env_id`` is deprecated."""
+    for e in envs():
+        if e.id == env_id and e.deprecation is not None:
+            warnings.warn(e.deprecation, DeprecationWarning, stacklevel=1)
 
 
 def register_envs() -> None:

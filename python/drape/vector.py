@@ -10,6 +10,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from drape import _drape
+from drape.registration import warn_if_deprecated
 from drape.spaces import action_space, as_action, as_seed, observation_space
 
 _MODES = {
@@ -70,6 +71,7 @@ class DrapeVectorEnv(VectorEnv):
                 f"autoreset_mode {autoreset_mode!r} is not known; use one of "
                 f"{[m.value for m in AutoresetMode]}"
             ) from e
+        warn_if_deprecated(env_id)
         self._env = _drape.RustVectorEnv(
             env_id,
             int(num_envs),

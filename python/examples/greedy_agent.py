@@ -47,7 +47,7 @@ def main():
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--max-actions", type=int, default=None)
     p.add_argument("--tasks", nargs="*", default=None, help="short task names, e.g. FlattenRope")
-    p.add_argument("--dynamics", default=None, help=f"cloth dynamics version, v0 or v1 (default {drape.bench.DYNAMICS})")
+    p.add_argument("--dynamics", default=None, help=f"cloth dynamics version, v0 to v4 (default {drape.bench.DYNAMICS})")
     p.add_argument("--out", default="out/python-bench")
     a = p.parse_args()
     path = drape.bench.run(GreedyMaskAgent(), suite=a.suite, trials=a.trials, out=a.out, seed=a.seed,

@@ -24,20 +24,38 @@ pub mod env;
 pub mod error;
 pub mod vector;
 
-/// Every registered environment as `(id, description, horizon, stages, stage_budget)`;
-/// `stages` and `stage_budget` are `None` for the short-horizon tasks.
+/// One registered environment as `drape.EnvInfo` takes it: `(id, description, horizon,
+/// stages, stage_budget, standing, deprecation)`.
+type RegistryEntry = (
+    String,
+    String,
+    usize,
+    Option<usize>,
+    Option<usize>,
+    &'static str,
+    Option<String>,
+);
+
+/// Every registered environment as `(id, description, horizon, stages, stage_budget,
+/// standing, deprecation)`: `stages` and `stage_budget` are `None` for the short-horizon
+/// tasks, `standing` is `"current"`, `"thesis reference"` or `"deprecated"`, and `deprecation`
+/// the warning a deprecated id gives (else `None`).
 #[pyfunction]
-fn registry() -> Vec<(String, String, usize, Option<usize>, Option<usize>)> {
+fn registry() -> Vec<RegistryEntry> {
     drape_envs::registry()
         .into_iter()
         .map(|s| {
             let tracking = s.task.tracking;
+            let standing = s.standing().name();
+            let deprecation = s.deprecation();
             (
                 s.id,
                 s.description,
                 s.task.horizon,
                 tracking.map(|t| t.stages()),
                 tracking.map(|t| t.budget()),
+                standing,
+                deprecation,
             )
         })
         .collect()
@@ -63,7 +81,7 @@ fn suite_tasks(name: &str, dynamics: Option<&str>) -> PyResult<Vec<String>> {
     })
 }
 
-/// The dynamics version the suites run on unless told otherwise (`"v0"` today).
+/// The dynamics version the suites run on unless told otherwise (`"v4"`, the current cloth).
 #[pyfunction]
 fn suite_dynamics() -> String {
     drape_envs::protocol::SUITE_DYNAMICS.to_string()
@@ -110,6 +128,9 @@ fn split_of_seed(seed: u64) -> Option<&'static str> {
 /// The Python module `drape._drape`.
 #[pymodule]
 fn _drape(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    // Python users get the deprecation of an old id from `drape.env` through Python's
+    // `warnings`, where they look and can filter it, instead of a line on standard error
+    drape_envs::deprecation::set_warnings(false);
     m.add("DrapeError", m.py().get_type::<error::DrapeError>())?;
     m.add_class::<env::RustEnv>()?;
     m.add_class::<vector::RustVectorEnv>()?;

@@ -6,6 +6,7 @@ import pytest
 import drape
 
 ALL_IDS = drape.env_ids()
+LISTED_IDS = drape.env_ids(deprecated=False)
 ROPE_ID = "drape/FlattenRope-v0"
 CLOTH_ID = "drape/SmoothCloth-v0"
 TRACKING_ID = "drape/RopeUnloop-v0"

@@ -33,8 +33,8 @@ def test_the_example_agent_writes_one_record_per_trial_and_resumes(tmp_path):
 
 
 def test_the_suites_run_the_cloth_on_the_same_dynamics_as_drape_bench():
-    assert drape.bench.DYNAMICS == "v1"
-    assert drape.bench.tasks("quick") == ["drape/FlattenRope-v0", "drape/SmoothCloth-v1"]
+    assert drape.bench.DYNAMICS == "v4"
+    assert drape.bench.tasks("quick") == ["drape/FlattenRope-v0", "drape/SmoothCloth-v4"]
     assert drape.bench.tasks("quick", "v0") == ["drape/FlattenRope-v0", "drape/SmoothCloth-v0"]
     assert "drape/ClothUnfoldII-v1" in drape.bench.tasks("tracking", "v1")
     for args, words in [(("quick", "v9"), "the versions are v0, v1"), (("long",), "use one of quick")]:

@@ -6,10 +6,12 @@ import gymnasium as gym
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-from conftest import ALL_IDS
+import drape
+from conftest import ALL_IDS, LISTED_IDS
 
 
-@pytest.mark.parametrize("env_id", ALL_IDS)
+# the deprecated ids build the same classes on older dynamics; the make test below covers them
+@pytest.mark.parametrize("env_id", LISTED_IDS)
 def test_check_env_passes_without_warnings(env_id):
     env = gym.make(env_id, render_mode="rgb_array")
     with warnings.catch_warnings():
@@ -26,3 +28,22 @@ def test_make_builds_the_standard_stack(env_id):
     assert isinstance(env.unwrapped, __import__("drape").DrapeEnv)
     assert env.action_space == gym.spaces.Box(-1, 1, (6,), "float32")
     assert set(env.observation_space.spaces) == {"rgb", "depth", "mask"}
+
+
+def test_a_deprecated_id_warns_once_and_names_the_current_id():
+    info = {e.id: e for e in drape.envs()}
+    assert info["drape/SmoothCloth-v4"].standing == "current"
+    assert info["drape/SmoothCloth-v0"].standing == "thesis reference"
+    assert info["drape/FlattenRope-v0"].standing == "current"
+    assert info["drape/ClothFold-v2"].standing == "deprecated"
+    assert "drape/ClothFold-v2" not in LISTED_IDS and "drape/ClothFold-v4" in LISTED_IDS
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        gym.make("drape/RandomCloth-v2").close()
+        drape.DrapeVectorEnv("drape/SmoothCloth-v3", 1).close()
+        gym.make("drape/RandomCloth-v4").close()
+    ours = [str(w.message) for w in caught if "deprecated" in str(w.message)]
+    assert len(ours) == 2, ours
+    assert "drape/RandomCloth-v2 is deprecated" in ours[0] and "drape/RandomCloth-v4 (current)" in ours[0]
+    assert "drape/SmoothCloth-v4 (current)" in ours[1]
+    assert all(issubclass(w.category, DeprecationWarning) for w in caught if "deprecated" in str(w.message))

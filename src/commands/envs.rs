@@ -1,11 +1,47 @@
 //! `drape envs`: list the registered environment ids.
 
-use drape_envs::registry;
+use clap::Args;
+use drape_envs::registry::tasks;
 
-/// Prints every id with its horizon and a one-line description.
-pub fn run() {
-    println!("{:<26} {:>7}  description", "id", "horizon");
-    for s in registry() {
-        println!("{:<26} {:>7}  {}", s.id, s.task.horizon, s.description);
+/// Options of `drape envs`.
+#[derive(Debug, Args)]
+pub struct EnvsArgs {
+    /// Also list the deprecated ids: older cloth dynamics (-v1 to -v3) that still load, so
+    /// their records rerun, but that `make` warns about.
+    #[arg(long)]
+    pub all: bool,
+}
+
+/// Prints each task's current id (and the thesis's `-v0` reference where the task has a newer
+/// version) with its horizon and a one-line description; with `all`, every id, the deprecated
+/// ones marked.
+pub fn run(args: &EnvsArgs) {
+    let all = args.all;
+    println!(
+        "{:<26} {:>7}  {:<17} description",
+        "id", "horizon", "version"
+    );
+    let mut hidden = 0;
+    for task in tasks() {
+        let shown = if all {
+            task.versions.iter().collect()
+        } else {
+            task.listed()
+        };
+        hidden += task.deprecated().len();
+        for s in shown {
+            println!(
+                "{:<26} {:>7}  {:<17} {}",
+                s.id,
+                s.task.horizon,
+                s.standing().name(),
+                s.description
+            );
+        }
+    }
+    if !all && hidden > 0 {
+        println!(
+            "\n{hidden} deprecated ids (older cloth dynamics, kept so their records rerun) are not shown: `drape envs --all` lists them"
+        );
     }
 }

@@ -3,13 +3,41 @@
 use crate::{drape, refused};
 
 #[test]
-fn envs_lists_every_registered_id() {
-    let out = drape().arg("envs").output().unwrap();
-    assert!(out.status.success());
-    let text = String::from_utf8(out.stdout).unwrap();
-    for s in drape_envs::registry() {
-        assert!(text.contains(&s.id), "{} missing from `drape envs`", s.id);
+fn envs_lists_each_tasks_current_and_reference_ids_and_all_of_them_with_all() {
+    let listed = |args: &[&str]| {
+        let out = drape().arg("envs").args(args).output().unwrap();
+        assert!(out.status.success());
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let default = listed(&[]);
+    let all = listed(&["--all"]);
+    let shown = |text: &str, id: &str| {
+        text.lines()
+            .any(|l| l.split_whitespace().next() == Some(id))
+    };
+    for task in drape_envs::registry::tasks() {
+        for s in task.listed() {
+            assert!(shown(&default, &s.id), "{} missing from `drape envs`", s.id);
+        }
+        for s in task.deprecated() {
+            assert!(
+                !shown(&default, &s.id),
+                "deprecated {} in `drape envs`",
+                s.id
+            );
+            assert!(
+                all.lines()
+                    .any(|l| l.starts_with(&s.id) && l.contains("deprecated")),
+                "{} not marked deprecated by `drape envs --all`",
+                s.id
+            );
+        }
     }
+    assert!(default.contains("drape envs --all"), "{default}");
+    assert_eq!(
+        all.lines().filter(|l| l.starts_with("drape/")).count(),
+        drape_envs::registry().len()
+    );
 }
 
 #[test]

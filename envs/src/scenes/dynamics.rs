@@ -5,6 +5,13 @@
 //! in exactly one place and `drape perf dynamics` can measure any version against version 0.
 //! A version never changes once released: records, demonstrations and models made on it stay
 //! reproducible, and changed dynamics get the next number.
+//!
+//! Exactly one version of a scene is **current**: its newest, the one the suites, the README and
+//! `drape envs` use (a candidate change is measured with `drape perf dynamics` before it
+//! becomes a version, so a version is only added once it is chosen). Version 0 stays the
+//! **reference** of the thesis's tables; every other older version is **deprecated**: it still
+//! loads (its records rerun bit for bit), but `make` warns, as Gymnasium does for an
+//! out-of-date id.
 
 use std::fmt;
 
@@ -36,6 +43,28 @@ pub enum Dynamics {
     /// pick-pulls per second of v3 with the same folds and no layer crossing in 10,000 random
     /// pulls (docs/performance.md).
     V4,
+}
+
+/// How a version of a scene's dynamics stands.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Standing {
+    /// The scene's newest version: what the suites, the README and `drape envs` use.
+    Current,
+    /// Version 0 of a scene that has newer ones: the thesis's reference, kept for its tables.
+    Reference,
+    /// Any other older version: loadable, so its records rerun, but `make` warns.
+    Deprecated,
+}
+
+impl Standing {
+    /// How `drape envs` names it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Standing::Current => "current",
+            Standing::Reference => "thesis reference",
+            Standing::Deprecated => "deprecated",
+        }
+    }
 }
 
 impl Dynamics {
@@ -114,6 +143,26 @@ impl Dynamics {
             .into_iter()
             .filter(|d| d.exists_for(scene))
             .collect()
+    }
+
+    /// The current version of `scene`: its newest.
+    pub fn current(scene: SceneKind) -> Dynamics {
+        *Self::of_scene(scene)
+            .last()
+            .expect("every scene has version 0")
+    }
+
+    /// How this version stands for `scene`; `None` where the scene does not have it.
+    pub fn standing(self, scene: SceneKind) -> Option<Standing> {
+        if !self.exists_for(scene) {
+            None
+        } else if self == Self::current(scene) {
+            Some(Standing::Current)
+        } else if self == Dynamics::V0 {
+            Some(Standing::Reference)
+        } else {
+            Some(Standing::Deprecated)
+        }
     }
 
     /// `spec` (a version-0 scene, possibly with an obstacle) moved to this version. Panics
@@ -242,6 +291,32 @@ mod tests {
             "v3 keeps v0's 30 iterations"
         );
         assert!(!Dynamics::V4.exists_for(SceneKind::Rope));
+    }
+
+    #[test]
+    fn each_scene_has_one_current_version_and_v0_is_never_deprecated() {
+        assert_eq!(Dynamics::current(SceneKind::Cloth), Dynamics::V4);
+        assert_eq!(Dynamics::current(SceneKind::Rope), Dynamics::V0);
+        for scene in SceneKind::ALL {
+            let standings: Vec<_> = Dynamics::of_scene(scene)
+                .into_iter()
+                .map(|d| d.standing(scene).unwrap())
+                .collect();
+            assert_eq!(
+                standings
+                    .iter()
+                    .filter(|s| **s == Standing::Current)
+                    .count(),
+                1,
+                "{scene:?}: {standings:?}"
+            );
+            assert_ne!(Dynamics::V0.standing(scene), Some(Standing::Deprecated));
+        }
+        assert_eq!(
+            Dynamics::V1.standing(SceneKind::Cloth),
+            Some(Standing::Deprecated)
+        );
+        assert_eq!(Dynamics::V1.standing(SceneKind::Rope), None);
     }
 
     #[test]

@@ -17,7 +17,7 @@ mod dynamics;
 mod obstacle;
 pub mod rope;
 
-pub use dynamics::Dynamics;
+pub use dynamics::{Dynamics, Standing};
 pub use obstacle::{OBSTACLE_COLOR, Obstacle};
 
 use std::fmt::Write as _;
