@@ -83,7 +83,8 @@ fn planners_against_random_and_against_holding_still_on_smooth_cloth() {
     );
     assert!(m > r + 0.05, "MPC {m:.3} must beat random {r:.3} by 0.05");
     // The shipped k = 8 cloth model (the 22k set, trained on the -v1 cloth) makes MPC beat
-    // holding still: +0.090 ± 0.049 over 30 SmoothCloth-v1 trials (docs/leaderboard.md), and
+    // holding still: +0.090 ± 0.049 over 30 SmoothCloth-v1 trials
+    // (docs/experiments/2026-12-18-cloth22k.md), and
     // 0.483 → 0.587 on these four seeds when it shipped. The first set could not (-0.012 ±
     // 0.046 on -v0).
     assert!(

@@ -5,10 +5,23 @@ use crate::drape;
 
 #[test]
 fn the_kept_records_rebuild_the_published_tables() {
-    // docs/records/ keeps the raw records behind docs/leaderboard.md's newer tables; every row
-    // `drape leaderboard` makes of them must stand in the published page, word for word
+    // docs/records/ keeps the raw records behind the tables of docs/leaderboard.md and of the
+    // experiments in docs/experiments/; every row `drape leaderboard` makes of them must stand
+    // in one of those pages, word for word
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    let published = std::fs::read_to_string(root.join("docs/leaderboard.md")).unwrap();
+    let mut pages = vec![root.join("docs/leaderboard.md")];
+    let mut experiments: Vec<_> = std::fs::read_dir(root.join("docs/experiments"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "md"))
+        .collect();
+    experiments.sort();
+    pages.extend(experiments);
+    let published: String = pages
+        .iter()
+        .map(|p| std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display())))
+        .collect::<Vec<_>>()
+        .join("\n");
     let records = root.join("docs/records");
     let mut sets: Vec<_> = std::fs::read_dir(&records)
         .unwrap()
@@ -51,7 +64,7 @@ fn the_kept_records_rebuild_the_published_tables() {
             let cells = row.splitn(3, '|').nth(2).unwrap();
             assert!(
                 published.contains(cells),
-                "{}: the row `{row}` is not in docs/leaderboard.md; rebuild it with `drape leaderboard {}`",
+                "{}: the row `{row}` is not in docs/leaderboard.md or docs/experiments/; rebuild it with `drape leaderboard {}`",
                 set.display(),
                 set.display()
             );
