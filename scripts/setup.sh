@@ -17,15 +17,22 @@
 #               at it; then build with
 #               `--features libtorch` and train with `--device libtorch`
 #   --openblas  Debian's libopenblas-dev for `--features ndarray` (`--device ndarray`)
+#
+# Optional test tools:
+#   --slurm     Debian's slurmctld, slurmd, slurm-client and munge (only if missing), for
+#               scripts/slurm/test.sh, which runs the Slurm recipes of docs/benchmark.md on a
+#               one-node cluster on this machine (DRAPE_TEST_SLURM=1 bash scripts/test.sh)
 set -euo pipefail
 WITH_TORCH=0
 WITH_OPENBLAS=0
+WITH_SLURM=0
 for arg in "$@"; do
   case "$arg" in
     --torch) WITH_TORCH=1 ;;
     --openblas) WITH_OPENBLAS=1 ;;
+    --slurm) WITH_SLURM=1 ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
-    *) echo "[setup] unknown option '$arg'; allowed: --torch, --openblas, --help" >&2; exit 2 ;;
+    *) echo "[setup] unknown option '$arg'; allowed: --torch, --openblas, --slurm, --help" >&2; exit 2 ;;
   esac
 done
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -52,6 +59,17 @@ if ! command -v chromium >/dev/null 2>&1; then
   say "installing Chromium for the page tests (Debian: chromium)"
   $SUDO apt-get update -q
   $SUDO apt-get install -y -q --no-install-recommends chromium
+fi
+# Slurm and munge: scripts/slurm/cluster.sh starts their daemons itself (no systemd needed)
+if [ "$WITH_SLURM" = 1 ]; then
+  for tool in slurmctld slurmd sbatch munged; do
+    if ! command -v "$tool" >/dev/null 2>&1; then
+      say "installing Slurm and munge for the Slurm recipe tests (Debian: slurmctld slurmd slurm-client munge)"
+      $SUDO apt-get update -q
+      $SUDO apt-get install -y -q --no-install-recommends slurmctld slurmd slurm-client munge
+      break
+    fi
+  done
 fi
 PYTHON="${PYTHON:-python3}"
 if ! "$PYTHON" -m venv --help >/dev/null 2>&1 || ! "$PYTHON" -c "import ensurepip" >/dev/null 2>&1; then

@@ -1,16 +1,19 @@
 #!/usr/bin/env bash
 # Sets up what is missing, then runs every test: unit, integration, CLI end-to-end, doc tests,
 # examples (compiled), short random-action stability runs, the Python adapter of drape-envs
-# (feature `python`) and the Python package's pytest suite; the CUDA type-check when asked.
+# (feature `python`) and the Python package's pytest suite; the CUDA type-check and the Slurm
+# recipes when asked.
 #   DRAPE_ROPE_ACTIONS (default 2000) and DRAPE_CLOTH_ACTIONS (default 60) size the stability
 #   runs (each cloth version gets DRAPE_CLOTH_ACTIONS; together about 2.5 minutes on two cores);
 #   the long runs behind the numbers in docs/testing.md are `drape perf stability` and the
 #   release command given there.
 #   DRAPE_CHECK_CUDA=1 adds the type-check of the CUDA feature (8-11 minutes; CI leaves it out).
+#   DRAPE_TEST_SLURM=1 adds the Slurm recipes on a one-node Slurm cluster (scripts/slurm/test.sh,
+#   under a minute; needs root) and runs setup.sh with --slurm, which installs Slurm and munge.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 step() { echo "[test] $(date -u +%H:%M:%S) after $((SECONDS / 60)) min: $*"; }
-bash scripts/setup.sh
+if [[ "${DRAPE_TEST_SLURM:-0}" == 1 ]]; then bash scripts/setup.sh --slurm; else bash scripts/setup.sh; fi
 step "unit, integration and CLI tests"
 cargo test --workspace --all-targets
 step "doc tests"
@@ -43,5 +46,13 @@ if [[ "${DRAPE_CHECK_CUDA:-0}" == 1 ]]; then
     cargo check -p drape-agents --features cuda
 else
   echo "[test] SKIPPED the type-check of the CUDA feature (8-11 min; run with DRAPE_CHECK_CUDA=1 to include it)"
+fi
+# The Slurm recipes of docs/benchmark.md and docs/dataset-format.md on a real scheduler, when
+# asked: it starts Slurm's daemons as root (loopback only) and needs Debian's Slurm packages.
+if [[ "${DRAPE_TEST_SLURM:-0}" == 1 ]]; then
+  step "Slurm recipes on a one-node Slurm cluster"
+  bash scripts/slurm/test.sh
+else
+  echo "[test] Slurm recipes: SKIPPED (set DRAPE_TEST_SLURM=1 and run scripts/setup.sh --slurm)"
 fi
 step "done"
