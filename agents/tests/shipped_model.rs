@@ -1,5 +1,6 @@
 //! Every shipped model in `models/` loads and retrieves next states far above chance on
-//! trajectories it has never seen (freshly collected with the real env and another seed).
+//! trajectories it has never seen (freshly collected with the real env and another seed), and
+//! the shipped cloth critic orders held-out pulls better than the latent cost does.
 
 mod common;
 
@@ -7,11 +8,17 @@ use std::path::Path;
 
 use burn::tensor::Device;
 use common::{TempDir, collect_into, shipped_models};
+use drape_agents::NoProgress;
+use drape_agents::control::{CfmLatent, LatentModel};
 use drape_agents::dataset::{CollectConfig, Dataset, Scene};
+use drape_agents::diagnostics::{PlanSet, PlanSetConfig, spearman};
 use drape_agents::train::TrainedModel;
 use drape_agents::train::batch::eval_batches;
 use drape_agents::train::metrics::evaluate;
-use drape_envs::scenes::Dynamics;
+use drape_envs::EnvConfig;
+use drape_envs::ids::env_id;
+use drape_envs::protocol::PLAN_SET_SEEDS;
+use drape_envs::scenes::{Dynamics, SceneKind};
 
 /// Fresh trajectories of `scene` on `dynamics` (3 actions each, seed 4242, unlike any
 /// training set) and the retrieval batch size: one transition from each trajectory per batch.
@@ -91,4 +98,70 @@ fn every_shipped_model_beats_chance_on_unseen_trajectories() {
             }
         }
     }
+}
+
+/// Per state of `set`: Spearman's correlation between `model`'s ordering of the candidate
+/// pulls (its cost, lower first) and their simulated outcome IoUs, and whether its first
+/// choice is the best pull.
+fn ordering(model: &dyn LatentModel, set: &PlanSet) -> (Vec<f64>, Vec<f64>) {
+    let (mut rho, mut top1) = (Vec::new(), Vec::new());
+    for state in &set.states {
+        let z = model.encode(&[&state.obs]).unwrap();
+        let goal = model.encode(&[&state.goal]).unwrap();
+        let next = model.predict(&z.repeat(state.actions.len()), &state.actions);
+        let cost = model.cost(&z.repeat(state.actions.len()), &next, &state.actions, &goal);
+        let score: Vec<f64> = cost.iter().map(|c| -f64::from(*c)).collect();
+        rho.push(spearman(&score, &state.outcome_iou).unwrap_or(0.0));
+        let pick = (0..score.len())
+            .max_by(|&a, &b| score[a].total_cmp(&score[b]))
+            .unwrap();
+        let best = state.outcome_iou.iter().copied().fold(f64::MIN, f64::max);
+        top1.push(f64::from(u8::from(state.outcome_iou[pick] == best)));
+    }
+    (rho, top1)
+}
+
+#[test]
+fn the_shipped_cloth_critic_orders_held_out_pulls_better_than_the_latent_cost() {
+    // states and pulls simulated fresh on the current cloth from the plan-set seeds, which
+    // neither the model's nor the critic's data could draw; each state's pulls ranked by the
+    // critic and by the latent distance of the same predictions, paired per state
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../models/cloth-k8-c4");
+    let plain = CfmLatent::load(&dir).unwrap();
+    let critic = CfmLatent::load_with_critic(&dir).unwrap();
+    let set = PlanSet::simulate(
+        &PlanSetConfig {
+            task: env_id("SmoothCloth", Dynamics::current(SceneKind::Cloth)),
+            states: 16,
+            candidates: 10,
+            seed: PLAN_SET_SEEDS.start,
+        },
+        &EnvConfig::default(),
+        &NoProgress,
+    )
+    .unwrap();
+    let (rho_latent, top1_latent) = ordering(&plain, &set);
+    let (rho_critic, top1_critic) = ordering(&critic, &set);
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let gap: Vec<f64> = rho_critic
+        .iter()
+        .zip(&rho_latent)
+        .map(|(c, l)| c - l)
+        .collect();
+    let sd =
+        (gap.iter().map(|g| (g - mean(&gap)).powi(2)).sum::<f64>() / (gap.len() - 1) as f64).sqrt();
+    let half_width = 2.13 * sd / (gap.len() as f64).sqrt(); // t(0.975, 15)
+    eprintln!(
+        "16 states x 10 pulls: Spearman critic {:.3} latent {:.3} (paired gap {:+.3} ± {half_width:.3}); top-1 critic {:.3} latent {:.3}",
+        mean(&rho_critic),
+        mean(&rho_latent),
+        mean(&gap),
+        mean(&top1_critic),
+        mean(&top1_latent)
+    );
+    assert!(
+        mean(&gap) - half_width > 0.0,
+        "the critic must order held-out pulls better than the latent cost: paired Spearman gap {:+.3} ± {half_width:.3}",
+        mean(&gap)
+    );
 }

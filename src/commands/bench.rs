@@ -30,10 +30,9 @@ pub struct BenchArgs {
     /// Only these tasks of the suite (comma-separated short names, e.g. FlattenRope,SmoothCloth).
     #[arg(long, value_delimiter = ',')]
     pub tasks: Option<Vec<String>>,
-    /// Run the suite's cloth tasks on this version of the cloth dynamics: v1 (the cloth the
-    /// shipped cloth models were trained on), v0 (the reference), v2 (v1 settling in 8 ms
-    /// steps), v3 (v2 moving in 5 ms steps) or v4 (v3 with at most 25 CG iterations); no
-    /// shipped model was trained on v2 to v4; the rope tasks have only v0.
+    /// Run the suite's cloth tasks on this version of the cloth dynamics: v4 (current), v0
+    /// (the thesis's reference) or the deprecated v1, v2 and v3 (to rerun their records; the
+    /// shipped cloth models were trained on v1 data); the rope tasks have only v0.
     #[arg(long, default_value_t = drape_envs::protocol::SUITE_DYNAMICS)]
     pub dynamics: Dynamics,
     /// Trials per task and agent; trial t starts from env seed SEED + t for every agent.

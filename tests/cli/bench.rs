@@ -49,16 +49,15 @@ fn bench_then_leaderboard_write_records_gifs_tables_and_the_page() {
         16,
         "every (task, agent, trial) exactly once: {lines}"
     );
-    // the cloth runs on the dynamics the shipped cloth models were trained on (v1); the rope
-    // has only v0
+    // the cloth runs on its current dynamics (v4); the rope has only v0
     let tasks: std::collections::BTreeSet<&str> = keys.iter().map(|k| k.0.as_str()).collect();
     assert_eq!(
         tasks.into_iter().collect::<Vec<_>>(),
         [
             "drape/FlattenRope-v0",
-            "drape/RandomCloth-v1",
+            "drape/RandomCloth-v4",
             "drape/RandomRope-v0",
-            "drape/SmoothCloth-v1"
+            "drape/SmoothCloth-v4"
         ]
     );
     assert!(dir.join("rollouts/FlattenRope/mpc_8-0.gif").is_file());
@@ -148,7 +147,7 @@ fn bench_refuses_an_unknown_task_and_lists_the_suites_tasks_once() {
         err.contains("drape/Nope-v0 is not a task of the quick suite"),
         "{err}"
     );
-    for task in ["drape/FlattenRope-v0", "drape/SmoothCloth-v1"] {
+    for task in ["drape/FlattenRope-v0", "drape/SmoothCloth-v4"] {
         assert_eq!(err.matches(task).count(), 1, "{task} once: {err}");
     }
 }
@@ -189,7 +188,7 @@ fn bench_names_a_model_that_meets_other_dynamics_than_it_was_trained_on() {
     assert!(
         notes[0].contains("cloth-k8-c4 was trained on v")
             && notes[0].contains("plans here on v0 tasks such as drape/SmoothCloth-v0")
-            && notes[0].contains("give --dynamics v"),
+            && notes[0].contains("--dynamics v1 runs it"),
         "{}",
         notes[0]
     );
