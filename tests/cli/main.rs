@@ -6,6 +6,7 @@ use std::process::Command;
 mod browser;
 
 mod bench;
+mod board;
 mod collect;
 mod envs;
 mod eval_model;
