@@ -9,5 +9,5 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh
-cargo run --release --quiet --bin drape -- bench --suite quick --split test --trials "${DRAPE_TRIALS:-20}" --workers "${DRAPE_WORKERS:-2}" --out out/quick-test
-cargo run --release --quiet --bin drape -- leaderboard out/quick-test --against mpc:8 --out out/quick-test/leaderboard
+cargo run --release --quiet --no-default-features --bin drape -- bench --suite quick --split test --trials "${DRAPE_TRIALS:-20}" --workers "${DRAPE_WORKERS:-2}" --out out/quick-test
+cargo run --release --quiet --no-default-features --bin drape -- leaderboard out/quick-test --against mpc:8 --out out/quick-test/leaderboard

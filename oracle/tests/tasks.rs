@@ -143,7 +143,8 @@ fn cloth_unfold_one() {
     unfold_one(Dynamics::V0);
 }
 
-/// The faster cloths the tasks are checked on besides v0: the suites' version and the newest.
+/// The faster cloths the tasks are checked on besides v0: the suites' version, which is the
+/// current (newest) one.
 /// The versions between them were checked here when each was the newest; their ids stay
 /// loadable and conform (tests/demos.rs, envs/tests/conformance.rs), and checking every task on
 /// every version cost CI a quarter of its test time.

@@ -278,13 +278,14 @@ fn perf_stability_checks_every_pull_and_resumes_from_its_episodes_file() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-/// The suites' cloth and the newest leave the cloth where -v0 leaves it, from the same states
-/// with the same pulls, about as closely as -v0 agrees with itself from starts moved 0.1 mm (the
-/// chaos floor, measured in the same run): the faster versions change the speed, not the cloth.
+/// The current cloth, and -v1 that the shipped cloth models learned, leave the cloth where -v0
+/// leaves it, from the same states with the same pulls, about as closely as -v0 agrees with
+/// itself from starts moved 0.1 mm (the chaos floor, measured in the same run): the faster
+/// versions change the speed, not the cloth.
 #[test]
 fn the_faster_cloths_agree_with_v0_about_as_well_as_v0_agrees_with_itself() {
     use drape_envs::scenes::{Dynamics, SceneKind};
-    let versions = [drape_envs::protocol::SUITE_DYNAMICS, Dynamics::V4];
+    let versions = [Dynamics::V1, Dynamics::current(SceneKind::Cloth)];
     let variants: Vec<String> = versions
         .iter()
         .map(|d| d.change_names(SceneKind::Cloth).unwrap().join("+"))
