@@ -3,7 +3,7 @@
 //! word for word. `DRAPE_BLESS_BOARD=1 cargo test --workspace --test cli board` rewrites the
 //! blocks from the records instead (after a new board of record is run).
 
-use crate::drape;
+use crate::leaderboard_page;
 
 const OPEN: &str = "<!-- board: drape leaderboard ";
 const CLOSE: &str = "<!-- end board -->";
@@ -31,21 +31,8 @@ fn as_section(page: &str) -> String {
 /// Runs `drape leaderboard ARGS --out TMP` and returns its page as a section.
 fn generate(args: &str, n: usize) -> String {
     let out = std::env::temp_dir().join(format!("drape-board-{}-{n}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&out);
-    let run = drape()
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .arg("leaderboard")
-        .args(args.split_whitespace())
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(
-        run.status.success(),
-        "drape leaderboard {args}: {}",
-        String::from_utf8_lossy(&run.stderr)
-    );
-    let page = std::fs::read_to_string(out.join("leaderboard.md")).unwrap();
+    let args: Vec<&std::ffi::OsStr> = args.split_whitespace().map(std::ffi::OsStr::new).collect();
+    let page = leaderboard_page(&args, &out);
     std::fs::remove_dir_all(&out).unwrap();
     as_section(&page)
 }

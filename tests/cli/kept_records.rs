@@ -1,7 +1,7 @@
 //! The kept records of docs/records: they rebuild the published tables word for word, and a rerun
 //! reproduces them bit for bit.
 
-use crate::drape;
+use crate::{drape, leaderboard_page};
 
 #[test]
 fn the_kept_records_rebuild_the_published_tables() {
@@ -36,22 +36,7 @@ fn the_kept_records_rebuild_the_published_tables() {
             std::process::id(),
             set.file_name().unwrap().to_string_lossy()
         ));
-        let _ = std::fs::remove_dir_all(&out);
-        let run = drape()
-            .arg("leaderboard")
-            .arg(&set)
-            .arg("--out")
-            .arg(&out)
-            .output()
-            .unwrap();
-        assert!(
-            run.status.success(),
-            "drape leaderboard {}: {}",
-            set.display(),
-            String::from_utf8_lossy(&run.stderr)
-        );
-        let board = std::fs::read_to_string(out.join("leaderboard.md"))
-            .unwrap_or_else(|e| panic!("leaderboard of {}: {e}", set.display()));
+        let board = leaderboard_page(&[set.as_os_str()], &out);
         let rows: Vec<&str> = board
             .lines()
             .filter(|l| l.starts_with("| ") && l.chars().nth(2).is_some_and(|c| c.is_ascii_digit()))

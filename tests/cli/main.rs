@@ -40,6 +40,28 @@ fn run_ok_with_stderr(args: &[&str], path: &std::path::Path) -> (String, String)
     )
 }
 
+/// Runs `drape leaderboard ARGS --out OUT` from the repository root (`args` may name folders
+/// relative to it), asserts success and returns the leaderboard.md it wrote; `out` is the
+/// caller's to remove.
+fn leaderboard_page(args: &[&std::ffi::OsStr], out: &std::path::Path) -> String {
+    let _ = std::fs::remove_dir_all(out);
+    let run = drape()
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .arg("leaderboard")
+        .args(args)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "drape leaderboard {args:?}: {}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    std::fs::read_to_string(out.join("leaderboard.md"))
+        .unwrap_or_else(|e| panic!("leaderboard of {args:?}: {e}"))
+}
+
 /// Runs `drape` with `args`, asserts that it fails and returns what it wrote to stderr.
 fn refused(args: &[&str]) -> String {
     let out = drape().args(args).output().unwrap();
