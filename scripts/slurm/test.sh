@@ -39,12 +39,12 @@ JOB_LIMIT_S="${DRAPE_SLURM_JOB_LIMIT_S:-240}"
 PY="$ROOT/.venv/bin/python"
 [ -x "$PY" ] || PY=python3
 
-# the CLI: built once if missing (the machine is shared, so at the lowest priority)
-if [ ! -x target/debug/drape ]; then
-  say "building target/debug/drape"
-  nice -n 19 cargo build --bin drape
-fi
-BIN="$ROOT/target/debug"
+# the CLI as the sources are now (a no-op after `cargo test`, which built it; at the lowest
+# priority, since the machine is shared), wherever CARGO_TARGET_DIR puts it
+say "building the drape CLI (debug) if it is not up to date"
+nice -n 19 cargo build --quiet --bin drape
+BIN="${CARGO_TARGET_DIR:-$ROOT/target}/debug"
+[ -x "$BIN/drape" ] || fail "no drape binary at $BIN/drape after cargo build"
 export PATH="$BIN:$PATH"
 # errors of the CLI in one line, not with a backtrace
 unset RUST_BACKTRACE RUST_LIB_BACKTRACE
