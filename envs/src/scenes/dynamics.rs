@@ -17,7 +17,9 @@ use std::fmt;
 
 use serde::{Deserialize, Serialize};
 
-use super::changes::{DynamicsChange, change};
+use super::changes::{
+    DynamicsChange, ITERATIONS_25, SETTLE_8MS, TIMESTEP_4MS, TIMESTEP_5MS, TOLERANCE_1E_6,
+};
 use super::{SceneKind, SceneSpec};
 
 /// A version of the dynamics of the scenes.
@@ -99,42 +101,36 @@ impl Dynamics {
         }
     }
 
-    /// The names of the [`changes`](super::changes::CHANGES) this version applies to `scene`'s
-    /// reference, in order; `None` where the version does not exist for the scene.
-    pub fn change_names(self, scene: SceneKind) -> Option<&'static [&'static str]> {
+    /// The [`changes`](super::changes::CHANGES) this version applies to `scene`'s reference, in
+    /// order; `None` where the version does not exist for the scene. The one place a version's
+    /// changes are written: each change's [`kept_in`](DynamicsChange::kept_in) is read from here.
+    pub fn changes(self, scene: SceneKind) -> Option<&'static [&'static DynamicsChange]> {
         match (self, scene) {
             (Dynamics::V0, _) => Some(&[]),
-            (Dynamics::V1, SceneKind::Cloth) => Some(&["tolerance-1e-6", "timestep-4ms"]),
+            (Dynamics::V1, SceneKind::Cloth) => Some(&[&TOLERANCE_1E_6, &TIMESTEP_4MS]),
             (Dynamics::V2, SceneKind::Cloth) => {
-                Some(&["tolerance-1e-6", "timestep-4ms", "settle-8ms"])
+                Some(&[&TOLERANCE_1E_6, &TIMESTEP_4MS, &SETTLE_8MS])
             }
             (Dynamics::V3, SceneKind::Cloth) => {
-                Some(&["tolerance-1e-6", "timestep-5ms", "settle-8ms"])
+                Some(&[&TOLERANCE_1E_6, &TIMESTEP_5MS, &SETTLE_8MS])
             }
-            (Dynamics::V4, SceneKind::Cloth) => Some(&[
-                "tolerance-1e-6",
-                "timestep-5ms",
-                "settle-8ms",
-                "iterations-25",
-            ]),
+            (Dynamics::V4, SceneKind::Cloth) => {
+                Some(&[&TOLERANCE_1E_6, &TIMESTEP_5MS, &SETTLE_8MS, &ITERATIONS_25])
+            }
             (Dynamics::V1 | Dynamics::V2 | Dynamics::V3 | Dynamics::V4, SceneKind::Rope) => None,
         }
     }
 
-    /// The changes this version applies to `scene`, in order; `None` where the version does
-    /// not exist for the scene.
-    pub fn changes(self, scene: SceneKind) -> Option<Vec<&'static DynamicsChange>> {
-        self.change_names(scene).map(|names| {
-            names
-                .iter()
-                .map(|n| change(n).expect("a version names known changes (a test checks it)"))
-                .collect()
-        })
+    /// The command-line names of [`Dynamics::changes`], in order (join them with `+` for
+    /// `drape perf dynamics --variants`); `None` where the version does not exist for the scene.
+    pub fn change_names(self, scene: SceneKind) -> Option<Vec<&'static str>> {
+        self.changes(scene)
+            .map(|changes| changes.iter().map(|c| c.name).collect())
     }
 
     /// Whether `scene` has this version.
     pub fn exists_for(self, scene: SceneKind) -> bool {
-        self.change_names(scene).is_some()
+        self.changes(scene).is_some()
     }
 
     /// The versions `scene` has, oldest first.
@@ -271,9 +267,7 @@ mod tests {
         );
         let v2 = Dynamics::V2.scene(SceneKind::Cloth);
         let mut v2_at_5ms = v2.clone();
-        crate::scenes::changes::change("timestep-5ms")
-            .expect("known")
-            .apply(&mut v2_at_5ms);
+        TIMESTEP_5MS.apply(&mut v2_at_5ms);
         assert_eq!(v3, v2_at_5ms, "v3 is v2 but for the moving timestep");
         assert_ne!(v3, v2);
         assert!(!Dynamics::V3.exists_for(SceneKind::Rope));

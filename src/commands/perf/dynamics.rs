@@ -1,7 +1,7 @@
 //! `drape perf dynamics`: candidate changes to a scene's dynamics (envs'
 //! `scenes::changes::CHANGES`) measured side by side with the unchanged scene in one run, from
 //! the same saved states with the same pulls: speed, and how far each outcome lands from the
-//! unchanged scene's.
+//! unchanged scene's. `--list` prints the candidates with their measured verdicts instead.
 
 use std::time::{Duration, Instant};
 
@@ -10,7 +10,7 @@ use clap::Args;
 use drape_envs::metrics::iou;
 use drape_envs::physics::{Physics, PhysicsState};
 use drape_envs::primitive::pull_vertex;
-use drape_envs::scenes::changes::{DynamicsChange, change_names, parse_combination};
+use drape_envs::scenes::changes::{CHANGES, DynamicsChange, change_names, parse_combination};
 use drape_envs::scenes::{SceneKind, SceneSpec};
 use drape_envs::tasks::{Goal, Start, TaskSpec, TrackingTask};
 use drape_envs::{Env, EnvConfig, ManipulationEnv};
@@ -31,8 +31,13 @@ pub struct PerfDynamicsArgs {
     /// The variants measured against the unchanged scene, comma-separated; each is a change
     /// or several joined with '+'. Default: every change alone, then all of them together.
     /// Example: --variants tolerance-1e-6,timestep-4ms,tolerance-1e-6+timestep-4ms
+    /// (--list names the changes).
     #[arg(long)]
     pub variants: Option<String>,
+    /// Print every candidate change instead of measuring: its name, its verdict (kept in which
+    /// versions, or rejected or undecided, with the measured reason) and what it changes.
+    #[arg(long)]
+    pub list: bool,
     /// Physics steps after each pull that check the cloth came to rest (the largest vertex
     /// drift over them is reported; not timed).
     #[arg(long, default_value_t = 300)]
@@ -102,6 +107,10 @@ fn mean(xs: &[f64]) -> f64 {
 
 /// Runs the comparison and prints one row per variant.
 pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
+    if args.list {
+        print!("{}", candidate_list());
+        return Ok(());
+    }
     let scene = args.scene;
     if args.states == 0 && args.resets == 0 {
         bail!("--states 0 --resets 0 measures nothing; give at least 1 of either");
@@ -343,6 +352,25 @@ fn write_json(
     Ok(())
 }
 
+/// Every candidate change, two lines each: its name and verdict, then what it changes.
+fn candidate_list() -> String {
+    let width = CHANGES.iter().map(|c| c.name.len()).max().unwrap_or(0);
+    let mut text = format!(
+        "{} candidate changes to the dynamics (measured in docs/performance.md; combine them with --variants a+b):\n",
+        CHANGES.len()
+    );
+    for c in &CHANGES {
+        text += &format!(
+            "{:<width$}  {}\n{:<width$}  {}\n",
+            c.name,
+            c.verdict_text(),
+            "",
+            c.description
+        );
+    }
+    text
+}
+
 fn variant(name: String, spec: SceneSpec) -> Result<Variant> {
     Ok(Variant {
         name,
@@ -357,4 +385,25 @@ fn variant(name: String, spec: SceneSpec) -> Result<Variant> {
         drift: Vec::new(),
         diverged: 0,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_list_names_every_candidate_with_its_verdict() {
+        let list = candidate_list();
+        assert_eq!(list.lines().count(), 1 + 2 * CHANGES.len(), "{list}");
+        for c in &CHANGES {
+            let line = list
+                .lines()
+                .find(|l| l.split_whitespace().next() == Some(c.name))
+                .unwrap_or_else(|| panic!("{} not listed:\n{list}", c.name));
+            assert!(line.ends_with(&c.verdict_text()), "{line}");
+            assert!(list.contains(c.description), "{}", c.name);
+        }
+        assert!(list.contains("kept in cloth v1, v2, v3, v4"), "{list}");
+        assert!(list.contains("rejected: "), "{list}");
+    }
 }
