@@ -59,6 +59,9 @@ pub struct AgentKind {
     /// Whether it is a latent planner: it takes the options of
     /// [`PLANNER_OPTIONS`](crate::planner_options::PLANNER_OPTIONS).
     pub planner: bool,
+    /// Whether it is a reference rather than an agent under test: it sees the simulator, or
+    /// replays the script that made the sub-goals, so a board lists it beside its ranking.
+    pub reference: bool,
     /// Whether it can run on a task (the oracle plays only the forward tracking task).
     pub applies_to: fn(&EnvSpec) -> bool,
     /// Builds it for a task.
@@ -74,6 +77,7 @@ pub const AGENTS: &[AgentKind] = &[
         models: Models::None,
         epsilon: false,
         planner: false,
+        reference: false,
         applies_to: any_task,
         build: build_random,
     },
@@ -84,6 +88,7 @@ pub const AGENTS: &[AgentKind] = &[
         models: Models::One,
         epsilon: false,
         planner: true,
+        reference: false,
         applies_to: any_task,
         build: build_mpc,
     },
@@ -94,6 +99,7 @@ pub const AGENTS: &[AgentKind] = &[
         models: Models::One,
         epsilon: false,
         planner: true,
+        reference: false,
         applies_to: any_task,
         build: build_cem,
     },
@@ -104,6 +110,7 @@ pub const AGENTS: &[AgentKind] = &[
         models: Models::CoarseToFine,
         epsilon: true,
         planner: true,
+        reference: false,
         applies_to: any_task,
         build: build_hybrid,
     },
@@ -114,6 +121,7 @@ pub const AGENTS: &[AgentKind] = &[
         models: Models::CoarseToFine,
         epsilon: true,
         planner: true,
+        reference: false,
         applies_to: any_task,
         build: build_hybrid,
     },
@@ -124,6 +132,7 @@ pub const AGENTS: &[AgentKind] = &[
         models: Models::None,
         epsilon: false,
         planner: false,
+        reference: true,
         applies_to: any_task,
         build: build_true_cem,
     },
@@ -134,6 +143,7 @@ pub const AGENTS: &[AgentKind] = &[
         models: Models::One,
         epsilon: false,
         planner: false,
+        reference: true,
         applies_to: any_task,
         build: build_latent_cem,
     },
@@ -144,6 +154,7 @@ pub const AGENTS: &[AgentKind] = &[
         models: Models::None,
         epsilon: false,
         planner: false,
+        reference: true,
         applies_to: forward_tracking_task,
         build: build_oracle,
     },

@@ -39,7 +39,10 @@ fn the_kept_records_rebuild_the_published_tables() {
         let board = leaderboard_page(&[set.as_os_str()], &out);
         let rows: Vec<&str> = board
             .lines()
-            .filter(|l| l.starts_with("| ") && l.chars().nth(2).is_some_and(|c| c.is_ascii_digit()))
+            .filter(|l| {
+                l.starts_with("| ref |")
+                    || l.starts_with("| ") && l.chars().nth(2).is_some_and(|c| c.is_ascii_digit())
+            })
             .collect();
         assert!(!rows.is_empty(), "{board}");
         // the page of the kept records (hybrids' switching plots among them) renders

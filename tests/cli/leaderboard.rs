@@ -7,12 +7,9 @@ fn leaderboard_pairs_each_agent_with_itself_in_another_run() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let records = |set: &str| root.join("docs/records").join(set);
     let out = std::env::temp_dir().join(format!("drape-against-run-{}", std::process::id()));
-    // mpc:8 on FlattenRope with the same model from the same 30 starts, in two runs made days
-    // apart: the paired difference is exactly 0 (bit-identical episodes)
-    let (small, rope22k) = (
-        records("2026-12-20-small-pulls"),
-        records("2026-12-18-rope22k"),
-    );
+    // mpc:8 on FlattenRope with the same model from the same 20 starts, in two suites' runs:
+    // the paired difference is exactly 0 (bit-identical episodes)
+    let (small, rope22k) = (records("2026-12-22-thesis"), records("2026-12-22-short"));
     let md = run_ok(
         &[
             "leaderboard",
@@ -25,7 +22,7 @@ fn leaderboard_pairs_each_agent_with_itself_in_another_run() {
     );
     assert!(
         md.contains("## Paired against the same agents in")
-            && md.contains("| drape/FlattenRope-v0 | mpc:8 | +0.000 ± 0.000 | +0 pp | 30 |"),
+            && md.contains("| drape/FlattenRope-v0 | mpc:8 | +0.000 ± 0.000 | +0 pp | 20 |"),
         "{md}"
     );
     // runs that share no agent on a task are refused with what each holds

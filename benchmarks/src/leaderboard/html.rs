@@ -79,12 +79,12 @@ pub fn page(board: &Leaderboard, plots: &[Plot], gifs: &[Gif]) -> String {
             "<h2>{}</h2>\n<table><tr><th>rank</th><th>agent</th>{head}</tr>\n",
             esc(&t.title())
         );
-        for (i, e) in t.entries.iter().enumerate() {
+        for (e, rank) in super::tables::in_board_order(&t.entries) {
             let row: String = cells(e).iter().map(|c| format!("<td>{c}</td>")).collect();
             let _ = writeln!(
                 h,
                 "<tr><td>{}</td><td>{}{}</td>{row}</tr>",
-                i + 1,
+                rank.map_or("ref".to_string(), |r| r.to_string()),
                 esc(&e.agent),
                 if e.privileged { " †" } else { "" },
             );

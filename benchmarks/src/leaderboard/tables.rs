@@ -44,6 +44,38 @@ pub(super) fn cells(e: &Entry) -> [String; 8] {
     ]
 }
 
+/// Whether the records' agent `spelling` is a reference (the keypoint oracle, the planners that
+/// see the simulator): boards list it beside the ranking, not in it.
+pub fn is_reference(spelling: &str) -> bool {
+    spelling
+        .parse::<crate::spec::AgentSpec>()
+        .is_ok_and(|s| s.kind().reference)
+}
+
+/// Each entry's rank among the entries that are not references (`None` for a reference), in
+/// the entries' order.
+fn ranks(entries: &[super::Entry]) -> Vec<Option<usize>> {
+    let mut next = 0;
+    entries
+        .iter()
+        .map(|e| {
+            (!is_reference(&e.agent)).then(|| {
+                next += 1;
+                next
+            })
+        })
+        .collect()
+}
+
+/// The entries as a board lists them, each with its rank: the ranked agents in order, then the
+/// references (rank `None`).
+pub(super) fn in_board_order(entries: &[super::Entry]) -> Vec<(&super::Entry, Option<usize>)> {
+    let ranked = entries.iter().zip(ranks(entries));
+    let (mut rows, references): (Vec<_>, Vec<_>) = ranked.partition(|(_, r)| r.is_some());
+    rows.extend(references);
+    rows
+}
+
 /// One table per task: rank, agent, mean, std and 95 % CI of the final IoU, mean start IoU,
 /// share of actions that left the object alone, shape distance, trials.
 pub fn to_markdown(board: &Leaderboard) -> String {
@@ -55,7 +87,8 @@ pub fn to_markdown(board: &Leaderboard) -> String {
          shape: mean distance of the object's vertices to the goal's, allowing its symmetries (cm, lower is better). \
          CI: half-width of the 95 % confidence interval of the mean. start IoU: the mean IoU of the same starts before any action \
          (a final IoU below it means the agent made things worse). gain: the mean of final − start IoU over the trials, with its 95 % CI (a CI that stays above 0 means the agent improved on the start). left alone: share of the actions in which the agent chose not to touch the object. \
-         Agents marked † see the simulator's state.\n",
+         Agents marked † see the simulator's state. Rows ranked ref are references, listed below the ranking: the keypoint oracle \
+         (it replays the script that made the sub-goals) and the planners that see the simulator.\n",
         board.trials,
         if board.duplicates > 0 {
             format!(" ({} duplicate records ignored)", board.duplicates)
@@ -67,12 +100,12 @@ pub fn to_markdown(board: &Leaderboard) -> String {
         let _ = writeln!(md, "## {}\n", t.title());
         let _ = writeln!(md, "| rank | agent | {} |", COLUMNS.join(" | "));
         let _ = writeln!(md, "|---:|---|{}", "---:|".repeat(COLUMNS.len()));
-        for (i, e) in t.entries.iter().enumerate() {
+        for (e, rank) in in_board_order(&t.entries) {
             let mark = if e.privileged { " †" } else { "" };
+            let rank = rank.map_or("ref".to_string(), |r| r.to_string());
             let _ = writeln!(
                 md,
-                "| {} | {}{mark} | {} |",
-                i + 1,
+                "| {rank} | {}{mark} | {} |",
                 e.agent,
                 cells(e).join(" | ")
             );
@@ -177,7 +210,7 @@ pub fn to_csv(board: &Leaderboard) -> String {
         "task,cell,rank,agent,privileged,trials,final_iou_mean,final_iou_std,final_iou_ci95,shape_distance_mean,start_iou_mean,gain_mean,gain_ci95,stay_fraction\n",
     );
     for t in &board.tasks {
-        for (i, e) in t.entries.iter().enumerate() {
+        for (e, rank) in t.entries.iter().zip(ranks(&t.entries)) {
             let s = &e.final_iou;
             let shape = e
                 .final_shape_distance
@@ -197,7 +230,7 @@ pub fn to_csv(board: &Leaderboard) -> String {
                 "{},{},{},\"{}\",{},{},{:.6},{:.6},{ci},{shape},{:.6},{:.6},{gain_ci},{:.6}",
                 t.task,
                 t.cell.as_deref().unwrap_or(""),
-                i + 1,
+                rank.map_or(String::new(), |r| r.to_string()),
                 e.agent,
                 e.privileged,
                 s.n,
@@ -210,4 +243,19 @@ pub fn to_csv(board: &Leaderboard) -> String {
         }
     }
     csv
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_oracle_and_the_privileged_planners_are_references_and_the_rest_are_ranked() {
+        for reference in ["oracle", "true-cem", "latent-cem:8"] {
+            assert!(is_reference(reference), "{reference}");
+        }
+        for agent in ["random", "mpc:8/cost=critic", "hybrid-prox:8,32", "cem:8"] {
+            assert!(!is_reference(agent), "{agent}");
+        }
+    }
 }
