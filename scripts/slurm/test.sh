@@ -39,11 +39,14 @@ JOB_LIMIT_S="${DRAPE_SLURM_JOB_LIMIT_S:-240}"
 PY="$ROOT/.venv/bin/python"
 [ -x "$PY" ] || PY=python3
 
-# the CLI as the sources are now (a no-op after `cargo test`, which built it; at the lowest
-# priority, since the machine is shared), wherever CARGO_TARGET_DIR puts it
-say "building the drape CLI (debug) if it is not up to date"
-nice -n 19 cargo build --quiet --bin drape
+# the CLI that scripts/test.sh's `cargo test --workspace` built (a separate `cargo build` would
+# resolve other features and rebuild much of the workspace), wherever CARGO_TARGET_DIR puts it;
+# built only when missing (at the lowest priority, since the machine is shared)
 BIN="${CARGO_TARGET_DIR:-$ROOT/target}/debug"
+if [ ! -x "$BIN/drape" ]; then
+  say "building the drape CLI (debug)"
+  nice -n 19 cargo build --quiet --bin drape
+fi
 [ -x "$BIN/drape" ] || fail "no drape binary at $BIN/drape after cargo build"
 export PATH="$BIN:$PATH"
 # errors of the CLI in one line, not with a backtrace
