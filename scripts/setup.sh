@@ -18,6 +18,10 @@
 #               `--features libtorch` and train with `--device libtorch`
 #   --openblas  Debian's libopenblas-dev for `--features ndarray` (`--device ndarray`)
 #
+# Optional RL library (python/examples/sb3_ppo.py, python/tests/test_sb3.py):
+#   --rl        stable-baselines3 2.9.2 with the torch wheel --torch installs (one torch for
+#               both, about 6.7 GB with its CUDA libraries; training runs on the CPU)
+#
 # Optional test tools:
 #   --slurm     Debian's slurmctld, slurmd, slurm-client and munge (only if missing), for
 #               scripts/slurm/test.sh, which runs the Slurm recipes of docs/benchmark.md on a
@@ -26,13 +30,15 @@ set -euo pipefail
 WITH_TORCH=0
 WITH_OPENBLAS=0
 WITH_SLURM=0
+WITH_RL=0
 for arg in "$@"; do
   case "$arg" in
     --torch) WITH_TORCH=1 ;;
     --openblas) WITH_OPENBLAS=1 ;;
     --slurm) WITH_SLURM=1 ;;
+    --rl) WITH_RL=1 ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
-    *) echo "[setup] unknown option '$arg'; allowed: --torch, --openblas, --slurm, --help" >&2; exit 2 ;;
+    *) echo "[setup] unknown option '$arg'; allowed: --torch, --openblas, --rl, --slurm, --help" >&2; exit 2 ;;
   esac
 done
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -113,6 +119,12 @@ fi
 # libtorch for burn's `tch` backend: the one inside the torch wheel of the version tch pins
 # (.cargo/config.toml sets LIBTORCH to .venv/libtorch, so nothing is downloaded at build time)
 TORCH_VERSION=2.9.0
+SB3_VERSION=2.9.2
+if [ "$WITH_RL" = 1 ] && ! .venv/bin/python -c "import importlib.metadata as m, sys
+sys.exit(m.version('stable-baselines3') != '$SB3_VERSION' or m.version('torch').split('+')[0] != '$TORCH_VERSION')" >/dev/null 2>&1; then
+  say "installing stable-baselines3==$SB3_VERSION and torch==$TORCH_VERSION into .venv (about 6.7 GB)"
+  .venv/bin/pip install -q --disable-pip-version-check "stable-baselines3==$SB3_VERSION" "torch==$TORCH_VERSION"
+fi
 if [ "$WITH_TORCH" = 1 ]; then
   if ! .venv/bin/python -c "import torch, sys; sys.exit(torch.__version__.split('+')[0] != '$TORCH_VERSION')" >/dev/null 2>&1; then
     say "installing torch==$TORCH_VERSION into .venv (about 6.7 GB with its CUDA libraries)"

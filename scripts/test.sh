@@ -25,7 +25,11 @@ DRAPE_ROPE_ACTIONS="${DRAPE_ROPE_ACTIONS:-2000}" DRAPE_CLOTH_ACTIONS="${DRAPE_CL
   cargo test --workspace --test stability -- --ignored
 step "the Python adapter and the Python package"
 cargo test --workspace --features drape-envs/python --test python_adapter
-.venv/bin/python -m pytest -q python/tests
+if ! .venv/bin/python -c "import stable_baselines3" >/dev/null 2>&1; then
+  echo "[test] SKIPPED the Stable-Baselines3 tests (python/tests/test_sb3.py and SB3's env checker): no stable-baselines3 in .venv (run \`bash scripts/setup.sh --rl\` to include them)"
+fi
+# -rs lists every skipped test with its reason
+.venv/bin/python -m pytest -q -rs python/tests
 # burn's libtorch backend (and the libtorch half of vendor/drape.patch) against the f64
 # reference, whenever `setup.sh --torch` has put the torch wheel into the venv
 if [[ -e .venv/libtorch/lib ]]; then

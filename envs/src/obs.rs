@@ -3,6 +3,11 @@
 use ndarray::{Array2, Array3};
 use serde::{Deserialize, Serialize};
 
+/// The images of an observation and their channel counts, in the `(H, W, channels)` layout
+/// Gymnasium and the Python binding give them: `rgb` 3, `depth` 1, `mask` 1. Rust keeps
+/// `depth` and `mask` as H×W arrays: a single channel needs no axis to index.
+pub const IMAGE_CHANNELS: [(&str, usize); 3] = [("rgb", 3), ("depth", 1), ("mask", 1)];
+
 /// One top-down RGB-D frame with the exact object mask.
 ///
 /// Values are raw sensor units: `rgb` in `0..=255`, `depth` in metres along the optical axis,

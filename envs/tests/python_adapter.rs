@@ -136,3 +136,16 @@ fn render_returns_the_python_envs_rgb_frame_or_names_the_render_mode() {
         "the frame is the native env's render at the same size"
     );
 }
+
+#[test]
+fn the_image_form_is_refused_with_the_form_to_use() {
+    python();
+    let kwargs = serde_json::json!({ "obs_type": "image" });
+    let mut env = PythonEnv::<ManipulationCodec>::make_with(
+        "drape:drape/FlattenRope-v0",
+        kwargs.as_object().unwrap(),
+    )
+    .unwrap();
+    let err = env.reset(Some(0)).unwrap_err().to_string();
+    assert!(err.contains("obs_type=\"sensor\""), "{err}");
+}

@@ -34,10 +34,10 @@ def record_actions(env_id: str, seed: int, n: int) -> np.ndarray:
     out = np.empty((n, 6), np.float32)
     for i in range(n):
         a = rng.uniform(-1, 1, 6).astype(np.float32)
-        rows, cols = np.nonzero(obs["mask"])
+        rows, cols = np.nonzero(obs["mask"][..., 0])
         if len(rows):
             k = rng.integers(len(rows))
-            h, w = obs["mask"].shape
+            h, w, _ = obs["mask"].shape
             a[0], a[1] = (2 * cols[k] + 1) / w - 1, (2 * rows[k] + 1) / h - 1
         out[i] = a
         obs, _, term, trunc, _ = env.step(a)

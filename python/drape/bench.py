@@ -8,8 +8,10 @@ An agent is any object with::
     def reset(self, subgoals, stage_budget, seed): ...   # list of goal dicts, actions per sub-goal
     def act(self, obs) -> action                # 6 floats in [-1, 1]
 
-and optionally ``config() -> dict``. Trial ``t`` resets the env with ``seed + t``, the same
-starts the Rust runner gives its agents, so results are paired.
+and optionally ``config() -> dict`` and ``obs_type: str`` (the form of the observations and
+goals it is given: ``"sensor"``, the default, or ``"image"``; see :data:`drape.spaces.OBS_TYPES`).
+Trial ``t`` resets the env with the ``t``-th start of the split, the same starts the Rust runner
+gives its agents, so results are paired.
 
     >>> import drape.bench
     >>> # drape.bench.run(MyAgent(), suite="quick", trials=3, out="out/py")
@@ -46,8 +48,14 @@ SUITES: dict[str, list[str]] = {
 }
 
 #: The dynamics version the suites run on unless ``run`` is told otherwise (as ``drape bench
-#: --dynamics``): ``"v0"``, the cloth the shipped cloth models were trained on; the rope has v0 only.
+#: --dynamics``): the current cloth's (``"v4"``); the rope has v0 only.
 DYNAMICS: str = _drape.suite_dynamics()
+
+
+#: The protocol's named ranges of env seeds (``drape_envs::protocol``): ``"training"`` (training
+#: data; train an agent on these), ``"dev"`` (choose its settings here), ``"test"`` (the board of
+#: record) and ``"plan-set"`` (model diagnostics). No two overlap.
+SEED_RANGES: dict[str, range] = {name: range(start, end) for name, start, end in _drape.seed_ranges()}
 
 
 def tasks(suite: str, dynamics: str | None = None) -> list[str]:
@@ -177,7 +185,7 @@ def run(
                 if (suite, task, spec, trial, split_name) in done:
                     continue
                 if env is None:
-                    env = gym.make(task)
+                    env = gym.make(task, obs_type=getattr(agent, "obs_type", "sensor"))
                 record = _trial(env, agent, suite, task, spec, config, trial, seed, max_actions, provenance)
                 f.write(json.dumps(record) + "\n")
                 f.flush()

@@ -18,8 +18,9 @@ NO_LIMIT = 2**62
 class DrapeEnv(gym.Env[dict, np.ndarray]):
     """A drape rope or cloth environment (built by ``gym.make("drape/...")``).
 
-    Observation: ``{"rgb": (H, W, 3) uint8, "depth": (H, W) float32 metres, "mask": (H, W)
-    uint8}``. Action: ``Box(-1, 1, (6,), float32)``, ``[u, v, d, dv, du, dd]``. Reward: mask IoU
+    Observation: ``{"rgb": (H, W, 3) uint8, "depth": (H, W, 1) float32 metres, "mask": (H, W,
+    1) uint8 0/1}``, or with ``obs_type="image"`` every key a uint8 image in ``[0, 255]`` (see
+    :data:`drape.spaces.OBS_TYPES`). Action: ``Box(-1, 1, (6,), float32)``, ``[u, v, d, dv, du, dd]``. Reward: mask IoU
     to the (active) goal. The env itself never truncates; ``gym.make`` wraps it in
     ``TimeLimit`` at the task's horizon (``max_episode_steps=`` changes it).
 
@@ -39,6 +40,9 @@ class DrapeEnv(gym.Env[dict, np.ndarray]):
         image_size: observation size in pixels (16 to 1024; the thesis uses 64).
         domain_randomization: randomise lighting, colours, mass, friction, damping per episode.
         render_size: size of :meth:`render`'s images in pixels.
+        obs_type: ``"sensor"`` (raw units, the default) or ``"image"`` (uint8 images in
+            ``[0, 255]`` for CNN policies of RL libraries); goals and sub-goals come in the
+            same form.
 
     Example::
 
@@ -59,6 +63,7 @@ class DrapeEnv(gym.Env[dict, np.ndarray]):
         image_size: int = 64,
         domain_randomization: bool = False,
         render_size: int = 256,
+        obs_type: str = "sensor",
     ) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(
@@ -72,9 +77,12 @@ class DrapeEnv(gym.Env[dict, np.ndarray]):
             image_size=int(image_size),
             domain_randomization=bool(domain_randomization),
             max_episode_steps=NO_LIMIT,
+            obs_type=str(obs_type),
         )
+        self.obs_type = str(obs_type)
+        """``"sensor"`` or ``"image"``: the form of the observations (and goals)."""
         self.observation_space = observation_space(
-            self._env.height, self._env.width, self._env.max_depth
+            self._env.height, self._env.width, self._env.max_depth, self.obs_type
         )
         self.action_space = action_space()
 

@@ -5,19 +5,45 @@ from __future__ import annotations
 import numpy as np
 from gymnasium import spaces
 
+from drape import _drape
+
 ACTION_NAMES = ("u", "v", "d", "dv", "du", "dd")
 """The components of a pick-and-pull action, in order."""
 
 
-def observation_space(height: int, width: int, max_depth: float) -> spaces.Dict:
-    """``Dict(rgb: Box(0, 255, (H, W, 3), uint8), depth: Box(0, max_depth, (H, W), float32),
-    mask: Box(0, 1, (H, W), uint8))``: raw sensor units (depth in metres along the optical
-    axis, mask 1 on the object)."""
+OBS_TYPES: tuple[str, ...] = tuple(_drape.OBS_TYPES)
+"""The forms an env can give its observations in (``obs_type=`` of ``gym.make``):
+
+- ``"sensor"`` (the default): raw sensor units, as the Rust env returns them: ``rgb`` uint8,
+  ``depth`` float32 metres along the optical axis in ``[0, max_depth]``, ``mask`` uint8 1 on
+  the object, 0 elsewhere.
+- ``"image"``: every key a uint8 image in ``[0, 255]``, what RL libraries (Stable-Baselines3's
+  ``MultiInputPolicy``, …) recognise as an image and give a CNN: ``rgb`` as is, ``depth``
+  scaled from ``[0, max_depth]`` and rounded (steps of ``max_depth / 255``, 3.3 mm for the
+  0.83 m of the drape cameras), ``mask`` 0 or 255.
+"""
+
+
+def observation_space(
+    height: int, width: int, max_depth: float, obs_type: str = "sensor"
+) -> spaces.Dict:
+    """The observation space of an env whose images are ``height`` × ``width``: a ``Dict`` of
+    ``rgb``, ``depth`` and ``mask``, each an ``(H, W, channels)`` image (channels 3, 1, 1)."""
+    if obs_type not in OBS_TYPES:
+        raise ValueError(f"obs_type {obs_type!r} is not known; use one of {list(OBS_TYPES)}")
+    channels = dict(_drape.IMAGE_CHANNELS)
+    if obs_type == "image":
+        bounds = {key: (0, 255, np.uint8) for key in channels}
+    else:
+        bounds = {
+            "rgb": (0, 255, np.uint8),
+            "depth": (0.0, float(max_depth), np.float32),
+            "mask": (0, 1, np.uint8),
+        }
     return spaces.Dict(
         {
-            "rgb": spaces.Box(0, 255, (height, width, 3), np.uint8),
-            "depth": spaces.Box(0.0, float(max_depth), (height, width), np.float32),
-            "mask": spaces.Box(0, 1, (height, width), np.uint8),
+            key: spaces.Box(low, high, (height, width, channels[key]), dtype)
+            for key, (low, high, dtype) in bounds.items()
         }
     )
 

@@ -25,7 +25,7 @@ class DrapeVectorEnv(VectorEnv):
     them in parallel with the GIL released.
 
     Observations are batched dicts (``rgb`` ``(n, H, W, 3)``, ``depth`` and ``mask``
-    ``(n, H, W)``), rewards/terminations/truncations arrays of length ``n``, and ``infos``
+    ``(n, H, W, 1)``, in the form ``obs_type`` names), rewards/terminations/truncations arrays of length ``n``, and ``infos``
     Gymnasium's vector form (each key an array, with a ``_key`` mask). ``infos["goal"]`` holds
     every sub-env's active goal; after a reset of a tracking task ``infos["subgoals"]`` its
     sub-goals. Episodes end at the task's horizon (``max_episode_steps``), truncated.
@@ -46,6 +46,8 @@ class DrapeVectorEnv(VectorEnv):
         domain_randomization: randomise the domain per episode.
         max_episode_steps: episode length; ``None`` is the task's horizon.
         render_mode: only ``None`` (render a single :class:`drape.DrapeEnv` for pictures).
+        obs_type: ``"sensor"`` (raw units, the default) or ``"image"`` (uint8 images in
+            ``[0, 255]``), as for :class:`drape.DrapeEnv`.
     """
 
     def __init__(
@@ -58,6 +60,7 @@ class DrapeVectorEnv(VectorEnv):
         domain_randomization: bool = False,
         max_episode_steps: int | None = None,
         render_mode: str | None = None,
+        obs_type: str = "sensor",
     ) -> None:
         if render_mode is not None:
             raise ValueError(
@@ -79,12 +82,15 @@ class DrapeVectorEnv(VectorEnv):
             image_size=int(image_size),
             domain_randomization=bool(domain_randomization),
             max_episode_steps=max_episode_steps,
+            obs_type=str(obs_type),
         )
+        self.obs_type = str(obs_type)
+        """``"sensor"`` or ``"image"``: the form of the observations (and goals)."""
         self.num_envs = int(num_envs)
         self.render_mode = None
         self.metadata = {"autoreset_mode": mode, "render_modes": []}
         self.single_observation_space = observation_space(
-            self._env.height, self._env.width, self._env.max_depth
+            self._env.height, self._env.width, self._env.max_depth, self.obs_type
         )
         self.single_action_space = action_space()
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)

@@ -26,9 +26,9 @@ class GreedyMaskAgent:
     def act(self, obs):
         goal = self.subgoals[min(self.step // self.budget, len(self.subgoals) - 1)]
         self.step += 1
-        here = np.argwhere(obs["mask"] > 0)
-        there = np.argwhere(goal["mask"] > 0)
-        h, w = obs["mask"].shape
+        here = np.argwhere(obs["mask"][..., 0] > 0)   # (row, col) of the object's pixels
+        there = np.argwhere(goal["mask"][..., 0] > 0)
+        h, w, _ = obs["mask"].shape
         if len(here) == 0 or len(there) == 0:
             return np.zeros(6, dtype=np.float32)
         d = ((here[:, None, :] - there[None, :, :]) ** 2).sum(-1)   # object × goal pixels

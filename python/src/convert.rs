@@ -1,45 +1,150 @@
 //! Conversions between drape's Rust values and Python objects: observations to dicts of numpy
 //! arrays, `info` JSON to Python dicts, actions from numpy arrays.
 
-use drape_envs::{Info, Observation, PickPull};
-use ndarray::{Array3, Array4, Axis};
+use drape_envs::{Info, Observation, ObservationSpace, PickPull};
+use ndarray::{Array2, Array4, Axis};
 use numpy::{IntoPyArray, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-/// An observation as `{"rgb": (H, W, 3) uint8, "depth": (H, W) float32, "mask": (H, W) uint8}`,
-/// moving the buffers into numpy.
-pub fn obs_to_py<'py>(py: Python<'py>, obs: Observation) -> PyResult<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    d.set_item("rgb", obs.rgb.into_pyarray(py))?;
-    d.set_item("depth", obs.depth.into_pyarray(py))?;
-    d.set_item("mask", obs.mask.into_pyarray(py))?;
-    Ok(d)
+/// How observations reach Python (`obs_type=` of the env classes).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ObsType {
+    /// Raw sensor units, as the Rust env returns them: `rgb` uint8, `depth` float32 metres,
+    /// `mask` uint8 0 or 1.
+    Sensor,
+    /// Every key a uint8 image in `[0, 255]`, what RL libraries feed to a CNN: `rgb` as is,
+    /// `depth` scaled from `[0, max_depth]` and rounded (steps of `max_depth / 255`), `mask`
+    /// 0 or 255.
+    Image,
 }
 
-/// A sequence of observations of one size stacked along a new first axis:
-/// `{"rgb": (N, H, W, 3), "depth": (N, H, W), "mask": (N, H, W)}`.
-pub fn stack_to_py<'py>(
-    py: Python<'py>,
-    frames: &[Observation],
-    height: usize,
-    width: usize,
-) -> PyResult<Bound<'py, PyDict>> {
-    let n = frames.len();
-    let mut rgb = Array4::<u8>::zeros((n, height, width, 3));
-    let mut depth = Array3::<f32>::zeros((n, height, width));
-    let mut mask = Array3::<u8>::zeros((n, height, width));
-    for (i, o) in frames.iter().enumerate() {
-        rgb.index_axis_mut(Axis(0), i).assign(&o.rgb);
-        depth.index_axis_mut(Axis(0), i).assign(&o.depth);
-        mask.index_axis_mut(Axis(0), i).assign(&o.mask);
+impl ObsType {
+    /// The accepted spellings, in the order the docs list them.
+    pub const NAMES: [&'static str; 2] = ["sensor", "image"];
+
+    /// The form named `name`, or an error listing the allowed ones.
+    pub fn parse(name: &str) -> PyResult<Self> {
+        match name {
+            "sensor" => Ok(Self::Sensor),
+            "image" => Ok(Self::Image),
+            other => Err(PyValueError::new_err(format!(
+                "obs_type {other:?} is not known; use \"sensor\" (raw units: depth in metres, \
+                 mask 0/1) or \"image\" (every key a uint8 image in [0, 255], for CNN policies)"
+            ))),
+        }
     }
-    let d = PyDict::new(py);
-    d.set_item("rgb", rgb.into_pyarray(py))?;
-    d.set_item("depth", depth.into_pyarray(py))?;
-    d.set_item("mask", mask.into_pyarray(py))?;
-    Ok(d)
+}
+
+/// The shape and form of one env's observations in Python, every image `(H, W, channels)`
+/// with the channel counts of
+/// [`IMAGE_CHANNELS`](drape_envs::obs::IMAGE_CHANNELS).
+#[derive(Debug, Clone, Copy)]
+pub struct ObsLayout {
+    /// Image height in pixels.
+    pub height: usize,
+    /// Image width in pixels.
+    pub width: usize,
+    /// Largest depth in metres (the top of the image form's depth scale).
+    pub max_depth: f32,
+    /// Sensor or image form.
+    pub obs_type: ObsType,
+}
+
+impl ObsLayout {
+    /// The layout of an env with observation space `space`.
+    pub fn new(space: &ObservationSpace, obs_type: ObsType) -> Self {
+        Self {
+            height: space.height,
+            width: space.width,
+            max_depth: space.max_depth,
+            obs_type,
+        }
+    }
+
+    /// An observation as `{"rgb": (H, W, 3), "depth": (H, W, 1), "mask": (H, W, 1)}`.
+    pub fn to_py<'py>(&self, py: Python<'py>, obs: Observation) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        d.set_item("rgb", obs.rgb.into_pyarray(py))?;
+        match self.obs_type {
+            ObsType::Sensor => {
+                d.set_item("depth", obs.depth.insert_axis(Axis(2)).into_pyarray(py))?;
+                d.set_item("mask", obs.mask.insert_axis(Axis(2)).into_pyarray(py))?;
+            }
+            ObsType::Image => {
+                let depth = obs.depth.mapv(|v| depth_level(v, self.max_depth));
+                d.set_item("depth", depth.insert_axis(Axis(2)).into_pyarray(py))?;
+                let mask = obs.mask.mapv(mask_level);
+                d.set_item("mask", mask.insert_axis(Axis(2)).into_pyarray(py))?;
+            }
+        }
+        Ok(d)
+    }
+
+    /// Observations of this layout stacked along a new first axis of length N:
+    /// `{"rgb": (N, H, W, 3), "depth": (N, H, W, 1), "mask": (N, H, W, 1)}`.
+    pub fn stack_to_py<'py>(
+        &self,
+        py: Python<'py>,
+        frames: &[Observation],
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let (n, h, w) = (frames.len(), self.height, self.width);
+        let mut rgb = Array4::<u8>::zeros((n, h, w, 3));
+        for (i, o) in frames.iter().enumerate() {
+            rgb.index_axis_mut(Axis(0), i).assign(&o.rgb);
+        }
+        let d = PyDict::new(py);
+        d.set_item("rgb", rgb.into_pyarray(py))?;
+        match self.obs_type {
+            ObsType::Sensor => {
+                d.set_item(
+                    "depth",
+                    stack(frames, (h, w), |o| &o.depth, |v| v).into_pyarray(py),
+                )?;
+                d.set_item(
+                    "mask",
+                    stack(frames, (h, w), |o| &o.mask, |v| v).into_pyarray(py),
+                )?;
+            }
+            ObsType::Image => {
+                let max = self.max_depth;
+                let depth = stack(frames, (h, w), |o| &o.depth, |v| depth_level(v, max));
+                d.set_item("depth", depth.into_pyarray(py))?;
+                d.set_item(
+                    "mask",
+                    stack(frames, (h, w), |o| &o.mask, mask_level).into_pyarray(py),
+                )?;
+            }
+        }
+        Ok(d)
+    }
+}
+
+/// One single-channel image of every frame, mapped by `f`, as `(N, H, W, 1)`.
+fn stack<T: Copy, U: Clone + Default>(
+    frames: &[Observation],
+    (height, width): (usize, usize),
+    image: impl Fn(&Observation) -> &Array2<T>,
+    f: impl Fn(T) -> U,
+) -> Array4<U> {
+    let mut out = Array4::from_elem((frames.len(), height, width, 1), U::default());
+    for (i, o) in frames.iter().enumerate() {
+        out.index_axis_mut(Axis(0), i)
+            .index_axis_mut(Axis(2), 0)
+            .assign(&image(o).mapv(&f));
+    }
+    out
+}
+
+/// A depth in metres as the image form's level: `[0, max_depth]` onto `0..=255`, rounded.
+fn depth_level(depth: f32, max_depth: f32) -> u8 {
+    (depth.clamp(0.0, max_depth) / max_depth * 255.0).round() as u8
+}
+
+/// A mask value (0 or 1) as the image form's level (0 or 255).
+fn mask_level(m: u8) -> u8 {
+    if m != 0 { 255 } else { 0 }
 }
 
 /// A JSON value as the matching Python object (null → None, arrays → lists, objects → dicts).

@@ -8,7 +8,7 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use crate::convert::{action_from_py, info_to_py, obs_to_py, stack_to_py};
+use crate::convert::{ObsLayout, ObsType, action_from_py, info_to_py};
 use crate::error::{env_err, oracle_err};
 
 /// Builds the env registered as `id` (tracking ids with the oracle's default reference
@@ -41,9 +41,7 @@ pub fn config(
 pub struct RustEnv {
     env: Mutex<SimEnv>,
     id: String,
-    height: usize,
-    width: usize,
-    max_depth: f32,
+    layout: ObsLayout,
 }
 
 impl RustEnv {
@@ -63,16 +61,18 @@ impl RustEnv {
 #[pymethods]
 impl RustEnv {
     /// Builds the environment `id` (`drape/SmoothCloth-v0`, …). `max_episode_steps=None` uses
-    /// the task's horizon.
+    /// the task's horizon; `obs_type` is `"sensor"` or `"image"` ([`ObsType`]).
     #[new]
-    #[pyo3(signature = (id, *, image_size = 64, domain_randomization = false, max_episode_steps = None))]
+    #[pyo3(signature = (id, *, image_size = 64, domain_randomization = false, max_episode_steps = None, obs_type = "sensor"))]
     fn new(
         py: Python<'_>,
         id: String,
         image_size: usize,
         domain_randomization: bool,
         max_episode_steps: Option<usize>,
+        obs_type: &str,
     ) -> PyResult<Self> {
+        let obs_type = ObsType::parse(obs_type)?;
         let env = build(
             py,
             &id,
@@ -82,9 +82,7 @@ impl RustEnv {
         Ok(Self {
             env: Mutex::new(env),
             id,
-            height: space.height,
-            width: space.width,
-            max_depth: space.max_depth,
+            layout: ObsLayout::new(&space, obs_type),
         })
     }
 
@@ -97,19 +95,19 @@ impl RustEnv {
     /// Image height in pixels.
     #[getter]
     fn height(&self) -> usize {
-        self.height
+        self.layout.height
     }
 
     /// Image width in pixels.
     #[getter]
     fn width(&self) -> usize {
-        self.width
+        self.layout.width
     }
 
     /// Largest depth value an observation may hold, in metres.
     #[getter]
     fn max_depth(&self) -> f32 {
-        self.max_depth
+        self.layout.max_depth
     }
 
     /// Starts an episode: `seed` reseeds the env's RNG, `None` continues its stream; `state`
@@ -129,7 +127,7 @@ impl RustEnv {
                 None => env.reset(seed),
             })
             .map_err(env_err)?;
-        Ok((obs_to_py(py, obs)?, info_to_py(py, &info)?))
+        Ok((self.layout.to_py(py, obs)?, info_to_py(py, &info)?))
     }
 
     /// Applies one pick-and-pull action, a float32 array of shape (6,):
@@ -140,10 +138,11 @@ impl RustEnv {
         action: PyReadonlyArray1<'py, f32>,
     ) -> PyResult<(Bound<'py, PyDict>, f64, bool, bool, Bound<'py, PyDict>)> {
         let action = action_from_py(&action)?;
+        let layout = self.layout;
         let env = self.env_mut()?;
         let step = py.detach(|| env.step(&action)).map_err(env_err)?;
         Ok((
-            obs_to_py(py, step.obs)?,
+            layout.to_py(py, step.obs)?,
             step.reward,
             step.terminated,
             step.truncated,
@@ -166,7 +165,10 @@ impl RustEnv {
     /// The active goal observation of the episode (`None` before the first reset).
     fn goal<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
         let env = self.env_ref()?;
-        env.goal().cloned().map(|g| obs_to_py(py, g)).transpose()
+        env.goal()
+            .cloned()
+            .map(|g| self.layout.to_py(py, g))
+            .transpose()
     }
 
     /// The sub-goal sequence of a tracking episode stacked along a first axis of length M,
@@ -177,7 +179,7 @@ impl RustEnv {
         if sub.is_empty() {
             return Ok(None);
         }
-        stack_to_py(py, sub, self.height, self.width).map(Some)
+        self.layout.stack_to_py(py, sub).map(Some)
     }
 
     /// Actions per sub-goal of a tracking task, `None` for short-horizon tasks.

@@ -125,6 +125,16 @@ fn split_of_seed(seed: u64) -> Option<&'static str> {
     drape_envs::protocol::Split::of_seeds(seed, 1).map(|s| s.name())
 }
 
+/// The protocol's seed ranges as `(name, start, end)`, half-open
+/// (`drape_envs::protocol::SEED_RANGES`).
+#[pyfunction]
+fn seed_ranges() -> Vec<(&'static str, u64, u64)> {
+    drape_envs::protocol::SEED_RANGES
+        .iter()
+        .map(|r| (r.name, r.start, r.end))
+        .collect()
+}
+
 /// The Python module `drape._drape`.
 #[pymodule]
 fn _drape(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -132,6 +142,8 @@ fn _drape(m: &Bound<'_, PyModule>) -> PyResult<()> {
     // `warnings`, where they look and can filter it, instead of a line on standard error
     drape_envs::deprecation::set_warnings(false);
     m.add("DrapeError", m.py().get_type::<error::DrapeError>())?;
+    m.add("IMAGE_CHANNELS", drape_envs::obs::IMAGE_CHANNELS.to_vec())?;
+    m.add("OBS_TYPES", convert::ObsType::NAMES.to_vec())?;
     m.add_class::<env::RustEnv>()?;
     m.add_class::<vector::RustVectorEnv>()?;
     m.add_function(wrap_pyfunction!(registry, m)?)?;
@@ -141,6 +153,7 @@ fn _drape(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(trial_seeds, m)?)?;
     m.add_function(wrap_pyfunction!(run_base_seed, m)?)?;
     m.add_function(wrap_pyfunction!(split_of_seed, m)?)?;
+    m.add_function(wrap_pyfunction!(seed_ranges, m)?)?;
     m.add_function(wrap_pyfunction!(protocol_version, m)?)?;
     m.add_function(wrap_pyfunction!(bench::rust_step_loop, m)?)?;
     Ok(())

@@ -17,7 +17,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use rand::Rng;
 
-use crate::convert::{actions_from_py, info_to_py, obs_to_py, stack_to_py};
+use crate::convert::{ObsLayout, ObsType, actions_from_py, info_to_py};
 use crate::env::{build, config};
 use crate::error::env_err;
 
@@ -127,9 +127,7 @@ fn parse_mode(mode: &str) -> PyResult<AutoReset> {
 pub struct RustVectorEnv {
     env: Mutex<VectorEnv<WithGoal>>,
     num_envs: usize,
-    height: usize,
-    width: usize,
-    max_depth: f32,
+    layout: ObsLayout,
     mode: String,
 }
 
@@ -152,15 +150,20 @@ impl RustVectorEnv {
         obs: &[GoalObs],
     ) -> PyResult<(Bound<'py, PyDict>, Extras<'py>)> {
         let frames: Vec<Observation> = obs.iter().map(|o| o.obs.clone()).collect();
-        let batched = stack_to_py(py, &frames, self.height, self.width)?;
+        let batched = self.layout.stack_to_py(py, &frames)?;
         let mut goals = Vec::with_capacity(obs.len());
         let mut subgoals = Vec::with_capacity(obs.len());
         for o in obs {
-            goals.push(o.goal.clone().map(|g| obs_to_py(py, g)).transpose()?);
+            goals.push(
+                o.goal
+                    .clone()
+                    .map(|g| self.layout.to_py(py, g))
+                    .transpose()?,
+            );
             subgoals.push(
                 o.subgoals
                     .as_ref()
-                    .map(|s| stack_to_py(py, s, self.height, self.width))
+                    .map(|s| self.layout.stack_to_py(py, s))
                     .transpose()?,
             );
         }
@@ -171,9 +174,11 @@ impl RustVectorEnv {
 #[pymethods]
 impl RustVectorEnv {
     /// Builds `num_envs` copies of `id`; `autoreset` is `"next_step"` (Gymnasium's default),
-    /// `"same_step"` or `"disabled"`. `max_episode_steps=None` uses the task's horizon.
+    /// `"same_step"` or `"disabled"`. `max_episode_steps=None` uses the task's horizon;
+    /// `obs_type` is `"sensor"` or `"image"` ([`ObsType`]).
     #[new]
-    #[pyo3(signature = (id, num_envs, *, autoreset = "next_step", image_size = 64, domain_randomization = false, max_episode_steps = None))]
+    #[pyo3(signature = (id, num_envs, *, autoreset = "next_step", image_size = 64, domain_randomization = false, max_episode_steps = None, obs_type = "sensor"))]
+    #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
         id: &str,
@@ -182,7 +187,9 @@ impl RustVectorEnv {
         image_size: usize,
         domain_randomization: bool,
         max_episode_steps: Option<usize>,
+        obs_type: &str,
     ) -> PyResult<Self> {
+        let obs_type = ObsType::parse(obs_type)?;
         if num_envs == 0 {
             return Err(PyValueError::new_err(
                 "num_envs = 0 is not allowed; use at least 1",
@@ -210,9 +217,7 @@ impl RustVectorEnv {
         Ok(Self {
             env: Mutex::new(vector),
             num_envs,
-            height: space.height,
-            width: space.width,
-            max_depth: space.max_depth,
+            layout: ObsLayout::new(&space, obs_type),
             mode: autoreset.to_lowercase(),
         })
     }
@@ -226,19 +231,19 @@ impl RustVectorEnv {
     /// Image height in pixels.
     #[getter]
     fn height(&self) -> usize {
-        self.height
+        self.layout.height
     }
 
     /// Image width in pixels.
     #[getter]
     fn width(&self) -> usize {
-        self.width
+        self.layout.width
     }
 
     /// Largest depth value an observation may hold, in metres.
     #[getter]
     fn max_depth(&self) -> f32 {
-        self.max_depth
+        self.layout.max_depth
     }
 
     /// The autoreset mode.
@@ -289,13 +294,19 @@ impl RustVectorEnv {
         }
         let env = self.env_mut()?;
         let (obs, info) = py.detach(|| env.reset_one(i, seed)).map_err(env_err)?;
-        let goal = obs.goal.map(|g| obs_to_py(py, g)).transpose()?;
+        let layout = self.layout;
+        let goal = obs.goal.map(|g| layout.to_py(py, g)).transpose()?;
         let sub = obs
             .subgoals
             .as_ref()
-            .map(|s| stack_to_py(py, s, self.height, self.width))
+            .map(|s| layout.stack_to_py(py, s))
             .transpose()?;
-        Ok((obs_to_py(py, obs.obs)?, info_to_py(py, &info)?, goal, sub))
+        Ok((
+            layout.to_py(py, obs.obs)?,
+            info_to_py(py, &info)?,
+            goal,
+            sub,
+        ))
     }
 
     /// Steps every sub-environment with its row of `actions` (float32, shape `(num_envs, 6)`):
@@ -333,9 +344,9 @@ impl RustVectorEnv {
             };
             let d = info_to_py(py, info)?;
             if let Some(g) = fin.goal {
-                d.set_item("goal", obs_to_py(py, g)?)?;
+                d.set_item("goal", self.layout.to_py(py, g)?)?;
             }
-            finals.push(Some(obs_to_py(py, fin.obs)?));
+            finals.push(Some(self.layout.to_py(py, fin.obs)?));
             final_infos.push(Some(d));
         }
         Ok((

@@ -7,13 +7,18 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import drape
-from conftest import ALL_IDS, LISTED_IDS
+from conftest import ALL_IDS, CURRENT_IDS, LISTED_IDS
 
 
-# the deprecated ids build the same classes on older dynamics; the make test below covers them
-@pytest.mark.parametrize("env_id", LISTED_IDS)
-def test_check_env_passes_without_warnings(env_id):
-    env = gym.make(env_id, render_mode="rgb_array")
+# the deprecated ids build the same classes on older dynamics; the make test below covers them.
+# The image form is checked on the current ids (the thesis's -v0 references are the same
+# classes, and its conversion is the same code for every id)
+@pytest.mark.parametrize(
+    "env_id, obs_type",
+    [(i, "sensor") for i in LISTED_IDS] + [(i, "image") for i in CURRENT_IDS],
+)
+def test_check_env_passes_without_warnings(env_id, obs_type):
+    env = gym.make(env_id, render_mode="rgb_array", obs_type=obs_type)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         check_env(env.unwrapped)

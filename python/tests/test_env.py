@@ -25,8 +25,8 @@ def test_observation_dtypes_and_shapes():
     env = gym.make(ROPE_ID, image_size=32)
     obs, info = env.reset(seed=0)
     assert obs["rgb"].shape == (32, 32, 3) and obs["rgb"].dtype == np.uint8
-    assert obs["depth"].shape == (32, 32) and obs["depth"].dtype == np.float32
-    assert obs["mask"].shape == (32, 32) and obs["mask"].dtype == np.uint8
+    assert obs["depth"].shape == (32, 32, 1) and obs["depth"].dtype == np.float32
+    assert obs["mask"].shape == (32, 32, 1) and obs["mask"].dtype == np.uint8
     assert obs in env.observation_space
     assert obs["mask"].any()
 
@@ -72,7 +72,7 @@ def test_tracking_task_gives_subgoals():
     env = gym.make(TRACKING_ID)
     _, info = env.reset(seed=0)
     sub = info["subgoals"]
-    assert sub["rgb"].shape == (4, 64, 64, 3) and sub["mask"].shape == (4, 64, 64)
+    assert sub["rgb"].shape == (4, 64, 64, 3) and sub["mask"].shape == (4, 64, 64, 1)
     assert env.unwrapped.stage_budget == 20
     assert_obs_equal({k: v[0] for k, v in sub.items()}, info["goal"])
     assert env.spec.max_episode_steps == 80

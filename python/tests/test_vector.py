@@ -16,11 +16,11 @@ def test_make_vec_defaults_to_rust_threads_and_batches():
     assert isinstance(envs, drape.DrapeVectorEnv)
     obs, infos = envs.reset(seed=10)
     assert obs["rgb"].shape == (N, 64, 64, 3) and obs["rgb"].dtype == np.uint8
-    assert obs["depth"].shape == (N, 64, 64) and obs["depth"].dtype == np.float32
-    assert obs["mask"].shape == (N, 64, 64) and obs["mask"].dtype == np.uint8
+    assert obs["depth"].shape == (N, 64, 64, 1) and obs["depth"].dtype == np.float32
+    assert obs["mask"].shape == (N, 64, 64, 1) and obs["mask"].dtype == np.uint8
     assert obs in envs.observation_space
     assert infos["iou"].shape == (N,) and infos["_iou"].all()
-    assert infos["goal"]["mask"].shape == (N, 64, 64)
+    assert infos["goal"]["mask"].shape == (N, 64, 64, 1)
     obs, rewards, term, trunc, infos = envs.step(envs.action_space.sample())
     assert rewards.shape == (N,) and rewards.dtype == np.float64
     assert term.shape == trunc.shape == (N,) and term.dtype == bool
@@ -88,7 +88,7 @@ def test_autoreset_at_the_horizon(mode):
     assert trunc.all()
     if mode == AutoresetMode.SAME_STEP:
         assert infos["_final_obs"].all()
-        assert infos["final_obs"][0]["mask"].shape == (64, 64)
+        assert infos["final_obs"][0]["mask"].shape == (64, 64, 1)
     else:
         obs, rewards, term, trunc, infos = envs.step(zero)  # the reset step
         assert not trunc.any() and (rewards == 0).all()
@@ -172,7 +172,7 @@ def test_a_step_where_one_sub_env_grasps_and_the_next_does_not_merges_their_info
     obs, _ = envs.reset(seed=10)
     first = mask_action({"mask": obs["mask"][0]}, rng)
     second = first.copy()
-    rows, cols = np.nonzero(obs["mask"][1] == 0)
+    rows, cols = np.nonzero(obs["mask"][1, ..., 0] == 0)
     second[0] = (2 * cols[0] + 1) / 64 - 1
     second[1] = (2 * rows[0] + 1) / 64 - 1
     _, _, _, _, infos = envs.step(np.stack([first, second]))

@@ -36,7 +36,7 @@ def test_time_limit_and_record_episode_statistics():
 def test_frame_stack_observation():
     env = FrameStackObservation(gym.make(TRACKING_ID), stack_size=3)
     obs, info = env.reset(seed=0)
-    assert obs["rgb"].shape == (3, 64, 64, 3) and obs["depth"].shape == (3, 64, 64)
+    assert obs["rgb"].shape == (3, 64, 64, 3) and obs["depth"].shape == (3, 64, 64, 1)
     assert obs in env.observation_space
     obs, *_ = env.step(env.action_space.sample())
     assert obs in env.observation_space

@@ -1,7 +1,8 @@
 //! drape's own Python envs through the adapter, with the native [`Observation`] and
 //! [`PickPull`] types.
 
-use numpy::{PyReadonlyArray2, PyReadonlyArray3, ToPyArray};
+use ndarray::{Array2, ArrayView3, Axis};
+use numpy::{PyReadonlyArray3, ToPyArray};
 use pyo3::prelude::*;
 
 use super::gym::GymSpace;
@@ -55,12 +56,18 @@ impl Codec for ManipulationCodec {
     fn obs_from_py(obs: &Bound<'_, PyAny>, _space: &ObservationSpace) -> Result<Observation> {
         let item = |k: &str| obs.get_item(k).map_err(py_err);
         let rgb: PyReadonlyArray3<'_, u8> = item("rgb")?.extract().map_err(py_err)?;
-        let depth: PyReadonlyArray2<'_, f32> = item("depth")?.extract().map_err(py_err)?;
-        let mask: PyReadonlyArray2<'_, u8> = item("mask")?.extract().map_err(py_err)?;
+        let depth: PyReadonlyArray3<'_, f32> = item("depth")?.extract().map_err(|_| {
+            EnvError::Python(
+                "depth is not a float32 (H, W, 1) image in metres; drive the env's sensor form \
+                 from Rust (obs_type=\"sensor\", the default)"
+                    .into(),
+            )
+        })?;
+        let mask: PyReadonlyArray3<'_, u8> = item("mask")?.extract().map_err(py_err)?;
         Ok(Observation {
             rgb: rgb.as_array().to_owned(),
-            depth: depth.as_array().to_owned(),
-            mask: mask.as_array().to_owned(),
+            depth: single_channel(depth.as_array(), "depth")?,
+            mask: single_channel(mask.as_array(), "mask")?,
         })
     }
 
@@ -70,5 +77,15 @@ impl Codec for ManipulationCodec {
         _: &PickPullSpace,
     ) -> Result<Bound<'py, PyAny>> {
         Ok(act.0.to_pyarray(py).into_any())
+    }
+}
+
+/// The H×W image of an `(H, W, 1)` array, or an error naming the key and the shape.
+fn single_channel<T: Copy>(image: ArrayView3<'_, T>, key: &str) -> Result<Array2<T>> {
+    match image.dim() {
+        (_, _, 1) => Ok(image.index_axis(Axis(2), 0).to_owned()),
+        shape => Err(EnvError::Python(format!(
+            "{key} has shape {shape:?}; drape's observations give it as (H, W, 1)"
+        ))),
     }
 }
