@@ -11,7 +11,8 @@
 #     package (python/) built with maturin and installed into .venv, rebuilt only when its
 #     sources (or those of the crates it wraps) changed.
 #
-# Optional CPU training backends (see docs/performance.md, "Backends side by side"):
+# Optional CPU training backends (see docs/performance.md; measured side by side in
+#   docs/experiments/2026-12-17-training-backends.md):
 #   --torch     the `torch` 2.9.0 wheel (the libtorch that burn's `tch` backend links against,
 #               about 6.7 GB with its CUDA libraries) into .venv and .venv/libtorch pointing
 #               at it; then build with

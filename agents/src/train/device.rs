@@ -3,7 +3,7 @@
 //! burn 0.22 picks the backend at run time through its `Device`, so the models carry no
 //! backend type and the same checkpoint loads on every backend (the record format does not
 //! depend on it). `flex` is always built in; the others are crate features, because each brings
-//! a native library (see docs/performance.md, "Backends side by side"):
+//! a native library (see docs/experiments/2026-12-17-training-backends.md, "Backends side by side"):
 //!
 //! | `--device` | backend | crate feature | what the set-up adds |
 //! |---|---|---|---|
@@ -87,7 +87,7 @@ impl DeviceKind {
         }
         // burn 0.22 marks its tch and ndarray backends deprecated (CubeCL's `cpu` backend and
         // flex are to replace them); they are opt-in features here, measured side by side in
-        // docs/performance.md, and flex stays the default
+        // docs/experiments/2026-12-17-training-backends.md, and flex stays the default
         #[allow(deprecated)]
         Ok(match self {
             #[cfg(feature = "libtorch")]

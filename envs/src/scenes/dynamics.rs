@@ -31,19 +31,19 @@ pub enum Dynamics {
     V0,
     /// Cloth only: CG tolerance 1e-6 and 4 ms steps (the settle rule keeps its durations in
     /// seconds); about 2× the pick-pulls per second of v0 with the same folds
-    /// (docs/performance.md).
+    /// (docs/experiments/2026-12-16-cloth-speed.md).
     V1,
     /// Cloth only: v1 with the settle phase stepped 8 ms at a time (nothing is grasped then;
     /// its durations kept in seconds); about 1.4× the pick-pulls per second of v1 with the
-    /// same folds (docs/performance.md).
+    /// same folds (docs/experiments/2026-12-16-cloth-speed.md).
     V2,
     /// Cloth only: v2 with 5 ms moving steps instead of 4 ms (the grasp's 0.01 s time
     /// constant is then exactly 2 × the step); about 1.1× the pick-pulls per second of v2 with
-    /// the same folds and no layer crossing in 10,000 random pulls (docs/performance.md).
+    /// the same folds and no layer crossing in 10,000 random pulls (docs/experiments/2026-12-16-cloth-speed.md).
     V3,
     /// Cloth only: v3 with at most 25 CG iterations per step instead of 30; about 1.03× the
     /// pick-pulls per second of v3 with the same folds and no layer crossing in 10,000 random
-    /// pulls (docs/performance.md).
+    /// pulls (docs/experiments/2026-12-16-cloth-speed.md).
     V4,
 }
 

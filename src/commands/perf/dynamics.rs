@@ -356,7 +356,7 @@ fn write_json(
 fn candidate_list() -> String {
     let width = CHANGES.iter().map(|c| c.name.len()).max().unwrap_or(0);
     let mut text = format!(
-        "{} candidate changes to the dynamics (measured in docs/performance.md; combine them with --variants a+b):\n",
+        "{} candidate changes to the dynamics (measured in docs/experiments/2026-12-16-cloth-speed.md; combine them with --variants a+b):\n",
         CHANGES.len()
     );
     for c in &CHANGES {
