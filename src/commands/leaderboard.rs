@@ -14,6 +14,7 @@ use drape_bench::leaderboard;
   drape leaderboard out/short --against mpc:8 --out out/short/leaderboard
   drape leaderboard out/new-models --against-run out/old-models --out out/new-models/leaderboard
   drape leaderboard out/short-test out/tracking-test --publish --out out/board
+  drape leaderboard out/tracking-test --publish --brief --out out/board     # without the stage tables
 Each folder is a `drape bench --out` folder (all its *.jsonl files are read) or a results file.
 A trial found in several places is counted once; the same trial with two different records
 (runs with other models, say) is refused: give each run its own folder and use --against-run.")]
@@ -39,6 +40,11 @@ pub struct LeaderboardArgs {
     /// another protocol version, or of a learned agent without the sha256 of its weights.
     #[arg(long)]
     pub publish: bool,
+    /// Leave out the tracking tasks' stage-by-stage tables (in every output): the rankings,
+    /// the paired comparisons and the plots stay. For a board that is read rather than
+    /// diagnosed.
+    #[arg(long)]
+    pub brief: bool,
 }
 
 /// Builds the leaderboard and prints it.
@@ -68,6 +74,13 @@ pub fn run(args: &LeaderboardArgs) -> Result<()> {
         leaderboard::publish::check(&records)?;
     }
     let mut board = leaderboard::rank(&records, duplicates);
+    if args.brief {
+        board
+            .tasks
+            .iter_mut()
+            .flat_map(|t| t.entries.iter_mut())
+            .for_each(|e| e.stages.clear());
+    }
     if let Some(baseline) = &args.against {
         board.paired = leaderboard::pair_against(&records, baseline)?;
     }

@@ -185,7 +185,13 @@ fn every_agent_in_the_kept_records_parses_back_to_its_spelling() {
         let set = set.unwrap().path();
         if set.is_dir() {
             let (trials, _) = drape_bench::leaderboard::load(&[set]).unwrap();
-            spellings.extend(trials.into_iter().map(|t| t.agent));
+            // a Python agent names itself (`py:...`); only the Rust runner's agents are specs
+            spellings.extend(
+                trials
+                    .into_iter()
+                    .filter(|t| t.provenance.runner != "python")
+                    .map(|t| t.agent),
+            );
         }
     }
     assert!(spellings.len() > 10, "{spellings:?}");

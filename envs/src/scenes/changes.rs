@@ -6,7 +6,8 @@
 //! Each change is a named constant, so a [`Dynamics`] version lists the constants it applies
 //! (a misspelt one does not compile) and the command line finds them by [`DynamicsChange::name`].
 //! Each carries its measured [`Verdict`], so what was tried and why it was not kept is read
-//! beside the change instead of only in docs/experiments/2026-12-16-cloth-speed.md, where the measurements are.
+//! beside the change instead of only in docs/experiments/2026-12-16-cloth-speed.md, where the
+//! measurements are.
 
 use super::{
     Cone, Dynamics, EdgeEquality, Integrator, PullPath, ResetSettle, SceneKind, SceneSpec,
@@ -25,7 +26,8 @@ pub struct DynamicsChange {
     apply: fn(&mut SceneSpec),
 }
 
-/// What the measurements of a candidate change decided (docs/experiments/2026-12-16-cloth-speed.md has them).
+/// What the measurements of a candidate change decided
+/// (docs/experiments/2026-12-16-cloth-speed.md has them).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Verdict {
     /// A version applies it. Which versions is not written here but read from

@@ -39,7 +39,8 @@ pub enum Dynamics {
     V2,
     /// Cloth only: v2 with 5 ms moving steps instead of 4 ms (the grasp's 0.01 s time
     /// constant is then exactly 2 × the step); about 1.1× the pick-pulls per second of v2 with
-    /// the same folds and no layer crossing in 10,000 random pulls (docs/experiments/2026-12-16-cloth-speed.md).
+    /// the same folds and no layer crossing in 10,000 random pulls
+    /// (docs/experiments/2026-12-16-cloth-speed.md).
     V3,
     /// Cloth only: v3 with at most 25 CG iterations per step instead of 30; about 1.03× the
     /// pick-pulls per second of v3 with the same folds and no layer crossing in 10,000 random
