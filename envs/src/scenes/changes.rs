@@ -34,10 +34,45 @@ pub enum Verdict {
     /// [`Dynamics::changes`] ([`DynamicsChange::kept_in`]), so the two cannot disagree; a test
     /// checks that exactly the changes some version applies say `Kept`.
     Kept,
-    /// Measured and not kept: the reason, with its number.
-    Rejected(&'static str),
-    /// Measured in part, or not on its own: what is known, and what was not measured.
-    Undecided(&'static str),
+    /// Measured and not kept.
+    Rejected {
+        /// Why, with its number.
+        reason: &'static str,
+        /// Where the number comes from.
+        evidence: Evidence,
+    },
+    /// Measured in part, or not on its own.
+    Undecided {
+        /// What is known, and what was not measured.
+        reason: &'static str,
+        /// Where what is known comes from.
+        evidence: Evidence,
+    },
+}
+
+/// What shows a verdict's number.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Evidence {
+    /// A kept run file of `drape perf dynamics` or `drape perf stability`, relative to the
+    /// repository root; it names the change (a test checks both).
+    RunFile(&'static str),
+    /// Measured before run files were kept: the tables of
+    /// docs/experiments/2026-12-16-cloth-speed.md are the only record, and `drape perf
+    /// dynamics --variants NAME` measures it again.
+    DocsOnly,
+}
+
+impl Evidence {
+    /// The evidence in words, e.g. `run file docs/perf-runs/…` or `docs only`.
+    pub fn text(&self) -> String {
+        match self {
+            Evidence::RunFile(path) => format!("run file {path}"),
+            Evidence::DocsOnly => {
+                "measured before run files were kept: docs/experiments/2026-12-16-cloth-speed.md"
+                    .into()
+            }
+        }
+    }
 }
 
 impl DynamicsChange {
@@ -81,8 +116,12 @@ impl DynamicsChange {
                     format!("kept in {}", per_scene.join("; "))
                 }
             }
-            Verdict::Rejected(why) => format!("rejected: {why}"),
-            Verdict::Undecided(why) => format!("undecided: {why}"),
+            Verdict::Rejected { reason, evidence } => {
+                format!("rejected: {reason} ({})", evidence.text())
+            }
+            Verdict::Undecided { reason, evidence } => {
+                format!("undecided: {reason} ({})", evidence.text())
+            }
         }
     }
 }
@@ -150,9 +189,10 @@ pub const ITERATIONS_25: DynamicsChange = DynamicsChange {
 pub const ITERATIONS_20: DynamicsChange = DynamicsChange {
     name: "iterations-20",
     description: "at most 20 CG iterations per step instead of 30",
-    verdict: Verdict::Rejected(
-        "on v2 one layer through another after 2 of 4,000 random pulls; with 5 ms steps after 35 of 4,000",
-    ),
+    verdict: Verdict::Rejected {
+        reason: "on v2 one layer through another after 2 of 4,000 random pulls; with 5 ms steps after 35 of 4,000",
+        evidence: Evidence::RunFile("docs/perf-runs/2026-12-20-v3/stability-v2-it20.jsonl"),
+    },
     apply: |s| s.solver.iterations = 20,
 };
 
@@ -160,9 +200,10 @@ pub const ITERATIONS_20: DynamicsChange = DynamicsChange {
 pub const ITERATIONS_15: DynamicsChange = DynamicsChange {
     name: "iterations-15",
     description: "at most 15 CG iterations per step instead of 30",
-    verdict: Verdict::Undecided(
-        "on v1 mask IoU to v0 0.912 (worst state 0.442), 2.38x v0; never through the stability run",
-    ),
+    verdict: Verdict::Undecided {
+        reason: "on v1 mask IoU to v0 0.912 (worst state 0.442), 2.38x v0; never through the stability run",
+        evidence: Evidence::RunFile("docs/perf-runs/2026-12-16-v1-cloth/dynamics-100.json"),
+    },
     apply: |s| s.solver.iterations = 15,
 };
 
@@ -186,9 +227,10 @@ pub const TIMESTEP_5MS: DynamicsChange = DynamicsChange {
 pub const TIMESTEP_8MS: DynamicsChange = DynamicsChange {
     name: "timestep-8ms",
     description: "timestep 8 ms (the edges' and contacts' 0.02 s time constants allow up to 10 ms; the grasp's needs grasp-0.02s); the settle rule keeps its durations in seconds",
-    verdict: Verdict::Rejected(
-        "needs grasp-0.02s, and with it the two-pull fold as v0 on 0 of 8 seeds, mask IoU to v0 0.790",
-    ),
+    verdict: Verdict::Rejected {
+        reason: "needs grasp-0.02s, and with it the two-pull fold as v0 on 0 of 8 seeds, mask IoU to v0 0.790",
+        evidence: Evidence::RunFile("docs/perf-runs/2026-12-20-v3/dynamics-v3-candidates.txt"),
+    },
     apply: |s| set_timestep(s, 0.008),
 };
 
@@ -196,9 +238,10 @@ pub const TIMESTEP_8MS: DynamicsChange = DynamicsChange {
 pub const GRASP_0_02S: DynamicsChange = DynamicsChange {
     name: "grasp-0.02s",
     description: "the grasp's connect constraint with a 0.02 s time constant instead of 0.01 s (as the edges and contacts), so it allows steps up to 10 ms",
-    verdict: Verdict::Rejected(
-        "on v2 the two-pull fold as v0 on 0 of 8 seeds, mask IoU to v0 0.784: the held vertex lags the gripper",
-    ),
+    verdict: Verdict::Rejected {
+        reason: "on v2 the two-pull fold as v0 on 0 of 8 seeds, mask IoU to v0 0.784: the held vertex lags the gripper",
+        evidence: Evidence::RunFile("docs/perf-runs/2026-12-20-v3/dynamics-v3-candidates.txt"),
+    },
     apply: |s| s.pull.grasp_timeconst = 0.02,
 };
 
@@ -206,9 +249,10 @@ pub const GRASP_0_02S: DynamicsChange = DynamicsChange {
 pub const SETTLE_CHECK_EVERY_STEP: DynamicsChange = DynamicsChange {
     name: "settle-check-every-step",
     description: "the settle rule checks the speed after every step instead of every 10",
-    verdict: Verdict::Rejected(
-        "saves one step in 174 on v3 and costs the check: 3.20x v0 against v3's 3.23x",
-    ),
+    verdict: Verdict::Rejected {
+        reason: "saves one step in 174 on v3 and costs the check: 3.20x v0 against v3's 3.23x",
+        evidence: Evidence::RunFile("docs/perf-runs/2026-12-21-v3/dynamics-100-v3-settle.txt"),
+    },
     apply: |s| s.pull.settle_check_every = 1,
 };
 
@@ -216,7 +260,10 @@ pub const SETTLE_CHECK_EVERY_STEP: DynamicsChange = DynamicsChange {
 pub const SETTLE_2CM_S: DynamicsChange = DynamicsChange {
     name: "settle-2cm/s",
     description: "the settle rule stops below 2 cm/s instead of 1 cm/s",
-    verdict: Verdict::Rejected("on v3 stops 6 % sooner and folds as v0 on 3 of 8 seeds"),
+    verdict: Verdict::Rejected {
+        reason: "on v3 stops 6 % sooner and folds as v0 on 3 of 8 seeds",
+        evidence: Evidence::RunFile("docs/perf-runs/2026-12-21-v3/dynamics-100-v3-settle.txt"),
+    },
     apply: |s| s.pull.settle_speed = 0.02,
 };
 
@@ -224,7 +271,10 @@ pub const SETTLE_2CM_S: DynamicsChange = DynamicsChange {
 pub const SETTLE_CAP_0_2S: DynamicsChange = DynamicsChange {
     name: "settle-cap-0.2s",
     description: "the settle rule stops after at most 0.2 s instead of 0.6 s",
-    verdict: Verdict::Rejected("the two-pull fold as v0 on 5 of 8 seeds at 2 ms, 4 of 8 with 4 ms"),
+    verdict: Verdict::Rejected {
+        reason: "the two-pull fold as v0 on 5 of 8 seeds at 2 ms, 4 of 8 with 4 ms",
+        evidence: Evidence::RunFile("docs/perf-runs/2026-12-16-v1-cloth/folds.json"),
+    },
     apply: |s| settle_cap(s, 0.2),
 };
 
@@ -232,9 +282,10 @@ pub const SETTLE_CAP_0_2S: DynamicsChange = DynamicsChange {
 pub const SETTLE_CAP_0_3S: DynamicsChange = DynamicsChange {
     name: "settle-cap-0.3s",
     description: "the settle rule stops after at most 0.3 s instead of 0.6 s",
-    verdict: Verdict::Rejected(
-        "the two-pull fold as v0 on 7 of 8 seeds at 2 ms, 6 of 8 with tolerance 1e-6 + 4 ms",
-    ),
+    verdict: Verdict::Rejected {
+        reason: "the two-pull fold as v0 on 7 of 8 seeds at 2 ms, 6 of 8 with tolerance 1e-6 + 4 ms",
+        evidence: Evidence::RunFile("docs/perf-runs/2026-12-16-v1-cloth/folds.json"),
+    },
     apply: |s| settle_cap(s, 0.3),
 };
 
@@ -242,9 +293,10 @@ pub const SETTLE_CAP_0_3S: DynamicsChange = DynamicsChange {
 pub const SETTLE_CAP_0_4S: DynamicsChange = DynamicsChange {
     name: "settle-cap-0.4s",
     description: "the settle rule stops after at most 0.4 s instead of 0.6 s",
-    verdict: Verdict::Rejected(
-        "the two-pull fold as v0 on 7 of 8 seeds with tolerance 1e-6 + 4 ms (8 of 8 at 2 ms)",
-    ),
+    verdict: Verdict::Rejected {
+        reason: "the two-pull fold as v0 on 7 of 8 seeds with tolerance 1e-6 + 4 ms (8 of 8 at 2 ms)",
+        evidence: Evidence::RunFile("docs/perf-runs/2026-12-16-v1-cloth/folds.json"),
+    },
     apply: |s| settle_cap(s, 0.4),
 };
 
@@ -252,9 +304,10 @@ pub const SETTLE_CAP_0_4S: DynamicsChange = DynamicsChange {
 pub const SETTLE_MEAN_SPEED: DynamicsChange = DynamicsChange {
     name: "settle-mean-speed",
     description: "the settle rule stops when the vertices' mean speed is below 1 cm/s instead of the fastest vertex's",
-    verdict: Verdict::Rejected(
-        "the two-pull fold as v0 on 4 of 8 seeds, 3 of 8 with tolerance 1e-6 + 4 ms",
-    ),
+    verdict: Verdict::Rejected {
+        reason: "the two-pull fold as v0 on 4 of 8 seeds, 3 of 8 with tolerance 1e-6 + 4 ms",
+        evidence: Evidence::RunFile("docs/perf-runs/2026-12-16-v1-cloth/folds.json"),
+    },
     apply: |s| s.pull.settle_measure = SettleMeasure::MeanVertex,
 };
 
@@ -262,9 +315,10 @@ pub const SETTLE_MEAN_SPEED: DynamicsChange = DynamicsChange {
 pub const SETTLE_MEAN_2MM_S: DynamicsChange = DynamicsChange {
     name: "settle-mean-2mm/s",
     description: "the settle rule stops when the vertices' mean speed is below 2 mm/s",
-    verdict: Verdict::Rejected(
-        "the two-pull fold as v0 on 4 of 8 seeds with tolerance 1e-6 + 4 ms",
-    ),
+    verdict: Verdict::Rejected {
+        reason: "the two-pull fold as v0 on 4 of 8 seeds with tolerance 1e-6 + 4 ms",
+        evidence: Evidence::RunFile("docs/perf-runs/2026-12-16-v1-cloth/folds.json"),
+    },
     apply: |s| {
         s.pull.settle_measure = SettleMeasure::MeanVertex;
         s.pull.settle_speed = 0.002;
@@ -275,7 +329,10 @@ pub const SETTLE_MEAN_2MM_S: DynamicsChange = DynamicsChange {
 pub const SETTLE_3RD_FASTEST: DynamicsChange = DynamicsChange {
     name: "settle-3rd-fastest",
     description: "the settle rule stops when fewer than 3 vertices move faster than 1 cm/s (the 3rd-fastest vertex's speed) instead of none",
-    verdict: Verdict::Rejected("on v1 saves 2 % of the steps and folds as v0 on 7 of 8 seeds"),
+    verdict: Verdict::Rejected {
+        reason: "on v1 saves 2 % of the steps and folds as v0 on 7 of 8 seeds",
+        evidence: Evidence::RunFile("docs/perf-runs/2026-12-18-settle-nth/dynamics-nth.json"),
+    },
     apply: |s| s.pull.settle_measure = SettleMeasure::NthFastest(3),
 };
 
@@ -283,7 +340,10 @@ pub const SETTLE_3RD_FASTEST: DynamicsChange = DynamicsChange {
 pub const SETTLE_5TH_FASTEST: DynamicsChange = DynamicsChange {
     name: "settle-5th-fastest",
     description: "the settle rule stops when fewer than 5 vertices move faster than 1 cm/s",
-    verdict: Verdict::Rejected("on v1 saves 6 % of the steps and folds as v0 on 3 of 8 seeds"),
+    verdict: Verdict::Rejected {
+        reason: "on v1 saves 6 % of the steps and folds as v0 on 3 of 8 seeds",
+        evidence: Evidence::RunFile("docs/perf-runs/2026-12-18-settle-nth/dynamics-nth.json"),
+    },
     apply: |s| s.pull.settle_measure = SettleMeasure::NthFastest(5),
 };
 
@@ -291,7 +351,10 @@ pub const SETTLE_5TH_FASTEST: DynamicsChange = DynamicsChange {
 pub const SETTLE_9TH_FASTEST: DynamicsChange = DynamicsChange {
     name: "settle-9th-fastest",
     description: "the settle rule stops when fewer than 9 vertices move faster than 1 cm/s",
-    verdict: Verdict::Rejected("on v1 saves 9 % of the steps and folds as v0 on 3 of 8 seeds"),
+    verdict: Verdict::Rejected {
+        reason: "on v1 saves 9 % of the steps and folds as v0 on 3 of 8 seeds",
+        evidence: Evidence::RunFile("docs/perf-runs/2026-12-18-settle-nth/dynamics-nth.json"),
+    },
     apply: |s| s.pull.settle_measure = SettleMeasure::NthFastest(9),
 };
 
@@ -307,9 +370,10 @@ pub const SETTLE_8MS: DynamicsChange = DynamicsChange {
 pub const SETTLE_9MS: DynamicsChange = DynamicsChange {
     name: "settle-9ms",
     description: "the settle phase steps 9 ms at a time",
-    verdict: Verdict::Rejected(
-        "on v3 one layer through another after 1 of 4,000 random pulls (v3: none in 10,000)",
-    ),
+    verdict: Verdict::Rejected {
+        reason: "on v3 one layer through another after 1 of 4,000 random pulls (v3: none in 10,000)",
+        evidence: Evidence::RunFile("docs/perf-runs/2026-12-21-v3/stability-v3-settle9-4000.txt"),
+    },
     apply: |s| s.pull.settle_timestep = Some(0.009),
 };
 
@@ -317,7 +381,10 @@ pub const SETTLE_9MS: DynamicsChange = DynamicsChange {
 pub const SETTLE_10MS: DynamicsChange = DynamicsChange {
     name: "settle-10ms",
     description: "the settle phase steps 10 ms at a time",
-    verdict: Verdict::Rejected("on v1 the two-pull fold as v0 on 3 of 8 seeds"),
+    verdict: Verdict::Rejected {
+        reason: "on v1 the two-pull fold as v0 on 3 of 8 seeds",
+        evidence: Evidence::RunFile("docs/perf-runs/2026-12-20-settle-8ms/dynamics-settle-dt.txt"),
+    },
     apply: |s| s.pull.settle_timestep = Some(0.010),
 };
 
@@ -325,9 +392,10 @@ pub const SETTLE_10MS: DynamicsChange = DynamicsChange {
 pub const VERTEX_DAMPING_0_005: DynamicsChange = DynamicsChange {
     name: "vertex-damping-0.005",
     description: "damping 0.005 N·s/m on every vertex (like air drag; time constant about 0.6 s for the cloth's 3 g vertices), so a pull's aftermath dies out sooner",
-    verdict: Verdict::Rejected(
-        "does not bring the cloth to rest (mean drift after a pull 15.3 mm, v0 13.8); mask IoU to v0 0.920",
-    ),
+    verdict: Verdict::Rejected {
+        reason: "does not bring the cloth to rest (mean drift after a pull 15.3 mm, v0 13.8); mask IoU to v0 0.920",
+        evidence: Evidence::DocsOnly,
+    },
     apply: |s| s.vertex_damping = 0.005,
 };
 
@@ -335,9 +403,10 @@ pub const VERTEX_DAMPING_0_005: DynamicsChange = DynamicsChange {
 pub const VERTEX_DAMPING_0_02: DynamicsChange = DynamicsChange {
     name: "vertex-damping-0.02",
     description: "damping 0.02 N·s/m on every vertex (time constant about 0.15 s for the cloth's vertices)",
-    verdict: Verdict::Rejected(
-        "does not bring the cloth to rest (mean drift after a pull 16.6 mm, v0 13.8); mask IoU to v0 0.848, under the 0.9 gate",
-    ),
+    verdict: Verdict::Rejected {
+        reason: "does not bring the cloth to rest (mean drift after a pull 16.6 mm, v0 13.8); mask IoU to v0 0.848, under the 0.9 gate",
+        evidence: Evidence::DocsOnly,
+    },
     apply: |s| s.vertex_damping = 0.02,
 };
 
@@ -345,9 +414,10 @@ pub const VERTEX_DAMPING_0_02: DynamicsChange = DynamicsChange {
 pub const EULER: DynamicsChange = DynamicsChange {
     name: "euler",
     description: "integrator Euler instead of implicitfast (no per-step factorisation for the edge damping)",
-    verdict: Verdict::Rejected(
-        "1.03x v0 and leaves the cloth moving more: largest drift after a pull 103.6 mm, v0 64.8",
-    ),
+    verdict: Verdict::Rejected {
+        reason: "1.03x v0 and leaves the cloth moving more: largest drift after a pull 103.6 mm, v0 64.8",
+        evidence: Evidence::DocsOnly,
+    },
     apply: |s| s.solver.integrator = Integrator::Euler,
 };
 
@@ -355,7 +425,10 @@ pub const EULER: DynamicsChange = DynamicsChange {
 pub const ELLIPTIC: DynamicsChange = DynamicsChange {
     name: "elliptic",
     description: "elliptic friction cones (3 rows per contact instead of 4)",
-    verdict: Verdict::Rejected("mask IoU to v0 0.813, under the 0.9 gate"),
+    verdict: Verdict::Rejected {
+        reason: "mask IoU to v0 0.813, under the 0.9 gate",
+        evidence: Evidence::DocsOnly,
+    },
     apply: |s| s.solver.cone = Cone::Elliptic,
 };
 
@@ -363,7 +436,10 @@ pub const ELLIPTIC: DynamicsChange = DynamicsChange {
 pub const CONDIM_1: DynamicsChange = DynamicsChange {
     name: "condim-1",
     description: "flex contact condim 1: frictionless contacts, one row each (also against the table)",
-    verdict: Verdict::Rejected("mask IoU to v0 0.836, under the 0.9 gate"),
+    verdict: Verdict::Rejected {
+        reason: "mask IoU to v0 0.836, under the 0.9 gate",
+        evidence: Evidence::DocsOnly,
+    },
     apply: |s| s.solver.contact_condim = 1,
 };
 
@@ -371,7 +447,10 @@ pub const CONDIM_1: DynamicsChange = DynamicsChange {
 pub const EDGE_VERT: DynamicsChange = DynamicsChange {
     name: "edge-vert",
     description: "edge equality=\"vert\" instead of one row per edge",
-    verdict: Verdict::Rejected("diverged on the first state"),
+    verdict: Verdict::Rejected {
+        reason: "diverged on the first state",
+        evidence: Evidence::DocsOnly,
+    },
     apply: |s| s.solver.edge_equality = EdgeEquality::Vert,
 };
 
@@ -379,7 +458,12 @@ pub const EDGE_VERT: DynamicsChange = DynamicsChange {
 pub const DISCRETE: DynamicsChange = DynamicsChange {
     name: "discrete",
     description: "integrator discrete (MuJoCo 3.13+, experimental) instead of implicitfast, without the edge damping it refuses; the edge rows stay",
-    verdict: Verdict::Rejected("1.03x v1 and mask IoU to v0 0.896, under the 0.9 gate"),
+    verdict: Verdict::Rejected {
+        reason: "1.03x v1 and mask IoU to v0 0.896, under the 0.9 gate",
+        evidence: Evidence::RunFile(
+            "docs/perf-runs/2026-12-20-settle-8ms/dynamics-v2-candidates.txt",
+        ),
+    },
     apply: |s| {
         s.solver.integrator = Integrator::Discrete;
         s.edge_damping = 0.0;
@@ -390,9 +474,12 @@ pub const DISCRETE: DynamicsChange = DynamicsChange {
 pub const MEMBRANE_100: DynamicsChange = DynamicsChange {
     name: "membrane-100",
     description: "no edge rows: each triangle a stretch membrane (elastic2d=\"stretch\") of Young modulus x thickness 100 N/m, a force outside the constraint solver, integrated implicitly by the discrete integrator (which refuses edge damping: the membrane's own damping replaces it)",
-    verdict: Verdict::Rejected(
-        "slower than v1 (1.73x v0, v1 2.00x); mask IoU to v0 0.674, folds as v0 on 0 of 8 seeds",
-    ),
+    verdict: Verdict::Rejected {
+        reason: "slower than v1 (1.73x v0, v1 2.00x); mask IoU to v0 0.674, folds as v0 on 0 of 8 seeds",
+        evidence: Evidence::RunFile(
+            "docs/perf-runs/2026-12-20-settle-8ms/dynamics-v2-candidates.txt",
+        ),
+    },
     apply: |s| membrane(s, 100),
 };
 
@@ -400,9 +487,12 @@ pub const MEMBRANE_100: DynamicsChange = DynamicsChange {
 pub const MEMBRANE_300: DynamicsChange = DynamicsChange {
     name: "membrane-300",
     description: "the same membrane at 300 N/m",
-    verdict: Verdict::Rejected(
-        "slower than v1 (1.66x v0, v1 2.00x); mask IoU to v0 0.772, under the 0.9 gate",
-    ),
+    verdict: Verdict::Rejected {
+        reason: "slower than v1 (1.66x v0, v1 2.00x); mask IoU to v0 0.772, under the 0.9 gate",
+        evidence: Evidence::RunFile(
+            "docs/perf-runs/2026-12-20-settle-8ms/dynamics-v2-candidates.txt",
+        ),
+    },
     apply: |s| membrane(s, 300),
 };
 
@@ -410,9 +500,12 @@ pub const MEMBRANE_300: DynamicsChange = DynamicsChange {
 pub const MEMBRANE_1000: DynamicsChange = DynamicsChange {
     name: "membrane-1000",
     description: "the same membrane at 1,000 N/m",
-    verdict: Verdict::Rejected(
-        "slower than v1 (1.62x v0, v1 2.00x); mask IoU to v0 0.751, folds as v0 on 2 of 8 seeds",
-    ),
+    verdict: Verdict::Rejected {
+        reason: "slower than v1 (1.62x v0, v1 2.00x); mask IoU to v0 0.751, folds as v0 on 2 of 8 seeds",
+        evidence: Evidence::RunFile(
+            "docs/perf-runs/2026-12-20-settle-8ms/dynamics-v2-candidates.txt",
+        ),
+    },
     apply: |s| membrane(s, 1000),
 };
 
@@ -420,9 +513,12 @@ pub const MEMBRANE_1000: DynamicsChange = DynamicsChange {
 pub const MEMBRANE_6000: DynamicsChange = DynamicsChange {
     name: "membrane-6000",
     description: "the same membrane at 6,000 N/m (as MuJoCo's own bag model: Young 3e6 Pa, 2 mm thick)",
-    verdict: Verdict::Rejected(
-        "slower than v1 (1.79x v0, v1 2.00x); mask IoU to v0 0.660, folds as v0 on 1 of 8 seeds",
-    ),
+    verdict: Verdict::Rejected {
+        reason: "slower than v1 (1.79x v0, v1 2.00x); mask IoU to v0 0.660, folds as v0 on 1 of 8 seeds",
+        evidence: Evidence::RunFile(
+            "docs/perf-runs/2026-12-20-settle-8ms/dynamics-v2-candidates.txt",
+        ),
+    },
     apply: |s| membrane(s, 6000),
 };
 
@@ -430,9 +526,12 @@ pub const MEMBRANE_6000: DynamicsChange = DynamicsChange {
 pub const CCD_TOLERANCE_1E_4: DynamicsChange = DynamicsChange {
     name: "ccd-tolerance-1e-4",
     description: "the convex collision search that finds the flex's element contacts stops at 0.1 mm (ccd_tolerance 1e-4) instead of MuJoCo's 1e-6",
-    verdict: Verdict::Rejected(
-        "1.09x v4, but one layer through another after 40 of 10,000 random pulls (v4: none)",
-    ),
+    verdict: Verdict::Rejected {
+        reason: "1.09x v4, but one layer through another after 40 of 10,000 random pulls (v4: none)",
+        evidence: Evidence::RunFile(
+            "docs/perf-runs/2026-12-21-selfcollide/stability-v4-ccd4-10000.txt",
+        ),
+    },
     apply: |s| s.solver.ccd_tolerance = 1e-4,
 };
 
@@ -440,9 +539,10 @@ pub const CCD_TOLERANCE_1E_4: DynamicsChange = DynamicsChange {
 pub const CCD_TOLERANCE_1E_3: DynamicsChange = DynamicsChange {
     name: "ccd-tolerance-1e-3",
     description: "the same search stopping at 1 mm (ccd_tolerance 1e-3)",
-    verdict: Verdict::Undecided(
-        "1.03x v4, mask IoU to v0 0.911 (worst state 0.482); never through the stability run",
-    ),
+    verdict: Verdict::Undecided {
+        reason: "1.03x v4, mask IoU to v0 0.911 (worst state 0.482); never through the stability run",
+        evidence: Evidence::RunFile("docs/perf-runs/2026-12-21-selfcollide/dynamics-100-ccd.txt"),
+    },
     apply: |s| s.solver.ccd_tolerance = 1e-3,
 };
 
@@ -450,7 +550,12 @@ pub const CCD_TOLERANCE_1E_3: DynamicsChange = DynamicsChange {
 pub const SELFCOLLIDE_BVH: DynamicsChange = DynamicsChange {
     name: "selfcollide-bvh",
     description: "the flex's self-collision pairs from a bounding-volume hierarchy (selfcollide=\"bvh\") instead of MuJoCo's automatic choice: the same contacts, found another way",
-    verdict: Verdict::Rejected("0.89x v4: slower than the automatic choice"),
+    verdict: Verdict::Rejected {
+        reason: "0.89x v4: slower than the automatic choice",
+        evidence: Evidence::RunFile(
+            "docs/perf-runs/2026-12-21-selfcollide/dynamics-100-selfcollide.txt",
+        ),
+    },
     apply: |s| s.solver.self_collision = SelfCollision::Bvh,
 };
 
@@ -458,9 +563,12 @@ pub const SELFCOLLIDE_BVH: DynamicsChange = DynamicsChange {
 pub const SELFCOLLIDE_SAP: DynamicsChange = DynamicsChange {
     name: "selfcollide-sap",
     description: "the flex's self-collision pairs by sweep-and-prune (selfcollide=\"sap\") instead of MuJoCo's automatic choice",
-    verdict: Verdict::Rejected(
-        "what the automatic choice already is for this cloth: 1.01x v4, the same outcomes",
-    ),
+    verdict: Verdict::Rejected {
+        reason: "what the automatic choice already is for this cloth: 1.01x v4, the same outcomes",
+        evidence: Evidence::RunFile(
+            "docs/perf-runs/2026-12-21-selfcollide/dynamics-100-selfcollide.txt",
+        ),
+    },
     apply: |s| s.solver.self_collision = SelfCollision::Sap,
 };
 
@@ -468,7 +576,12 @@ pub const SELFCOLLIDE_SAP: DynamicsChange = DynamicsChange {
 pub const SELFCOLLIDE_NARROW: DynamicsChange = DynamicsChange {
     name: "selfcollide-narrow",
     description: "no midphase for the flex's self-collisions (selfcollide=\"narrow\"): every pair of elements without a shared vertex goes to the narrowphase",
-    verdict: Verdict::Rejected("0.88x v4: slower than the automatic choice"),
+    verdict: Verdict::Rejected {
+        reason: "0.88x v4: slower than the automatic choice",
+        evidence: Evidence::RunFile(
+            "docs/perf-runs/2026-12-21-selfcollide/dynamics-100-selfcollide.txt",
+        ),
+    },
     apply: |s| s.solver.self_collision = SelfCollision::Narrow,
 };
 
@@ -476,7 +589,12 @@ pub const SELFCOLLIDE_NARROW: DynamicsChange = DynamicsChange {
 pub const RISE_WHILE_CARRYING: DynamicsChange = DynamicsChange {
     name: "rise-while-carrying",
     description: "the gripper rises while it carries (one straight segment from the grasp to above the midpoint, at the same speed) instead of lifting first",
-    verdict: Verdict::Rejected("a different pull: on v1 mask IoU to v0 0.759 (worst state 0.214)"),
+    verdict: Verdict::Rejected {
+        reason: "a different pull: on v1 mask IoU to v0 0.759 (worst state 0.214)",
+        evidence: Evidence::RunFile(
+            "docs/perf-runs/2026-12-20-settle-8ms/dynamics-v2-candidates.txt",
+        ),
+    },
     apply: |s| s.pull.path = PullPath::RiseWhileCarrying,
 };
 
@@ -484,9 +602,10 @@ pub const RISE_WHILE_CARRYING: DynamicsChange = DynamicsChange {
 pub const RESET_SETTLE_LAST: DynamicsChange = DynamicsChange {
     name: "reset-settle-last",
     description: "the cloth's random start settles only after the last of its two crumpling pulls (the second grasps the cloth as the first released it) instead of after each: a cheaper reset, another start distribution",
-    verdict: Verdict::Rejected(
-        "1.28x faster v4 resets, under 3 % of any job, for other random starts (a new version)",
-    ),
+    verdict: Verdict::Rejected {
+        reason: "1.28x faster v4 resets, under 3 % of any job, for other random starts (a new version)",
+        evidence: Evidence::RunFile("docs/perf-runs/2026-12-21-reset/resets-100.txt"),
+    },
     apply: |s| s.reset_settle = ResetSettle::LastPull,
 };
 
@@ -543,6 +662,42 @@ pub fn parse_combination(text: &str) -> Result<Vec<&'static DynamicsChange>, Str
 mod tests {
     use super::*;
     use crate::scenes::SceneKind;
+
+    #[test]
+    fn every_refused_change_names_a_kept_run_file_that_measured_it() {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .parent()
+            .unwrap();
+        let mut docs_only = Vec::new();
+        for c in &CHANGES {
+            let evidence = match c.verdict {
+                Verdict::Kept => continue,
+                Verdict::Rejected { evidence, .. } | Verdict::Undecided { evidence, .. } => {
+                    evidence
+                }
+            };
+            match evidence {
+                Evidence::RunFile(path) => {
+                    let text = std::fs::read_to_string(root.join(path))
+                        .unwrap_or_else(|e| panic!("{}: run file {path}: {e}", c.name));
+                    assert!(text.contains(c.name), "{}: {path} does not name it", c.name);
+                }
+                Evidence::DocsOnly => docs_only.push(c.name),
+            }
+        }
+        // the first candidates, measured before run files were kept; no new one may join them
+        assert_eq!(
+            docs_only,
+            [
+                "vertex-damping-0.005",
+                "vertex-damping-0.02",
+                "euler",
+                "elliptic",
+                "condim-1",
+                "edge-vert"
+            ]
+        );
+    }
 
     #[test]
     fn every_change_changes_the_model_and_the_scene_still_compiles() {
@@ -784,7 +939,9 @@ mod tests {
                 c.verdict_text(),
                 c.kept_in()
             );
-            if let Verdict::Rejected(why) | Verdict::Undecided(why) = c.verdict {
+            if let Verdict::Rejected { reason: why, .. } | Verdict::Undecided { reason: why, .. } =
+                c.verdict
+            {
                 assert!(!why.trim().is_empty(), "{} says why", c.name);
             }
         }
