@@ -23,6 +23,10 @@
 #   --rl        stable-baselines3 2.9.2 with the torch wheel --torch installs (one torch for
 #               both, about 6.7 GB with its CUDA libraries; training runs on the CPU)
 #
+# Optional fan-out engine for the Python harness (python/examples/ray_bench.py,
+# python/tests/test_ray.py):
+#   --ray       Ray 2.61.0 (its local cluster runs the shards of a Python agent's trials)
+#
 # Optional test tools:
 #   --slurm     Debian's slurmctld, slurmd, slurm-client and munge (only if missing), for
 #               scripts/slurm/test.sh, which runs the Slurm recipes of docs/benchmark.md on a
@@ -32,14 +36,16 @@ WITH_TORCH=0
 WITH_OPENBLAS=0
 WITH_SLURM=0
 WITH_RL=0
+WITH_RAY=0
 for arg in "$@"; do
   case "$arg" in
     --torch) WITH_TORCH=1 ;;
     --openblas) WITH_OPENBLAS=1 ;;
     --slurm) WITH_SLURM=1 ;;
     --rl) WITH_RL=1 ;;
+    --ray) WITH_RAY=1 ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
-    *) echo "[setup] unknown option '$arg'; allowed: --torch, --openblas, --rl, --slurm, --help" >&2; exit 2 ;;
+    *) echo "[setup] unknown option '$arg'; allowed: --torch, --openblas, --rl, --ray, --slurm, --help" >&2; exit 2 ;;
   esac
 done
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -121,6 +127,12 @@ fi
 # (.cargo/config.toml sets LIBTORCH to .venv/libtorch, so nothing is downloaded at build time)
 TORCH_VERSION=2.9.0
 SB3_VERSION=2.9.2
+RAY_VERSION=2.61.0
+if [ "$WITH_RAY" = 1 ] && ! .venv/bin/python -c "import importlib.metadata as m, sys
+sys.exit(m.version('ray') != '$RAY_VERSION')" >/dev/null 2>&1; then
+  say "installing ray==$RAY_VERSION into .venv"
+  .venv/bin/pip install -q --disable-pip-version-check "ray==$RAY_VERSION"
+fi
 if [ "$WITH_RL" = 1 ] && ! .venv/bin/python -c "import importlib.metadata as m, sys
 sys.exit(m.version('stable-baselines3') != '$SB3_VERSION' or m.version('torch').split('+')[0] != '$TORCH_VERSION')" >/dev/null 2>&1; then
   say "installing stable-baselines3==$SB3_VERSION and torch==$TORCH_VERSION into .venv (about 6.7 GB)"

@@ -28,6 +28,9 @@ cargo test --workspace --features drape-envs/python --test python_adapter
 if ! .venv/bin/python -c "import stable_baselines3" >/dev/null 2>&1; then
   echo "[test] SKIPPED the Stable-Baselines3 tests (python/tests/test_sb3.py and SB3's env checker): no stable-baselines3 in .venv (run \`bash scripts/setup.sh --rl\` to include them)"
 fi
+if ! .venv/bin/python -c "import ray" >/dev/null 2>&1; then
+  echo "[test] SKIPPED the Ray fan-out test (python/tests/test_ray.py): no ray in .venv (run \`bash scripts/setup.sh --ray\` to include it)"
+fi
 # -rs lists every skipped test with its reason
 .venv/bin/python -m pytest -q -rs python/tests
 # burn's libtorch backend (and the libtorch half of vendor/drape.patch) against the f64

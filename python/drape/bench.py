@@ -142,9 +142,16 @@ def run(
     tasks: list[str] | None = None,
     dynamics: str | None = None,
     split: str = "dev",
+    shard: tuple[int, int] = (0, 1),
 ) -> Path:
     """Plays ``trials`` episodes of ``agent`` on every task of ``suite`` and appends one record
     per trial to ``out/results-python.jsonl`` (skipping trials already there). Returns the file.
+
+    ``shard=(i, n)`` plays only every ``n``-th trial, starting at the ``i``-th, in the order
+    ``drape bench --shard i/n`` uses (round by round: trial 0 of every task first), into
+    ``out/results-python-{i}of{n}.jsonl``; the ``n`` shards together play every trial once,
+    from the same starts, so ``drape leaderboard`` of their files ranks as one run would
+    (python/examples/ray_bench.py runs the shards as Ray tasks).
 
     ``tasks`` (short names such as ``"SmoothCloth"``) narrows the suite; ``max_actions`` cuts
     episodes short, as ``drape bench --max-actions`` does; ``dynamics`` (``"v0"`` to ``"v4"``;
@@ -157,6 +164,7 @@ def run(
         raise ValueError(f"unknown suite {suite!r}; use one of {', '.join(SUITES)}")
     if trials < 1:
         raise ValueError("trials must be at least 1")
+    index, count = _shard(shard)
     seed = _drape.run_base_seed(split, seed, trials)
     split_name = _drape.split_of_seed(seed)
     ids = {_short_name(t): t for t in _drape.suite_tasks(suite, dynamics)}
@@ -167,8 +175,11 @@ def run(
     spec = str(agent.name)
     out_dir = Path(out)
     out_dir.mkdir(parents=True, exist_ok=True)
-    path = out_dir / "results-python.jsonl"
+    path = out_dir / ("results-python.jsonl" if count == 1 else f"results-python-{index}of{count}.jsonl")
     done = _done_keys(path)
+    # round by round, as the Rust runner orders its units before it shards them
+    units = [(name, trial) for trial in range(trials) for name in names]
+    mine = {u for j, u in enumerate(units) if j % count == index}
     config = agent.config() if hasattr(agent, "config") else {}
     provenance = {
         "drape_version": _version(),
@@ -182,7 +193,7 @@ def run(
             task = ids[name]
             env = None
             for trial in range(trials):
-                if (suite, task, spec, trial, split_name) in done:
+                if (name, trial) not in mine or (suite, task, spec, trial, split_name) in done:
                     continue
                 if env is None:
                     env = gym.make(task, obs_type=getattr(agent, "obs_type", "sensor"))
@@ -192,6 +203,17 @@ def run(
             if env is not None:
                 env.close()
     return path
+
+
+def _shard(shard: Any) -> tuple[int, int]:
+    """``(i, n)`` with ``0 <= i < n``, or a ``ValueError`` saying how to write it."""
+    try:
+        index, count = (int(x) for x in shard)
+    except (TypeError, ValueError):
+        index, count = -1, 0
+    if count < 1 or not 0 <= index < count:
+        raise ValueError(f"shard {shard!r}: give (i, n) with 0 <= i < n, e.g. (0, 4)")
+    return index, count
 
 
 def _trial(env, agent, suite, task, spec, config, trial, seed, max_actions, provenance) -> dict[str, Any]:
