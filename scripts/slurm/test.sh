@@ -12,7 +12,7 @@
 #      the shards in the one shared folder hold every trial exactly once, that every record
 #      equals the one-process run's in every field but `timing` and `provenance`, and that the
 #      merged leaderboard and rollout GIFs equal the one-process run's. (At present those blocks
-#      are docs/benchmark.md lines 481-484 and 492-493; the log names the lines it read.)
+#      are docs/benchmark.md lines 483-486 and 494-495; the log names the lines it read.)
 #   2. docs/dataset-format.md, "Collecting across machines": the `drape collect --part` line of
 #      the batch script and the `drape collect-merge` line, read from the doc the same way; then
 #      every part holds only its shards, and the merged manifest (every shard's sha256, seed,
