@@ -19,8 +19,8 @@ OBS_TYPES: tuple[str, ...] = tuple(_drape.OBS_TYPES)
   the object, 0 elsewhere.
 - ``"image"``: every key a uint8 image in ``[0, 255]``, what RL libraries (Stable-Baselines3's
   ``MultiInputPolicy``, …) recognise as an image and give a CNN: ``rgb`` as is, ``depth``
-  scaled from ``[0, max_depth]`` and rounded (steps of ``max_depth / 255``, 3.3 mm for the
-  0.83 m of the drape cameras), ``mask`` 0 or 255.
+  scaled from ``[0, max_depth]`` and rounded (steps of ``max_depth / 255``: 2.4 mm on the
+  cloth scenes' 0.6 m, 3.3 mm on the rope scenes' 0.83 m), ``mask`` 0 or 255.
 """
 
 
