@@ -2,7 +2,7 @@
 //! arrays, `info` JSON to Python dicts, actions from numpy arrays.
 
 use drape_envs::{Info, Observation, ObservationSpace, PickPull};
-use ndarray::{Array2, Array4, Axis};
+use ndarray::{Array2, Array4, Axis, Zip};
 use numpy::{IntoPyArray, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -21,19 +21,42 @@ pub enum ObsType {
 }
 
 impl ObsType {
-    /// The accepted spellings, in the order the docs list them.
-    pub const NAMES: [&'static str; 2] = ["sensor", "image"];
+    /// Every form with its spelling and what it gives, in the order the docs list them: the one
+    /// list that parsing, the error and `drape._drape.OBS_TYPES` read.
+    pub const ALL: [(ObsType, &'static str, &'static str); 2] = [
+        (
+            ObsType::Sensor,
+            "sensor",
+            "raw units: depth in metres, mask 0/1",
+        ),
+        (
+            ObsType::Image,
+            "image",
+            "every key a uint8 image in [0, 255], for CNN policies",
+        ),
+    ];
+
+    /// The accepted spellings, in the order of [`ObsType::ALL`].
+    pub fn names() -> Vec<&'static str> {
+        Self::ALL.iter().map(|(_, name, _)| *name).collect()
+    }
 
     /// The form named `name`, or an error listing the allowed ones.
     pub fn parse(name: &str) -> PyResult<Self> {
-        match name {
-            "sensor" => Ok(Self::Sensor),
-            "image" => Ok(Self::Image),
-            other => Err(PyValueError::new_err(format!(
-                "obs_type {other:?} is not known; use \"sensor\" (raw units: depth in metres, \
-                 mask 0/1) or \"image\" (every key a uint8 image in [0, 255], for CNN policies)"
-            ))),
-        }
+        Self::ALL
+            .iter()
+            .find(|(_, n, _)| *n == name)
+            .map(|(t, _, _)| *t)
+            .ok_or_else(|| {
+                let allowed: Vec<String> = Self::ALL
+                    .iter()
+                    .map(|(_, n, what)| format!("\"{n}\" ({what})"))
+                    .collect();
+                PyValueError::new_err(format!(
+                    "obs_type {name:?} is not known; use {}",
+                    allowed.join(" or ")
+                ))
+            })
     }
 }
 
@@ -121,7 +144,7 @@ impl ObsLayout {
     }
 }
 
-/// One single-channel image of every frame, mapped by `f`, as `(N, H, W, 1)`.
+/// One single-channel image of every frame, mapped by `f` as it is written, as `(N, H, W, 1)`.
 fn stack<T: Copy, U: Clone + Default>(
     frames: &[Observation],
     (height, width): (usize, usize),
@@ -130,9 +153,10 @@ fn stack<T: Copy, U: Clone + Default>(
 ) -> Array4<U> {
     let mut out = Array4::from_elem((frames.len(), height, width, 1), U::default());
     for (i, o) in frames.iter().enumerate() {
-        out.index_axis_mut(Axis(0), i)
-            .index_axis_mut(Axis(2), 0)
-            .assign(&image(o).mapv(&f));
+        let mut slot = out.index_axis_mut(Axis(0), i);
+        Zip::from(slot.index_axis_mut(Axis(2), 0))
+            .and(image(o))
+            .for_each(|dst, &src| *dst = f(src));
     }
     out
 }

@@ -143,7 +143,7 @@ fn _drape(m: &Bound<'_, PyModule>) -> PyResult<()> {
     drape_envs::deprecation::set_warnings(false);
     m.add("DrapeError", m.py().get_type::<error::DrapeError>())?;
     m.add("IMAGE_CHANNELS", drape_envs::obs::IMAGE_CHANNELS.to_vec())?;
-    m.add("OBS_TYPES", convert::ObsType::NAMES.to_vec())?;
+    m.add("OBS_TYPES", convert::ObsType::names())?;
     m.add_class::<env::RustEnv>()?;
     m.add_class::<vector::RustVectorEnv>()?;
     m.add_function(wrap_pyfunction!(registry, m)?)?;
