@@ -5,8 +5,8 @@
 use std::path::PathBuf;
 
 use drape_agents::control::{
-    Agent, CemConfig, CfmLatent, EpisodeSeeds, MpcAgent, MpcConfig, OracleAgent, RandomAgent,
-    TrueDynamicsCem, run_episode,
+    Agent, CemConfig, CfmLatent, EpisodeSeeds, Judge, MpcAgent, MpcConfig, OracleAgent,
+    OutcomeScore, RandomAgent, TrueDynamicsCem, run_episode,
 };
 use drape_envs::{EnvConfig, make};
 
@@ -157,4 +157,92 @@ fn the_latent_oracle_never_moves_away_from_the_goal_in_its_latent() {
         assert!(reached <= now.hold_cost.unwrap() * (1.0 + 1e-4) + 1e-6);
     }
     assert!(traces.iter().any(|t| !t.stay), "it never acted: {traces:?}");
+}
+
+#[test]
+fn the_shape_score_follows_the_rope_where_no_mask_overlaps_and_never_moves_it_away() {
+    // The simulator is deterministic, so the outcome the search chose is the one it gets: each
+    // step's hold cost (the shape distance now) equals the cost planned the step before, and
+    // can only fall or stay, also on starts where the rope's mask misses the goal's (IoU 0).
+    let task = "drape/FlattenRope-v0";
+    let sim = make(task, &EnvConfig::default()).unwrap();
+    let mut agent = TrueDynamicsCem::new(sim, SMALL_CEM)
+        .unwrap()
+        .with_score(OutcomeScore::Shape)
+        .unwrap();
+    assert_eq!(agent.config()["score"], "shape");
+    let mut env = make(task, &EnvConfig::default()).unwrap();
+    let out = run_episode(
+        &mut env,
+        &mut agent,
+        EpisodeSeeds { env: 3, agent: 3 },
+        Some(4),
+    )
+    .unwrap();
+    let traces: Vec<_> = out.steps.iter().map(|s| &s.trace).collect();
+    let start = out.start_shape_distance.unwrap();
+    assert!((traces[0].hold_cost.unwrap() as f64 - start).abs() < 1e-5);
+    for (t, pair) in traces.windows(2).enumerate() {
+        let (chosen, reached) = (pair[0].cost.unwrap(), pair[1].hold_cost.unwrap());
+        assert!(
+            (chosen - reached).abs() <= 1e-5,
+            "step {t}: planned shape distance {chosen} but reached {reached}"
+        );
+        assert!(reached <= pair[0].hold_cost.unwrap() + 1e-6);
+    }
+    let end = out.final_shape_distance.unwrap();
+    eprintln!(
+        "{task} seed 3 by shape: {start:.4} → {end:.4} m, IoU {:.3} → {:.3}",
+        out.start_iou, out.final_iou
+    );
+    assert!(end < start, "the shape distance {start} → {end} must fall");
+    // an outcome score is the true-dynamics planner's: the latent oracle refuses one
+    let model = CfmLatent::load(&model_dir("rope-k8-c3")).unwrap();
+    let sim = make(task, &EnvConfig::default()).unwrap();
+    let latent = TrueDynamicsCem::latent(sim, SMALL_CEM, Box::new(model)).unwrap();
+    let err = latent
+        .with_score(OutcomeScore::Shape)
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(err.contains("latent") && err.contains("shape"), "{err}");
+}
+
+#[test]
+fn a_judge_decides_pull_or_hold_in_place_of_the_planning_model() {
+    // The planner with its critic pulls on SmoothCloth; a judge (the k = 16 model and its
+    // critic) that asks a pull to beat holding by 0.99 of IoU lets none through, and every
+    // step's decision is the judge's verdict.
+    let task = "drape/SmoothCloth-v4";
+    let plan = || {
+        let model = CfmLatent::load_with_critic(&model_dir("cloth-k8-c4")).unwrap();
+        MpcAgent::new(Box::new(model), MpcConfig::default()).unwrap()
+    };
+    let run = |agent: &mut dyn Agent| {
+        let mut env = make(task, &EnvConfig::default()).unwrap();
+        run_episode(&mut env, agent, EpisodeSeeds { env: 2, agent: 2 }, Some(3)).unwrap()
+    };
+    let alone = run(&mut plan());
+    assert!(alone.steps.iter().all(|s| s.trace.judge.is_none()));
+    assert!(
+        alone.steps.iter().any(|s| !s.trace.stay),
+        "the planner alone never pulled"
+    );
+    for margin in [0.0f32, 0.99] {
+        let judge = CfmLatent::load_with_critic(&model_dir("cloth-k16-c4")).unwrap();
+        let mut judged = plan().with_judge(Judge::new(Box::new(judge), margin).unwrap());
+        assert_eq!(judged.config()["judge"]["k"], 16);
+        let out = run(&mut judged);
+        for s in &out.steps {
+            let [hold, pull] = s.trace.judge.expect("the judge weighed every step");
+            assert_eq!(s.trace.stay, pull + margin >= hold, "{:?}", s.trace);
+            assert!((0.0..=1.0).contains(&hold) && (0.0..=1.0).contains(&pull));
+        }
+        if margin > 0.9 {
+            assert!(
+                out.steps.iter().all(|s| s.trace.stay),
+                "a pull passed a 0.99 margin"
+            );
+        }
+    }
 }

@@ -1,14 +1,15 @@
-//! The options of the latent planners (`mpc:8/zero=model/hold=1`): one table,
+//! The options of the planners (`mpc:8/zero=model/hold=1`, `true-cem/budget=64x3`): one table,
 //! [`PLANNER_OPTIONS`], of which each row is one option with its name, the form of its value,
-//! its help, an example, how its value is parsed into [`PlannerOptions`] and how it is written
-//! back. Parsing, the canonical spelling that records store, `drape bench --help` and every
-//! error message read that table, and [`PlannerOptions::apply`] sets them on a planner, so an
-//! option is added in one row and where it acts (docs/extending.md shows how).
+//! which planners take it ([`OptionSet`]), its help, an example, how its value is parsed into
+//! [`PlannerOptions`] and how it is written back. Parsing, the canonical spelling that records
+//! store, `drape bench --help` and every error message read that table, and
+//! [`PlannerOptions::apply`] sets the latent planners' on a planner, so an option is added in one
+//! row and where it acts (docs/extending.md shows how).
 
 use std::fmt;
 use std::str::FromStr;
 
-use drape_agents::control::{Aim, LatentPlanner, ZeroAction};
+use drape_agents::control::{Aim, Judge, LatentPlanner, OutcomeScore, SearchBudget, ZeroAction};
 use serde::{Deserialize, Serialize};
 
 /// What orders a latent planner's candidates (`/cost=COST`).
@@ -58,7 +59,20 @@ impl FromStr for Cost {
     }
 }
 
-/// A latent planner's settings, as its spec's options give them; every field's default is the
+/// Which planners take an option: each agent kind has one set (or none), each option names the
+/// sets it belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum OptionSet {
+    /// The latent planners (MPC, CEM, the hybrids): they search through a learned model.
+    LatentPlanner,
+    /// The privileged search through the true simulator, scored in the simulator's terms
+    /// (`true-cem`).
+    TrueCem,
+    /// The latent oracle: the same search scored in a model's latent (`latent-cem`).
+    LatentCem,
+}
+
+/// A planner's settings, as its spec's options give them; every field's default is the
 /// planner without that option (and is not written in the spec).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct PlannerOptions {
@@ -75,6 +89,13 @@ pub struct PlannerOptions {
     pub aim: Aim,
     /// What orders the candidates (`/cost=COST`).
     pub cost: Cost,
+    /// The latent size of a second shipped model that decides pull-or-hold (`/judge=K`; `None`:
+    /// the planning model decides).
+    pub judge: Option<usize>,
+    /// A simulator search's candidates and rounds (`/budget=NxR`).
+    pub budget: SearchBudget,
+    /// What a simulator search scores its outcomes by (`/score=S`).
+    pub score: OutcomeScore,
 }
 
 /// One option of the latent planners: a row of [`PLANNER_OPTIONS`].
@@ -84,6 +105,8 @@ pub struct PlannerOption {
     pub name: &'static str,
     /// The form of its value, for help and errors (`F`).
     pub value: &'static str,
+    /// The planners that take it.
+    pub sets: &'static [OptionSet],
     /// What it does, with its default, for `drape bench --help`.
     pub help: &'static str,
     /// An agent spec that uses it (`mpc:8/hold=1`).
@@ -123,6 +146,7 @@ pub const PLANNER_OPTIONS: &[PlannerOption] = &[
     PlannerOption {
         name: "zero",
         value: "MODE",
+        sets: &[OptionSet::LatentPlanner],
         help: "how the zero action (leave the object alone) is scored: exact (default: the hold \
                with the exact latent), model (the thesis: {0}^6 through the forward model) or \
                relative (every prediction as z + f(z,u) - f(z,0))",
@@ -136,6 +160,7 @@ pub const PLANNER_OPTIONS: &[PlannerOption] = &[
     PlannerOption {
         name: "hold",
         value: "F",
+        sets: &[OptionSet::LatentPlanner],
         help: "pull only when a pull's predicted cost beats the hold's by more than F median \
                one-action steps of the model (latent_scale.json; default 0); with /cost=critic \
                F is a margin in IoU (F < 1)",
@@ -153,6 +178,7 @@ pub const PLANNER_OPTIONS: &[PlannerOption] = &[
     PlannerOption {
         name: "small",
         value: "S",
+        sets: &[OptionSet::LatentPlanner],
         help: "draw a share S (0 to 1) of the candidate pulls a tenth as long, so fine \
                corrections are proposed (default 0: every pull uniform, as the thesis)",
         example: "mpc:8/small=0.3",
@@ -169,6 +195,7 @@ pub const PLANNER_OPTIONS: &[PlannerOption] = &[
     PlannerOption {
         name: "aim",
         value: "AIM",
+        sets: &[OptionSet::LatentPlanner],
         help: "the sub-goal a tracking task's planner aims at: stage (default: the one the task \
                schedules, the thesis), final (the last sub-goal from the first step) or ahead \
                (the scheduled one, or a later one once the latent is within one median \
@@ -183,6 +210,7 @@ pub const PLANNER_OPTIONS: &[PlannerOption] = &[
     PlannerOption {
         name: "cost",
         value: "COST",
+        sets: &[OptionSet::LatentPlanner],
         help: "what orders the candidates: latent (default: the squared latent distance of the \
                prediction to the goal) or critic (1 - the IoU with the goal predicted by the \
                model folder's goal critic, critic.bpk, made by drape critic)",
@@ -193,12 +221,65 @@ pub const PLANNER_OPTIONS: &[PlannerOption] = &[
         },
         print: |o| (o.cost != Cost::default()).then(|| o.cost.to_string()),
     },
+    PlannerOption {
+        name: "judge",
+        value: "K",
+        sets: &[OptionSet::LatentPlanner],
+        help: "leave pull-or-hold to the shipped model of latent size K (not one the planner plans \
+               with): the planner chooses its best pull, and model K (with its critic under \
+               /cost=critic) makes it only if it beats holding by the /hold margin, an \
+               independent estimate against the winner's curse of the best of many noisy \
+               predictions (default: the planning model decides)",
+        example: "mpc:8/cost=critic/judge=16",
+        parse: |text, o| {
+            o.judge = Some(
+                text.parse::<usize>()
+                    .ok()
+                    .filter(|k| *k > 0)
+                    .ok_or("/judge=K takes a latent size, a whole number (e.g. /judge=16)")?,
+            );
+            Ok(())
+        },
+        print: |o| o.judge.map(|k| k.to_string()),
+    },
+    PlannerOption {
+        name: "budget",
+        value: "NxR",
+        sets: &[OptionSet::TrueCem, OptionSet::LatentCem],
+        help: "simulate N candidates per round for R rounds, each round after the first around \
+               the best quarter of the one before (default 16x2)",
+        example: "true-cem/budget=64x3",
+        parse: |text, o| {
+            o.budget = parsed(text)?;
+            Ok(())
+        },
+        print: |o| (o.budget != SearchBudget::default()).then(|| o.budget.to_string()),
+    },
+    PlannerOption {
+        name: "score",
+        value: "S",
+        sets: &[OptionSet::TrueCem],
+        help: "what a simulated outcome is scored by: iou (default: the mask IoU with the \
+               goal, the task's reward), shape (the mean vertex distance to the goal, which \
+               never goes blind where masks do not overlap) or iou+shape (IoU, ties broken by \
+               the shape distance)",
+        example: "true-cem/score=iou+shape",
+        parse: |text, o| {
+            o.score = parsed(text)?;
+            Ok(())
+        },
+        print: |o| (o.score != OutcomeScore::default()).then(|| o.score.to_string()),
+    },
 ];
 
 impl PlannerOptions {
-    /// The options after a spec's name (`["hold=1", "zero=model"]`, the parts between `/`),
-    /// each at most once, checked together. The error says what was wrong and what is allowed.
-    pub fn parse<'a>(parts: impl IntoIterator<Item = &'a str>) -> Result<Self, String> {
+    /// The options after a spec's name (`["hold=1", "zero=model"]`, the parts between `/`) for
+    /// a planner that takes the options of `set`, each at most once, checked together. The
+    /// error says what was wrong and what is allowed.
+    pub fn parse<'a>(
+        parts: impl IntoIterator<Item = &'a str>,
+        set: OptionSet,
+    ) -> Result<Self, String> {
         let mut options = Self::default();
         let mut given: Vec<&str> = Vec::new();
         for part in parts {
@@ -208,10 +289,10 @@ impl PlannerOptions {
                     .find(|o| o.name == name && !given.contains(&o.name))
                     .map(|o| (o, value))
             });
-            let Some((row, value)) = row else {
+            let Some((row, value)) = row.filter(|(o, _)| o.sets.contains(&set)) else {
                 return Err(format!(
-                    "'/{part}' is not an option (each once: {})",
-                    usages().join(", ")
+                    "'/{part}' is not an option of this agent (each once: {})",
+                    usages(set).join(", ")
                 ));
             };
             (row.parse)(value, &mut options)?;
@@ -231,21 +312,27 @@ impl PlannerOptions {
         *self == Self::default()
     }
 
-    /// Sets the options on `planner`. `hold_margins` (one per model, coarse first) and `reach`
-    /// are [`hold`](Self::hold) and `/aim=ahead`'s radius resolved against the models' latent
-    /// scales, which only the caller can read.
+    /// Sets the latent planners' options on `planner`. `hold_margins` (one per model, coarse
+    /// first), `reach` and `judge` are [`hold`](Self::hold), `/aim=ahead`'s radius and
+    /// [`judge`](Self::judge) resolved against the shipped models, which only the caller can
+    /// read.
     pub fn apply<P: LatentPlanner>(
         &self,
         planner: P,
         hold_margins: Vec<f32>,
         reach: f32,
+        judge: Option<Judge>,
     ) -> drape_agents::control::Result<P> {
         planner.map_latent(|agent| {
-            agent
+            let agent = agent
                 .with_zero(self.zero)
                 .with_hold_margin(hold_margins)?
                 .with_small_pulls(self.small)?
-                .with_aim(self.aim, reach)
+                .with_aim(self.aim, reach)?;
+            Ok(match judge {
+                Some(j) => agent.with_judge(j),
+                None => agent,
+            })
         })
     }
 }
@@ -263,25 +350,13 @@ impl fmt::Display for PlannerOptions {
     }
 }
 
-/// Every option as written, in the table's order (`/zero=MODE`, `/hold=F`, …).
-pub fn usages() -> Vec<String> {
-    PLANNER_OPTIONS.iter().map(PlannerOption::usage).collect()
-}
-
-/// The options' part of `drape bench --help`: one paragraph per row of [`PLANNER_OPTIONS`].
-pub fn options_help() -> String {
-    let mut out = String::from(
-        "The latent planners take these options (they combine, each once: mpc:8/hold=1/small=0.3):\n",
-    );
-    for o in PLANNER_OPTIONS {
-        out.push_str(&format!(
-            "  {}  {}, e.g. {}\n",
-            o.usage(),
-            o.help,
-            o.example
-        ));
-    }
-    out
+/// Every option of `set` as written, in the table's order (`/zero=MODE`, `/hold=F`, …).
+pub fn usages(set: OptionSet) -> Vec<String> {
+    PLANNER_OPTIONS
+        .iter()
+        .filter(|o| o.sets.contains(&set))
+        .map(PlannerOption::usage)
+        .collect()
 }
 
 #[cfg(test)]
@@ -295,10 +370,11 @@ mod tests {
                 .example
                 .split_once('/')
                 .expect("an example has its option");
-            let options = PlannerOptions::parse(parts.split('/')).unwrap();
-            assert!(!options.is_default(), "{}", o.name);
-            assert_eq!(format!("/{parts}"), options.to_string());
-            assert!(options_help().contains(&o.usage()) && options_help().contains(o.example));
+            for &set in o.sets {
+                let options = PlannerOptions::parse(parts.split('/'), set).unwrap();
+                assert!(!options.is_default(), "{}", o.name);
+                assert_eq!(format!("/{parts}"), options.to_string());
+            }
         }
         let names: std::collections::HashSet<_> = PLANNER_OPTIONS.iter().map(|o| o.name).collect();
         assert_eq!(
@@ -310,25 +386,46 @@ mod tests {
 
     #[test]
     fn defaults_are_not_written_and_bad_options_say_what_is_allowed() {
-        let given = PlannerOptions::parse([
-            "zero=exact",
-            "hold=0",
-            "small=0",
-            "aim=stage",
-            "cost=latent",
-        ]);
+        let given = PlannerOptions::parse(
+            [
+                "zero=exact",
+                "hold=0",
+                "small=0",
+                "aim=stage",
+                "cost=latent",
+            ],
+            OptionSet::LatentPlanner,
+        );
         assert!(given.unwrap().is_default());
-        for (bad, says) in [
+        let given = PlannerOptions::parse(["budget=16x2", "score=iou"], OptionSet::TrueCem);
+        assert!(given.unwrap().is_default());
+        use OptionSet::*;
+        for (bad, set, says) in [
             (
                 vec!["greedy=1"],
-                "/zero=MODE, /hold=F, /small=S, /aim=AIM, /cost=COST",
+                LatentPlanner,
+                "/zero=MODE, /hold=F, /small=S, /aim=AIM, /cost=COST, /judge=K",
             ),
-            (vec!["hold=1", "hold=2"], "each once"),
-            (vec!["cost=iou"], "use /cost=latent or /cost=critic"),
-            (vec!["small=2"], "between 0 and 1"),
-            (vec!["cost=critic", "hold=1"], "margin in IoU"),
+            (vec!["hold=1", "hold=2"], LatentPlanner, "each once"),
+            (
+                vec!["cost=iou"],
+                LatentPlanner,
+                "use /cost=latent or /cost=critic",
+            ),
+            (vec!["small=2"], LatentPlanner, "between 0 and 1"),
+            (
+                vec!["cost=critic", "hold=1"],
+                LatentPlanner,
+                "margin in IoU",
+            ),
+            (vec!["judge=0"], LatentPlanner, "a latent size"),
+            (vec!["budget=64x3"], LatentPlanner, "/judge=K"),
+            (vec!["zero=model"], TrueCem, "/budget=NxR, /score=S"),
+            (vec!["score=shape"], LatentCem, "each once: /budget=NxR)"),
+            (vec!["budget=64"], TrueCem, "64x3"),
+            (vec!["score=chamfer"], TrueCem, "iou+shape"),
         ] {
-            let err = PlannerOptions::parse(bad.iter().copied()).unwrap_err();
+            let err = PlannerOptions::parse(bad.iter().copied(), set).unwrap_err();
             assert!(err.contains(says), "{bad:?}: {err}");
         }
     }

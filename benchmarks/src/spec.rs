@@ -8,10 +8,12 @@
 //! - `=EPS` sets a hybrid's switching threshold (`hybrid-conv=1:8,64`, the thesis's value);
 //!   without it ε comes from the coarse model's `latent_scale.json`
 //!   ([`HybridConfig::calibrated`]);
-//! - the latent planners take the options of
-//!   [`PLANNER_OPTIONS`](crate::planner_options::PLANNER_OPTIONS) (`/zero=MODE`, `/hold=F`,
-//!   `/small=S`, `/aim=AIM`, `/cost=COST`; e.g. `mpc:8/small=0.3/cost=critic`), each written
-//!   only when it is not its default, so the records of older agents keep their names.
+//! - the planners take the options of
+//!   [`PLANNER_OPTIONS`](crate::planner_options::PLANNER_OPTIONS) that name their
+//!   [`OptionSet`] (the latent planners `/zero=MODE`, `/hold=F`, `/small=S`, `/aim=AIM`,
+//!   `/cost=COST`, `/judge=K`, e.g. `mpc:8/small=0.3/cost=critic`; the simulator searches
+//!   `/budget=NxR` and, for `true-cem`, `/score=S`), each written only when it is not its
+//!   default, so the records of older agents keep their names.
 //!
 //! Adding an agent: write it in `drape-agents` (one file implementing
 //! [`Agent`]), then add its row to [`AGENTS`] with a build
@@ -22,15 +24,16 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 
 use drape_agents::control::{
-    Agent, Aim, CemAgent, CemConfig, CfmLatent, Criterion, HybridAgent, HybridConfig, LatentModel,
-    LatentPlanner, MpcAgent, MpcConfig, OracleAgent, RandomAgent, TrueDynamicsCem, ZeroAction,
+    Agent, Aim, CemAgent, CemConfig, CfmLatent, Criterion, HybridAgent, HybridConfig, Judge,
+    LatentModel, LatentPlanner, MpcAgent, MpcConfig, OracleAgent, RandomAgent, TrueDynamicsCem,
+    ZeroAction,
 };
 use drape_agents::train::{LatentScale, SCALE_FILE};
 use drape_envs::scenes::SceneKind;
 use drape_envs::{EnvConfig, EnvSpec};
 
 use crate::error::{BenchError, Result};
-use crate::planner_options::{self, Cost, PlannerOptions, options_help};
+use crate::planner_options::{self, Cost, OptionSet, PLANNER_OPTIONS, PlannerOptions};
 
 /// How many models (latent sizes) an agent's spec names.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -56,9 +59,8 @@ pub struct AgentKind {
     pub models: Models,
     /// Whether it takes `=EPS`.
     pub epsilon: bool,
-    /// Whether it is a latent planner: it takes the options of
-    /// [`PLANNER_OPTIONS`](crate::planner_options::PLANNER_OPTIONS).
-    pub planner: bool,
+    /// Which options of [`PLANNER_OPTIONS`] it takes (`None`: none).
+    pub options: Option<OptionSet>,
     /// Whether it is a reference rather than an agent under test: it sees the simulator, or
     /// replays the script that made the sub-goals, so a board lists it beside its ranking.
     pub reference: bool,
@@ -76,7 +78,7 @@ pub const AGENTS: &[AgentKind] = &[
         help: "a random pick on the object, a uniform pull (the datasets' policy)",
         models: Models::None,
         epsilon: false,
-        planner: false,
+        options: None,
         reference: false,
         applies_to: any_task,
         build: build_random,
@@ -87,7 +89,7 @@ pub const AGENTS: &[AgentKind] = &[
         help: "random-shooting latent MPC with model K (thesis Algorithm 2)",
         models: Models::One,
         epsilon: false,
-        planner: true,
+        options: Some(OptionSet::LatentPlanner),
         reference: false,
         applies_to: any_task,
         build: build_mpc,
@@ -98,7 +100,7 @@ pub const AGENTS: &[AgentKind] = &[
         help: "the cross-entropy method in model K's latent space",
         models: Models::One,
         epsilon: false,
-        planner: true,
+        options: Some(OptionSet::LatentPlanner),
         reference: false,
         applies_to: any_task,
         build: build_cem,
@@ -109,7 +111,7 @@ pub const AGENTS: &[AgentKind] = &[
         help: "the coarse-to-fine hybrid (thesis Algorithm 1), G-prox switching; ε from the coarse model's latent_scale.json unless =EPS",
         models: Models::CoarseToFine,
         epsilon: true,
-        planner: true,
+        options: Some(OptionSet::LatentPlanner),
         reference: false,
         applies_to: any_task,
         build: build_hybrid,
@@ -120,7 +122,7 @@ pub const AGENTS: &[AgentKind] = &[
         help: "the same hybrid with G-conv switching",
         models: Models::CoarseToFine,
         epsilon: true,
-        planner: true,
+        options: Some(OptionSet::LatentPlanner),
         reference: false,
         applies_to: any_task,
         build: build_hybrid,
@@ -128,10 +130,10 @@ pub const AGENTS: &[AgentKind] = &[
     AgentKind {
         name: "true-cem",
         usage: "true-cem",
-        help: "privileged upper bound: CEM over simulated outcomes, scored by IoU",
+        help: "privileged upper bound: CEM over simulated outcomes, scored by IoU (or /score=S), 16 candidates x 2 rounds (or /budget=NxR)",
         models: Models::None,
         epsilon: false,
-        planner: false,
+        options: Some(OptionSet::TrueCem),
         reference: true,
         applies_to: any_task,
         build: build_true_cem,
@@ -139,10 +141,10 @@ pub const AGENTS: &[AgentKind] = &[
     AgentKind {
         name: "latent-cem",
         usage: "latent-cem:K",
-        help: "privileged latent oracle: CEM over simulated outcomes scored in model K's latent (what a perfect forward model would give)",
+        help: "privileged latent oracle: CEM over simulated outcomes scored in model K's latent (what a perfect forward model would give), 16 candidates x 2 rounds (or /budget=NxR)",
         models: Models::One,
         epsilon: false,
-        planner: false,
+        options: Some(OptionSet::LatentCem),
         reference: true,
         applies_to: any_task,
         build: build_latent_cem,
@@ -153,7 +155,7 @@ pub const AGENTS: &[AgentKind] = &[
         help: "the keypoint oracle's state machine (ClothFold, the forward tracking task)",
         models: Models::None,
         epsilon: false,
-        planner: false,
+        options: None,
         reference: true,
         applies_to: forward_tracking_task,
         build: build_oracle,
@@ -183,31 +185,68 @@ pub struct AgentSpec {
     pub options: PlannerOptions,
 }
 
-/// Every agent spelling, for messages: `random, mpc:K, … or oracle (…/zero=…)`.
+/// Every agent spelling, for messages: `random, mpc:K, … or oracle (options: …)`.
 pub fn agent_spellings() -> String {
     let usages: Vec<&str> = AGENTS.iter().map(|a| a.usage).collect();
     let (last, rest) = usages.split_last().expect("AGENTS is not empty");
-    let planners: Vec<&str> = AGENTS
-        .iter()
-        .filter(|a| a.planner)
-        .map(|a| a.name)
+    let sets: Vec<String> = option_sets()
+        .into_iter()
+        .map(|(set, names)| {
+            format!(
+                "{} {} {}",
+                names.join(", "),
+                if names.len() > 1 { "take" } else { "takes" },
+                planner_options::usages(set).join(", ")
+            )
+        })
         .collect();
     format!(
-        "{} or {last} (the latent planners {} take {})",
+        "{} or {last} (options: {})",
         rest.join(", "),
-        planners.join(", "),
-        planner_options::usages().join(", ")
+        sets.join("; ")
     )
 }
 
-/// The agents' part of `drape bench --help`: one line per row of [`AGENTS`].
+/// Each option set of the table's options with the names of the agents that take it, in the
+/// order of [`AGENTS`].
+fn option_sets() -> Vec<(OptionSet, Vec<&'static str>)> {
+    let mut sets: Vec<(OptionSet, Vec<&'static str>)> = Vec::new();
+    for a in AGENTS {
+        let Some(set) = a.options else { continue };
+        match sets.iter_mut().find(|(s, _)| *s == set) {
+            Some((_, names)) => names.push(a.name),
+            None => sets.push((set, vec![a.name])),
+        }
+    }
+    sets
+}
+
+/// The agents' part of `drape bench --help`: one line per row of [`AGENTS`], then one per row
+/// of [`PLANNER_OPTIONS`] with the agents that take it.
 pub fn agents_help() -> String {
     let width = AGENTS.iter().map(|a| a.usage.len()).max().unwrap_or(0);
     let mut out = String::from("Agents (K picks models/<scene>-k<K>-c*):\n");
     for a in AGENTS {
         out.push_str(&format!("  {:width$}  {}\n", a.usage, a.help));
     }
-    out.push_str(&options_help());
+    out.push_str(
+        "Options follow an agent after a /, each once, and combine (mpc:8/hold=1/small=0.3, true-cem/budget=64x3/score=shape):\n",
+    );
+    let sets = option_sets();
+    for o in PLANNER_OPTIONS {
+        let takers: Vec<&str> = sets
+            .iter()
+            .filter(|(set, _)| o.sets.contains(set))
+            .flat_map(|(_, names)| names.iter().copied())
+            .collect();
+        out.push_str(&format!(
+            "  {}  [{}] {}, e.g. {}\n",
+            o.usage(),
+            takers.join(", "),
+            o.help,
+            o.example
+        ));
+    }
     out
 }
 
@@ -221,7 +260,6 @@ impl std::str::FromStr for AgentSpec {
         let mut parts = text.split('/');
         let spec_text = parts.next().unwrap_or_default();
         let parts: Vec<&str> = parts.collect();
-        let options = PlannerOptions::parse(parts.iter().copied()).map_err(|e| bad(&e))?;
         let (head, ks) = match spec_text.split_once(':') {
             Some((h, ks)) => (h, Some(ks)),
             None => (spec_text, None),
@@ -251,17 +289,11 @@ impl std::str::FromStr for AgentSpec {
         if epsilon.is_some() && !kind.epsilon {
             return Err(bad(&format!("{name} takes no =EPS")));
         }
-        if !parts.is_empty() && !kind.planner {
-            let planners: Vec<&str> = AGENTS
-                .iter()
-                .filter(|a| a.planner)
-                .map(|a| a.name)
-                .collect();
-            return Err(bad(&format!(
-                "only the latent planners ({}) take options",
-                planners.join(", ")
-            )));
-        }
+        let options = match kind.options {
+            Some(set) => PlannerOptions::parse(parts.iter().copied(), set).map_err(|e| bad(&e))?,
+            None if parts.is_empty() => PlannerOptions::default(),
+            None => return Err(bad(&format!("{name} takes no options"))),
+        };
         let ks = match (kind.models, ks) {
             (Models::None, None) => Vec::new(),
             (Models::None, Some(_)) => return Err(bad(&format!("{name} takes no models"))),
@@ -279,6 +311,11 @@ impl std::str::FromStr for AgentSpec {
                 ));
             }
         };
+        if let Some(j) = options.judge.filter(|j| ks.contains(j)) {
+            return Err(bad(&format!(
+                "/judge={j} is a model the agent plans with; a judge is another latent size, so its errors are not the ones the plan was chosen by"
+            )));
+        }
         Ok(Self {
             kind: KindRef(kind),
             ks,
@@ -331,7 +368,7 @@ impl AgentSpec {
 
     /// How a latent planner scores the zero action (`None` for the other agents).
     pub fn zero(&self) -> Option<ZeroAction> {
-        self.kind.0.planner.then_some(self.options.zero)
+        (self.kind.0.options == Some(OptionSet::LatentPlanner)).then_some(self.options.zero)
     }
 
     /// Latent sizes of the models the agent needs.
@@ -381,9 +418,33 @@ impl AgentSpec {
         task: &EnvSpec,
         context: &AgentContext,
     ) -> Result<Box<dyn Agent>> {
-        let margins = self.hold_margins(task, context)?;
         let reach = self.reach(task, context)?;
-        Ok(Box::new(self.options.apply(planner, margins, reach)?))
+        let judge = self.judge(task, context)?;
+        // with a judge the hold margin is the judge's, and the planner only chooses the pull
+        let margins = match judge {
+            Some(_) => vec![0.0; self.ks.len()],
+            None => self.hold_margins(task, context)?,
+        };
+        Ok(Box::new(
+            self.options.apply(planner, margins, reach, judge)?,
+        ))
+    }
+
+    /// The judge `/judge=K` names: model K for `task`'s scene (with its critic under
+    /// `/cost=critic`), its margin the spec's hold margin in that model's units.
+    fn judge(&self, task: &EnvSpec, context: &AgentContext) -> Result<Option<Judge>> {
+        let Some(k) = self.options.judge else {
+            return Ok(None);
+        };
+        let model = self.model(k, task, context)?;
+        let hold = self.options.hold;
+        let margin = if hold == 0.0 || self.options.cost == Cost::Critic {
+            hold
+        } else {
+            let dir = find_model(&context.models, task.task.scene, k)?;
+            hold * latent_scale(&dir, self)?.step_sq_p50 as f32
+        };
+        Ok(Some(Judge::new(model, margin)?))
     }
 
     /// The shipped model of latent size `k` for `task`'s scene.
@@ -454,12 +515,16 @@ fn build_hybrid(
     spec.with_options(HybridAgent::new(models, config)?, task, context)
 }
 
-fn build_true_cem(_: &AgentSpec, task: &EnvSpec, context: &AgentContext) -> Result<Box<dyn Agent>> {
+fn build_true_cem(
+    spec: &AgentSpec,
+    task: &EnvSpec,
+    context: &AgentContext,
+) -> Result<Box<dyn Agent>> {
     let sim = drape_oracle::make(&task.id, &context.env_config)?;
-    Ok(Box::new(TrueDynamicsCem::new(
-        sim,
-        TrueDynamicsCem::small(),
-    )?))
+    Ok(Box::new(
+        TrueDynamicsCem::new(sim, spec.options.budget.cem_config())?
+            .with_score(spec.options.score)?,
+    ))
 }
 
 fn build_latent_cem(
@@ -471,7 +536,7 @@ fn build_latent_cem(
     let model = spec.model(spec.ks[0], task, context)?;
     Ok(Box::new(TrueDynamicsCem::latent(
         sim,
-        TrueDynamicsCem::small(),
+        spec.options.budget.cem_config(),
         model,
     )?))
 }
@@ -542,6 +607,7 @@ pub fn find_model(dir: &Path, scene: SceneKind, k: usize) -> Result<PathBuf> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use serde_json::json;
 
     #[test]
     fn specs_parse_and_print_canonically() {
@@ -568,6 +634,12 @@ mod tests {
             "mpc:8/cost=critic",
             "hybrid-prox:8,16/small=0.3/cost=critic",
             "mpc:8/hold=0.02/cost=critic",
+            "mpc:8/cost=critic/judge=16",
+            "hybrid-prox:8,32/hold=0.5/judge=16",
+            "true-cem/budget=64x3",
+            "true-cem/score=iou+shape",
+            "true-cem/budget=64x3/score=shape",
+            "latent-cem:8/budget=32x3",
         ] {
             let spec: AgentSpec = text.parse().unwrap();
             assert_eq!(spec.to_string(), text);
@@ -665,6 +737,15 @@ mod tests {
             "latent-cem",
             "mpc=3:8",
             "true-cem:8",
+            "true-cem/judge=16",
+            "latent-cem:8/score=shape",
+            "mpc:8/budget=64x3",
+            "true-cem/budget=64",
+            "true-cem/budget=64x3/budget=32x3",
+            "oracle/budget=64x3",
+            "mpc:8/judge=8",
+            "hybrid-prox:8,32/judge=32",
+            "mpc:8/judge=x",
         ] {
             let err = text.parse::<AgentSpec>().unwrap_err().to_string();
             assert!(
@@ -688,6 +769,20 @@ mod tests {
             assert_eq!(spec.to_string(), example);
             assert!(help.contains(kind.usage) && help.contains(kind.help));
             assert!(agent_spellings().contains(kind.usage));
+        }
+        // every option is in the help with its example, which parses for an agent that takes it
+        for o in PLANNER_OPTIONS {
+            assert!(
+                help.contains(&o.usage()) && help.contains(o.example),
+                "{}",
+                o.name
+            );
+            let spec: AgentSpec = o.example.parse().unwrap_or_else(|e| panic!("{e}"));
+            assert!(
+                o.sets
+                    .contains(&spec.kind().options.expect("it takes options"))
+            );
+            assert!(agent_spellings().contains(&o.usage()));
         }
         let names: std::collections::HashSet<_> = AGENTS.iter().map(|a| a.name).collect();
         assert_eq!(names.len(), AGENTS.len(), "agent names are unique");
@@ -753,5 +848,50 @@ mod tests {
             "{err}"
         );
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn the_judge_budget_and_score_options_reach_the_agents_they_build() {
+        let context = AgentContext {
+            models: Path::new(env!("CARGO_MANIFEST_DIR")).join("../models"),
+            env_config: EnvConfig::default(),
+        };
+        let task = drape_envs::registry::spec("drape/SmoothCloth-v4").unwrap();
+        let config = |spec: &str| {
+            spec.parse::<AgentSpec>()
+                .unwrap()
+                .build(&task, &context)
+                .unwrap()
+                .config()
+        };
+        let judged = config("mpc:8/hold=0.02/cost=critic/judge=16");
+        assert_eq!(judged["judge"]["label"], "cloth-k16-c4+critic");
+        assert!((judged["judge"]["margin"].as_f64().unwrap() - 0.02).abs() < 1e-6);
+        // the judge holds the margin; the planner only chooses the pull
+        assert!(judged.get("hold_margin").is_none(), "{judged}");
+        let scale = LatentScale::load(&context.models.join("cloth-k16-c4"))
+            .unwrap()
+            .unwrap();
+        let latent = config("mpc:8/hold=1/judge=16");
+        let margin = latent["judge"]["margin"].as_f64().unwrap();
+        assert!(
+            (margin - scale.step_sq_p50).abs() < 1e-4 * scale.step_sq_p50,
+            "{latent}"
+        );
+        let searched = config("true-cem/budget=64x3/score=iou+shape");
+        assert_eq!(
+            (
+                &searched["cem"]["population"],
+                &searched["cem"]["iterations"],
+                &searched["score"]
+            ),
+            (&json!(64), &json!(3), &json!("iou+shape"))
+        );
+        // the default budget and score leave the config as the records have it
+        assert_eq!(
+            config("true-cem"),
+            json!({"cem": TrueDynamicsCem::small(), "privileged": true})
+        );
+        assert_eq!(config("latent-cem:8/budget=32x2")["cem"]["population"], 32);
     }
 }

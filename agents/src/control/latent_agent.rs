@@ -14,6 +14,7 @@ use serde_json::{Value, json};
 use super::agent::{Decision, EpisodeContext};
 use super::aim::Aim;
 use super::error::{AgentError, Result};
+use super::judge::Judge;
 use super::latent::LatentModel;
 use super::picks::MaskPicks;
 use super::search::{SearchConfig, search};
@@ -36,6 +37,8 @@ pub struct LatentAgent {
     reach: f32,
     /// Per model: how much lower than the hold's a pull's predicted cost must be to be made.
     hold_margin: Vec<f32>,
+    /// A second model that decides pull-or-hold in place of the planning model's comparison.
+    judge: Option<Judge>,
     episode: Option<Episode>,
 }
 
@@ -44,6 +47,8 @@ struct Episode {
     context: EpisodeContext,
     /// `goals[m][s]`: sub-goal `s` in model `m`'s latent space.
     goals: Vec<Vec<Vec<f32>>>,
+    /// The sub-goals in the judge's latent space (empty without a judge).
+    judge_goals: Vec<Vec<f32>>,
     rng: ChaCha8Rng,
     step: usize,
     /// The sub-goal the last step planned for.
@@ -80,6 +85,7 @@ impl LatentAgent {
             aim: Aim::default(),
             reach: 0.0,
             hold_margin: vec![0.0; models.len()],
+            judge: None,
             models,
             episode: None,
         })
@@ -131,6 +137,15 @@ impl LatentAgent {
         Ok(self)
     }
 
+    /// The same agent leaving pull-or-hold to `judge`: the planner still chooses the best
+    /// pull with its own models, and the judge, an independent estimate, decides whether that
+    /// pull beats holding (the double estimator against the winner's curse; see [`Judge`]).
+    /// The planner's own hold margins are then unused.
+    pub fn with_judge(mut self, judge: Judge) -> Self {
+        self.judge = Some(judge);
+        self
+    }
+
     /// The same agent drawing a share `small_pulls` (0 to 1) of its first round's candidates
     /// as small pulls ([`SearchConfig::small_pulls`]; default 0).
     pub fn with_small_pulls(mut self, small_pulls: f32) -> Result<Self> {
@@ -168,6 +183,9 @@ impl LatentAgent {
         if self.aim == Aim::Ahead {
             config["reach"] = json!(self.reach);
         }
+        if let Some(j) = &self.judge {
+            config["judge"] = json!({"label": j.model().label(), "k": j.model().latent_size(), "margin": j.margin()});
+        }
         config
     }
 
@@ -185,9 +203,14 @@ impl LatentAgent {
         if let Some(s) = &mut self.selector {
             s.reset();
         }
+        let judge_goals = match &self.judge {
+            Some(j) => j.encode_goals(&context.subgoals)?,
+            None => Vec::new(),
+        };
         self.episode = Some(Episode {
             context: context.clone(),
             goals,
+            judge_goals,
             rng: ChaCha8Rng::seed_from_u64(context.seed),
             step: 0,
             target: 0,
@@ -249,7 +272,14 @@ impl LatentAgent {
         let stay_cost = squared_distance(&z, goal);
         let hold_cost = model.cost(&z, &hold_prediction, &[ZERO_ACTION], goal)[0];
         let margin = self.hold_margin[active];
-        let no_op = picks.no_op().filter(|_| hold_cost <= best.cost + margin);
+        let verdict = match (&self.judge, picks.no_op()) {
+            (Some(j), Some(_)) => Some(j.weigh(obs, best.sequence[0], &ep.judge_goals[target])?),
+            _ => None,
+        };
+        let no_op = picks.no_op().filter(|_| match verdict {
+            Some(v) => !v.pulls,
+            None => hold_cost <= best.cost + margin,
+        });
         let (action, predicted, cost) = match no_op {
             Some(a) => (a, hold_prediction, hold_cost),
             None => {
@@ -273,6 +303,7 @@ impl LatentAgent {
             cost: Some(cost),
             hold_cost: picks.no_op().map(|_| hold_cost),
             best_cost: Some(best.cost),
+            judge: verdict.map(|v| [v.hold, v.pull]),
             predicted: Some(predicted),
             actual: None,
         };
@@ -347,7 +378,7 @@ fn ms(since: Instant) -> f64 {
 }
 
 /// A planner built on a [`LatentAgent`] (MPC, CEM, the hybrid), whose planning settings
-/// (`with_zero`, `with_hold_margin`, `with_small_pulls`, `with_aim`) are its latent agent's:
+/// (`with_zero`, `with_hold_margin`, `with_small_pulls`, `with_aim`, `with_judge`) are its latent agent's:
 /// code that sets them for every such planner at once goes through [`map_latent`](Self::map_latent).
 pub trait LatentPlanner: Sized {
     /// The same planner with its latent agent replaced by `f` of it.
@@ -389,6 +420,12 @@ macro_rules! delegate_latent_agent {
             /// [`LatentAgent::with_hold_margin`](crate::control::LatentAgent::with_hold_margin)).
             pub fn with_hold_margin(self, margins: Vec<f32>) -> $crate::control::Result<Self> {
                 Ok(Self(self.0.with_hold_margin(margins)?))
+            }
+
+            /// The same agent leaving pull-or-hold to `judge` (see
+            /// [`LatentAgent::with_judge`](crate::control::LatentAgent::with_judge)).
+            pub fn with_judge(self, judge: $crate::control::Judge) -> Self {
+                Self(self.0.with_judge(judge))
             }
 
             /// The same agent with a share of small candidate pulls (see

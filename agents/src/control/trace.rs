@@ -35,6 +35,10 @@ pub struct StepTrace {
     /// Planning cost of the best candidate pull (whether or not it was chosen).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub best_cost: Option<f32>,
+    /// The judge's costs of holding and of the chosen pull, `[hold, pull]` (planners with a
+    /// [`Judge`](super::Judge) only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub judge: Option<[f32; 2]>,
     /// Predicted next latent ẑ' = f(z, u) of the active model.
     pub predicted: Option<Vec<f32>>,
     /// The next observation's latent in the same model, filled in once it is seen.

@@ -3,10 +3,12 @@
 //! SoftGym's benchmark). It gives an upper bound for learned models, and cannot run on a real
 //! robot.
 //!
-//! Two scores: −IoU of the outcome's mask to the sub-goal's (`true-cem`), or the outcome's
-//! squared distance to the sub-goal in a model's latent space, ‖g(o′) − z_g‖² (`latent-cem:K`,
-//! the *latent oracle*): the planner a perfect forward model would make with that encoder, so
-//! the gap between it and `mpc:K` is what the forward model loses.
+//! Two kinds of score: the outcome against the sub-goal in the simulator's own terms
+//! ([`OutcomeScore`]: −IoU of the masks by default, `true-cem`), or the outcome's squared
+//! distance to the sub-goal in a model's latent space, ‖g(o′) − z_g‖² (`latent-cem:K`, the
+//! *latent oracle*): the planner a perfect forward model would make with that encoder, so the
+//! gap between it and `mpc:K` is what the forward model loses. How many candidates it simulates
+//! is a [`SearchBudget`](super::SearchBudget).
 
 use drape_envs::metrics::iou;
 use drape_envs::{EnvState, Observation, PickPull, SimEnv, StatefulEnv};
@@ -20,13 +22,14 @@ use super::error::{AgentError, Result};
 use super::latent::LatentModel;
 use super::picks::MaskPicks;
 use super::search::search;
+use super::sim_search::{OutcomeScore, SearchBudget};
 use super::trace::{PlanTiming, StepTrace};
 use crate::model::squared_distance;
 
 /// What the simulated outcome of a candidate is scored by.
 enum Score {
-    /// −IoU of the outcome's mask to the sub-goal's.
-    Iou,
+    /// The outcome against the sub-goal in the simulator's terms.
+    Outcome(OutcomeScore),
     /// ‖g(o′) − z_g‖² in `model`'s latent space.
     Latent {
         model: Box<dyn LatentModel>,
@@ -56,7 +59,7 @@ impl TrueDynamicsCem {
         Ok(Self {
             sim,
             config,
-            score: Score::Iou,
+            score: Score::Outcome(OutcomeScore::Iou),
             state: None,
             context: None,
             rng: ChaCha8Rng::seed_from_u64(0),
@@ -75,28 +78,40 @@ impl TrueDynamicsCem {
         Ok(agent)
     }
 
-    /// Settings used for small budgets: 16 candidates × 2 rounds, 4 elites, one action.
-    pub fn small() -> CemConfig {
-        CemConfig {
-            population: 16,
-            elites: 4,
-            iterations: 2,
-            horizon: 1,
+    /// The same planner scoring outcomes by `score` (default [`OutcomeScore::Iou`]); the
+    /// latent oracle scores in its model's latent and takes none.
+    pub fn with_score(mut self, score: OutcomeScore) -> Result<Self> {
+        if let Score::Latent { model, .. } = &self.score {
+            return Err(AgentError::Config(format!(
+                "the latent oracle scores outcomes in {}'s latent; an outcome score ({score}) is for the true-dynamics planner",
+                model.label()
+            )));
         }
+        self.score = Score::Outcome(score);
+        Ok(self)
+    }
+
+    /// The default budget's settings: 16 candidates × 2 rounds, 4 elites, one action
+    /// ([`SearchBudget::default`]).
+    pub fn small() -> CemConfig {
+        SearchBudget::default().cem_config()
     }
 }
 
 impl Agent for TrueDynamicsCem {
     fn name(&self) -> String {
         match &self.score {
-            Score::Iou => "true-dynamics-cem".into(),
+            Score::Outcome(_) => "true-dynamics-cem".into(),
             Score::Latent { model, .. } => format!("latent-cem-k{}", model.latent_size()),
         }
     }
 
     fn config(&self) -> Value {
         match &self.score {
-            Score::Iou => json!({"cem": self.config, "privileged": true}),
+            Score::Outcome(OutcomeScore::Iou) => json!({"cem": self.config, "privileged": true}),
+            Score::Outcome(score) => {
+                json!({"cem": self.config, "privileged": true, "score": score})
+            }
             Score::Latent { model, .. } => json!({
                 "cem": self.config,
                 "privileged": true,
@@ -164,18 +179,29 @@ impl Agent for TrueDynamicsCem {
                     }
                 }
                 let last = last.expect("a sequence has at least one action");
-                costs.push(-last.reward as f32);
+                if let Score::Outcome(s) = score {
+                    costs.push(s.cost(last.reward, shape_of(&last.info)?));
+                }
                 outcomes.push(last.obs);
             }
             match score {
-                Score::Iou => Ok(costs),
+                Score::Outcome(_) => Ok(costs),
                 Score::Latent { model, goals } => {
                     latent_costs(model.as_ref(), &outcomes, &goals[stage])
                 }
             }
         })?;
         let stay_cost = match &self.score {
-            Score::Iou => -iou(&obs.mask, &goal.mask) as f32,
+            Score::Outcome(OutcomeScore::Iou) => -iou(&obs.mask, &goal.mask) as f32,
+            // the shape distance needs the vertices: simulate the hold
+            Score::Outcome(s) => match picks.no_op() {
+                Some(hold) => {
+                    sim.set_state(state)?;
+                    let step = sim.step(&hold)?;
+                    s.cost(step.reward, shape_of(&step.info)?)
+                }
+                None => f32::INFINITY,
+            },
             Score::Latent { model, goals } => {
                 latent_costs(model.as_ref(), std::slice::from_ref(obs), &goals[stage])?[0]
             }
@@ -208,6 +234,17 @@ impl Agent for TrueDynamicsCem {
             timing,
         })
     }
+}
+
+/// The shape distance to the active sub-goal that a step's info carries.
+fn shape_of(info: &drape_envs::Info) -> Result<f64> {
+    info.get("shape_distance")
+        .and_then(serde_json::Value::as_f64)
+        .ok_or_else(|| {
+            AgentError::Config(
+                "the simulator's step info has no shape_distance; score by iou instead".into(),
+            )
+        })
 }
 
 /// ‖g(o) − z_g‖² of each observation in `model`'s latent space, encoded as one batch.
