@@ -9,7 +9,7 @@
 //!   without it ε comes from the coarse model's `latent_scale.json`
 //!   ([`HybridConfig::calibrated`]);
 //! - the planners take the options of
-//!   [`PLANNER_OPTIONS`](crate::planner_options::PLANNER_OPTIONS) that name their
+//!   [`PLANNER_OPTIONS`] that name their
 //!   [`OptionSet`] (the latent planners `/zero=MODE`, `/hold=F`, `/small=S`, `/aim=AIM`,
 //!   `/cost=COST`, `/judge=K`, e.g. `mpc:8/small=0.3/cost=critic`; the simulator searches
 //!   `/budget=NxR` and, for `true-cem`, `/score=S`), each written only when it is not its
