@@ -52,6 +52,40 @@ pub fn is_reference(spelling: &str) -> bool {
         .is_ok_and(|s| s.kind().reference)
 }
 
+/// The task's ceiling: of the true-dynamics planners on it (CEM through the true simulator,
+/// scored in the simulator's own terms), the one with the largest mean gain, if it gained.
+pub(super) fn ceiling(entries: &[super::Entry]) -> Option<&super::Entry> {
+    entries
+        .iter()
+        .filter(|e| {
+            e.gain.mean > 0.0
+                && e.agent
+                    .parse::<crate::spec::AgentSpec>()
+                    .is_ok_and(|s| s.kind().name == "true-cem")
+        })
+        .max_by(|a, b| a.gain.mean.total_cmp(&b.gain.mean))
+}
+
+/// The line under a task's table that gives each ranked agent's mean gain as a share of the
+/// ceiling's (empty without a ceiling).
+fn ceiling_shares(entries: &[super::Entry]) -> String {
+    let Some(top) = ceiling(entries) else {
+        return String::new();
+    };
+    let shares: Vec<String> = in_board_order(entries)
+        .into_iter()
+        .filter(|(_, rank)| rank.is_some())
+        .map(|(e, _)| format!("{} {:.0} %", e.agent, 100.0 * e.gain.mean / top.gain.mean))
+        .collect();
+    format!(
+        "Share of the ceiling's gain (mean gain over the ceiling's, `{}` †: {:+.3} over {} trials): {}.\n\n",
+        top.agent,
+        top.gain.mean,
+        top.gain.n,
+        shares.join(", ")
+    )
+}
+
 /// Each entry's rank among the entries that are not references (`None` for a reference), in
 /// the entries' order.
 fn ranks(entries: &[super::Entry]) -> Vec<Option<usize>> {
@@ -111,6 +145,7 @@ pub fn to_markdown(board: &Leaderboard) -> String {
             );
         }
         let _ = writeln!(md);
+        md.push_str(&ceiling_shares(&t.entries));
     }
     md.push_str(&super::stages::to_markdown(board));
     if !board.sim_vs_real.is_empty() {
@@ -248,6 +283,34 @@ pub fn to_csv(board: &Leaderboard) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_task_with_a_ceiling_gives_each_ranked_agents_gain_as_its_share() {
+        use crate::leaderboard::tests::record;
+        let mut records = Vec::new();
+        for trial in 0..4 {
+            for (agent, end) in [
+                ("true-cem/budget=64x3", 0.9),
+                ("true-cem", 0.7),
+                ("mpc:8", 0.6),
+                ("random", 0.4),
+            ] {
+                let mut r = record(agent, trial, 0.5, end, None);
+                r.privileged = agent.starts_with("true-cem");
+                records.push(r);
+            }
+        }
+        let board = crate::leaderboard::rank(&records, 0);
+        let md = to_markdown(&board);
+        assert!(
+            md.contains("Share of the ceiling's gain (mean gain over the ceiling's, `true-cem/budget=64x3` †: +0.400 over 4 trials): mpc:8 25 %, random -25 %."),
+            "{md}"
+        );
+        // no ceiling, no line
+        records.retain(|r| !r.agent.starts_with("true-cem"));
+        let md = to_markdown(&crate::leaderboard::rank(&records, 0));
+        assert!(!md.contains("Share of the ceiling"), "{md}");
+    }
 
     #[test]
     fn the_oracle_and_the_privileged_planners_are_references_and_the_rest_are_ranked() {
