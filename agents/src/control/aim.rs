@@ -8,12 +8,9 @@
 //! ([`Aim::Ahead`], so a stage whose sub-goal the cloth already matches is not spent on it).
 //! Short-horizon tasks have one goal, where all three are the same.
 
-use std::fmt;
-use std::str::FromStr;
-
 use serde::{Deserialize, Serialize};
 
-use super::error::AgentError;
+use super::choice::named_choice;
 
 /// Which sub-goal the planner aims at (see the module docs).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -68,23 +65,11 @@ impl Aim {
     }
 }
 
-impl fmt::Display for Aim {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl FromStr for Aim {
-    type Err = AgentError;
-
-    fn from_str(text: &str) -> Result<Self, AgentError> {
-        Self::ALL.into_iter().find(|a| a.name() == text).ok_or_else(|| {
-            AgentError::Config(format!(
-                "aim '{text}' is unknown; use stage (the sub-goal the task schedules, the thesis), final (the last sub-goal at every step) or ahead (the scheduled one, or a later one once it is reached)"
-            ))
-        })
-    }
-}
+named_choice!(
+    Aim,
+    "aim",
+    "stage (the sub-goal the task schedules, the thesis), final (the last sub-goal at every step) or ahead (the scheduled one, or a later one once it is reached)"
+);
 
 #[cfg(test)]
 mod tests {

@@ -26,6 +26,7 @@
 mod agent;
 mod aim;
 mod cem;
+mod choice;
 mod episode;
 mod error;
 mod hybrid;

@@ -14,6 +14,7 @@ use std::str::FromStr;
 use serde::{Deserialize, Serialize};
 
 use super::cem::CemConfig;
+use super::choice::named_choice;
 use super::error::AgentError;
 
 /// Candidates per round and rounds of a simulator search: `NxR` in a spec (`64x3`).
@@ -139,23 +140,11 @@ impl OutcomeScore {
     }
 }
 
-impl fmt::Display for OutcomeScore {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl FromStr for OutcomeScore {
-    type Err = AgentError;
-
-    fn from_str(text: &str) -> Result<Self, AgentError> {
-        Self::ALL.into_iter().find(|s| s.name() == text).ok_or_else(|| {
-            AgentError::Config(format!(
-                "outcome score '{text}' is unknown; use iou (the mask IoU with the goal), shape (the mean vertex distance to it) or iou+shape (IoU, ties broken by the shape distance)"
-            ))
-        })
-    }
-}
+named_choice!(
+    OutcomeScore,
+    "outcome score",
+    "iou (the mask IoU with the goal), shape (the mean vertex distance to it) or iou+shape (IoU, ties broken by the shape distance)"
+);
 
 #[cfg(test)]
 mod tests {

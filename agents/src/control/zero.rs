@@ -7,12 +7,9 @@
 //! model gives the hold an advantage of that error (measured on the shipped cloth models: the
 //! planners then hold in 80–99 % of steps).
 
-use std::fmt;
-use std::str::FromStr;
-
 use serde::{Deserialize, Serialize};
 
-use super::error::AgentError;
+use super::choice::named_choice;
 
 /// How the zero action is scored (see the module docs).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -45,23 +42,11 @@ impl ZeroAction {
     }
 }
 
-impl fmt::Display for ZeroAction {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl FromStr for ZeroAction {
-    type Err = AgentError;
-
-    fn from_str(text: &str) -> Result<Self, AgentError> {
-        Self::ALL.into_iter().find(|z| z.name() == text).ok_or_else(|| {
-            AgentError::Config(format!(
-                "zero-action scoring '{text}' is unknown; use exact (the hold scored with the exact latent), model (the thesis: {{0}}⁶ through the forward model) or relative (z + f(z, u) − f(z, 0))"
-            ))
-        })
-    }
-}
+named_choice!(
+    ZeroAction,
+    "zero-action scoring",
+    "exact (the hold scored with the exact latent), model (the thesis: {0}⁶ through the forward model) or relative (z + f(z, u) − f(z, 0))"
+);
 
 #[cfg(test)]
 mod tests {
