@@ -770,6 +770,17 @@ mod tests {
             assert!(help.contains(kind.usage) && help.contains(kind.help));
             assert!(agent_spellings().contains(kind.usage));
         }
+        // the default budget the help names is the one the simulator searches use
+        let budget = drape_agents::control::SearchBudget::default();
+        let (n, r) = (budget.candidates, budget.rounds);
+        assert!(help.contains(&format!("(default {budget})")), "{help}");
+        for kind in AGENTS.iter().filter(|a| a.name.ends_with("-cem")) {
+            assert!(
+                kind.help.contains(&format!("{n} candidates x {r} rounds")),
+                "{}",
+                kind.help
+            );
+        }
         // every option is in the help with its example, which parses for an agent that takes it
         for o in PLANNER_OPTIONS {
             assert!(

@@ -34,9 +34,9 @@ pub struct Verdict {
 }
 
 impl Judge {
-    /// A judge planning-cost-ing with `model` ([`LatentModel::cost`]: the latent distance, or 1 −
-    /// its critic's IoU), which lets a pull through only when its cost beats the hold's by more
-    /// than `margin` (in the model's cost units).
+    /// A judge that values pulls by `model`'s planning cost ([`LatentModel::cost`]: the latent
+    /// distance, or 1 − its critic's IoU) and lets one through only when its cost beats the
+    /// hold's by more than `margin` (in the model's cost units).
     pub fn new(model: Box<dyn LatentModel>, margin: f32) -> Result<Self> {
         if !(margin.is_finite() && margin >= 0.0) {
             return Err(AgentError::Config(format!(

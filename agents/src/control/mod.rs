@@ -55,7 +55,7 @@ pub use episode::{
 };
 pub use error::{AgentError, Result};
 pub use hybrid::{HybridAgent, HybridConfig};
-pub use judge::Judge;
+pub use judge::{Judge, Verdict};
 pub use latent::{CfmLatent, LatentModel};
 pub use latent_agent::{LatentAgent, LatentPlanner};
 pub use mpc::{MpcAgent, MpcConfig};

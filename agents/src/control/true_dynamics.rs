@@ -180,7 +180,7 @@ impl Agent for TrueDynamicsCem {
                 }
                 let last = last.expect("a sequence has at least one action");
                 if let Score::Outcome(s) = score {
-                    costs.push(s.cost(last.reward, shape_of(&last.info)?));
+                    costs.push(outcome_cost(*s, &last)?);
                 }
                 outcomes.push(last.obs);
             }
@@ -197,8 +197,7 @@ impl Agent for TrueDynamicsCem {
             Score::Outcome(s) => match picks.no_op() {
                 Some(hold) => {
                     sim.set_state(state)?;
-                    let step = sim.step(&hold)?;
-                    s.cost(step.reward, shape_of(&step.info)?)
+                    outcome_cost(*s, &sim.step(&hold)?)?
                 }
                 None => f32::INFINITY,
             },
@@ -236,15 +235,22 @@ impl Agent for TrueDynamicsCem {
     }
 }
 
-/// The shape distance to the active sub-goal that a step's info carries.
-fn shape_of(info: &drape_envs::Info) -> Result<f64> {
-    info.get("shape_distance")
+/// A simulated step's cost under `score`: its reward is the IoU with the active sub-goal, its
+/// info the shape distance to it (read only by the scores that use it).
+fn outcome_cost(score: OutcomeScore, step: &drape_envs::Step<Observation>) -> Result<f32> {
+    if score == OutcomeScore::Iou {
+        return Ok(score.cost(step.reward, 0.0));
+    }
+    let shape = step
+        .info
+        .get("shape_distance")
         .and_then(serde_json::Value::as_f64)
         .ok_or_else(|| {
             AgentError::Config(
                 "the simulator's step info has no shape_distance; score by iou instead".into(),
             )
-        })
+        })?;
+    Ok(score.cost(step.reward, shape))
 }
 
 /// ‖g(o) − z_g‖² of each observation in `model`'s latent space, encoded as one batch.
