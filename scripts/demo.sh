@@ -8,6 +8,6 @@
 # run; DRAPE_TRIALS and DRAPE_WORKERS change the size.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-bash scripts/setup.sh
+bash scripts/setup.sh --bench-only
 cargo run --release --quiet --no-default-features --bin drape -- bench --suite quick --split test --trials "${DRAPE_TRIALS:-20}" --workers "${DRAPE_WORKERS:-2}" --out out/quick-test
 cargo run --release --quiet --no-default-features --bin drape -- leaderboard out/quick-test --against mpc:8 --out out/quick-test/leaderboard

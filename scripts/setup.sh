@@ -11,6 +11,12 @@
 #     package (python/) built with maturin and installed into .venv, rebuilt only when its
 #     sources (or those of the crates it wraps) changed.
 #
+# The main job (scripts/demo.sh) needs less:
+#   --bench-only  only what `drape bench` and `drape leaderboard` need: the venv with the MuJoCo
+#               wheel and the loader registration; no OpenCV, clang, Chromium, rosbags or Python
+#               package (the real-robot crate, the tests and the Python side need those: run
+#               this again without the option before `bash scripts/test.sh`)
+#
 # Optional CPU training backends (see docs/performance.md; measured side by side in
 #   docs/experiments/2026-12-17-training-backends.md):
 #   --torch     the `torch` 2.9.0 wheel (the libtorch that burn's `tch` backend links against,
@@ -37,6 +43,7 @@ WITH_OPENBLAS=0
 WITH_SLURM=0
 WITH_RL=0
 WITH_RAY=0
+BENCH_ONLY=0
 for arg in "$@"; do
   case "$arg" in
     --torch) WITH_TORCH=1 ;;
@@ -44,8 +51,9 @@ for arg in "$@"; do
     --slurm) WITH_SLURM=1 ;;
     --rl) WITH_RL=1 ;;
     --ray) WITH_RAY=1 ;;
+    --bench-only) BENCH_ONLY=1 ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
-    *) echo "[setup] unknown option '$arg'; allowed: --torch, --openblas, --rl, --ray, --slurm, --help" >&2; exit 2 ;;
+    *) echo "[setup] unknown option '$arg'; allowed: --bench-only, --torch, --openblas, --rl, --ray, --slurm, --help" >&2; exit 2 ;;
   esac
 done
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -61,14 +69,16 @@ if ! command -v cargo >/dev/null 2>&1; then
   exit 1
 fi
 # OpenCV 4 (with the contrib aruco module) and libclang, which the opencv crate's bindings need
-if ! pkg-config --exists opencv4 2>/dev/null || ! command -v clang >/dev/null 2>&1 \
+if [ "$BENCH_ONLY" = 1 ]; then
+  : # the CLI without the real-robot crate links neither OpenCV nor libclang
+elif ! pkg-config --exists opencv4 2>/dev/null || ! command -v clang >/dev/null 2>&1 \
   || ! ls /usr/lib/llvm-*/lib/libclang*.so* >/dev/null 2>&1; then
   say "installing OpenCV and clang (Debian: libopencv-dev clang libclang-dev)"
   $SUDO apt-get update -q
   $SUDO apt-get install -y -q --no-install-recommends libopencv-dev clang libclang-dev pkg-config
 fi
 # Chromium: the tests open the leaderboard page in a real headless browser
-if ! command -v chromium >/dev/null 2>&1; then
+if [ "$BENCH_ONLY" = 0 ] && ! command -v chromium >/dev/null 2>&1; then
   say "installing Chromium for the page tests (Debian: chromium)"
   $SUDO apt-get update -q
   $SUDO apt-get install -y -q --no-install-recommends chromium
@@ -100,7 +110,7 @@ if ! .venv/bin/python -c "import mujoco, sys; sys.exit(mujoco.__version__ != '$M
 fi
 # rosbags: the bag tests cross-check drape's ROS 2 bags with an independent reader
 ROSBAGS_VERSION=0.11.9
-if ! .venv/bin/python -c "import importlib.metadata as m, sys; sys.exit(m.version('rosbags') != '$ROSBAGS_VERSION')" >/dev/null 2>&1; then
+if [ "$BENCH_ONLY" = 0 ] && ! .venv/bin/python -c "import importlib.metadata as m, sys; sys.exit(m.version('rosbags') != '$ROSBAGS_VERSION')" >/dev/null 2>&1; then
   say "installing rosbags==$ROSBAGS_VERSION into .venv"
   .venv/bin/pip install -q --disable-pip-version-check "rosbags==$ROSBAGS_VERSION"
 fi
@@ -116,6 +126,10 @@ if [ "$(cat "$CONF" 2>/dev/null)" != "$ROOT/.venv/mujoco-lib" ]; then
   echo "$ROOT/.venv/mujoco-lib" | $SUDO tee "$CONF" >/dev/null
 fi
 $SUDO ldconfig
+if [ "$BENCH_ONLY" = 1 ]; then
+  say "ready for the benchmark: MuJoCo $MUJOCO_VERSION at $LIB (run without --bench-only for the tests and the Python side)"
+  exit 0
+fi
 
 PY_PINS=(gymnasium==1.4.0 maturin==1.16.0 pytest==9.2.0)
 if ! .venv/bin/python -c 'import importlib.metadata as m, sys
