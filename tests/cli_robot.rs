@@ -42,13 +42,11 @@ fn drape() -> Command {
     Command::new(env!("CARGO_BIN_EXE_drape"))
 }
 
-/// The tests of this file run one at a time: each runs a cell and an agent process, two busy
-/// processes on a 2-core machine. (Their old failures, "no answer to the scene reset ... within
-/// 40 s", were not slow discovery but a signal that ended the agent's DDS event loop: see
-/// `sim2real/tests/ros_loopback.rs`.)
-static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
-
-/// A DDS domain per test.
+/// A DDS domain per test. The tests of this file run at once (a cell and an agent process each:
+/// four busy processes on a 2-core machine); full-size frames keep crossing under that load
+/// (`sim2real/tests/dds_load.rs`), and the old failures ("no answer to the scene reset ...
+/// within 40 s") were a signal that ended the agent's DDS event loop
+/// (`sim2real/tests/ros_loopback.rs`).
 fn domain(offset: u32) -> String {
     (std::process::id() % 100 * 2 + 15 + offset).to_string()
 }
@@ -112,7 +110,6 @@ fn robot_run(config: &Path, domain: &str, agents: &str, trials: &str, out: &Path
 
 #[test]
 fn mpc_on_the_simulated_cell_matches_the_simulator_and_ranks_next_to_it() {
-    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let config_path = root().join("sim2real/config/sim.toml");
     let config = RealConfig::from_toml(&std::fs::read_to_string(&config_path).unwrap()).unwrap();
     let d = domain(0);
@@ -302,7 +299,6 @@ fn bags_read_back(out: &Path, config: &RealConfig) -> usize {
 
 #[test]
 fn ctrl_c_stops_between_actions_and_a_dead_cell_is_a_timeout_naming_its_topic() {
-    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     // the simulated cell with short time limits, so a dead cell is noticed in seconds
     let text = std::fs::read_to_string(root().join("sim2real/config/sim.toml"))
         .unwrap()

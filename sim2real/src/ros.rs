@@ -22,6 +22,10 @@ use ros2_client::{
 use crate::error::{RealError, Result};
 use crate::msgs::RosMessage;
 
+/// The largest DDS domain (ROS_DOMAIN_ID) a link takes: RTPS maps domain `d` to UDP ports from
+/// 7400 + 250·d, and above 232 they pass 65535.
+pub const MAX_DOMAIN_ID: u16 = 232;
+
 /// How to join the ROS 2 graph.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct LinkOptions {
@@ -181,8 +185,16 @@ impl Drop for SignalsBlocked {
 }
 
 impl RosLink {
-    /// Creates the participant and the node; their threads take no signals.
+    /// Creates the participant and the node; their threads take no signals. A domain above
+    /// [`MAX_DOMAIN_ID`] is a [`RealError::Config`].
     pub fn new(opts: &LinkOptions) -> Result<Self> {
+        if opts.domain_id > MAX_DOMAIN_ID {
+            return Err(RealError::Config(format!(
+                "ROS_DOMAIN_ID {} is out of range: DDS maps domains 0-{MAX_DOMAIN_ID} to UDP \
+                 ports (ROS 2 recommends 0-101 on Linux); use the domain the cell uses",
+                opts.domain_id
+            )));
+        }
         let _quiet = SignalsBlocked::new();
         let mut builder = DomainParticipantBuilder::new(opts.domain_id);
         if opts.loopback_only {

@@ -5,7 +5,7 @@ use std::time::{Duration, Instant};
 
 use drape_sim2real::RealError;
 use drape_sim2real::msgs::{Header, Image, PoseStamped, Time};
-use drape_sim2real::ros::{LinkOptions, RosLink, publish, stream_qos, wait_next};
+use drape_sim2real::ros::{LinkOptions, MAX_DOMAIN_ID, RosLink, publish, stream_qos, wait_next};
 
 fn link(name: &str, domain_id: u16) -> RosLink {
     RosLink::new(&LinkOptions {
@@ -163,4 +163,22 @@ fn bad_topic_and_node_names_are_config_errors() {
         panic!("a topic name with a space was accepted");
     };
     assert!(e.to_string().contains("colour image"), "{e}");
+}
+
+#[test]
+fn a_domain_without_ports_is_refused_naming_the_range() {
+    let options = |domain_id| LinkOptions {
+        domain_id,
+        loopback_only: true,
+        node_name: "test_domain".into(),
+    };
+    let Err(err) = RosLink::new(&options(MAX_DOMAIN_ID + 1)) else {
+        panic!("domain {} was accepted", MAX_DOMAIN_ID + 1)
+    };
+    let text = err.to_string();
+    assert!(
+        matches!(err, RealError::Config(_)) && text.contains("233") && text.contains("0-232"),
+        "{text}"
+    );
+    assert!(RosLink::new(&options(MAX_DOMAIN_ID)).is_ok());
 }

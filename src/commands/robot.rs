@@ -45,7 +45,7 @@ pub struct CellArgs {
     #[arg(long)]
     pub cell_name: Option<String>,
     /// ROS_DOMAIN_ID of the cell.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, value_parser = super::sim_robot::domain_id())]
     pub domain_id: u16,
     /// Keep the DDS traffic on 127.0.0.1 (a simulated cell on this machine). A real cell is on
     /// the network: pass --loopback false.

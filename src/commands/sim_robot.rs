@@ -8,8 +8,14 @@ use std::time::Duration;
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
 use drape_sim2real::config::RealConfig;
-use drape_sim2real::ros::LinkOptions;
+use drape_sim2real::ros::{LinkOptions, MAX_DOMAIN_ID};
 use drape_sim2real::sim_robot::{SimRobot, SimRobotOptions};
+
+/// The `--domain-id` parser of the robot commands: a ROS_DOMAIN_ID from 0 to
+/// [`MAX_DOMAIN_ID`], so a domain DDS cannot map to ports is refused with the range.
+pub(crate) fn domain_id() -> clap::builder::RangedI64ValueParser<u16> {
+    clap::value_parser!(u16).range(0..=i64::from(MAX_DOMAIN_ID))
+}
 
 /// The simulated object.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -37,7 +43,7 @@ pub struct SimRobotArgs {
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
     /// ROS_DOMAIN_ID (the DDS traffic stays on 127.0.0.1).
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, value_parser = domain_id())]
     pub domain_id: u16,
     /// Native image width (pixels).
     #[arg(long, default_value_t = 640)]

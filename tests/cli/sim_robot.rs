@@ -39,3 +39,20 @@ fn sim_robot_serves_for_the_given_seconds_then_stops() {
         "{err}"
     );
 }
+
+#[test]
+fn a_domain_without_ports_is_refused_with_the_range_by_both_robot_commands() {
+    for command in [
+        &["sim-robot", "--scene", "cloth", "--seconds", "1"][..],
+        &["robot", "run", "--cell", "sim2real/config/sim.toml"],
+    ] {
+        let out = drape()
+            .args(command)
+            .args(["--domain-id", "233"])
+            .output()
+            .unwrap();
+        assert!(!out.status.success(), "{command:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("233 is not in 0..=232"), "{command:?}: {err}");
+    }
+}
