@@ -13,7 +13,10 @@ use std::time::{Duration, Instant};
 
 use drape_sim2real::contract;
 use drape_sim2real::msgs::{Header, Image, Time};
-use drape_sim2real::ros::{LinkOptions, RosLink, drain, publish};
+use drape_sim2real::ros::{RosLink, drain, publish};
+
+mod loopback;
+use loopback::{domain, link};
 
 const WIDTH: u32 = 640;
 const HEIGHT: u32 = 480;
@@ -24,20 +27,6 @@ const PHASE: Duration = Duration::from_secs(6);
 /// The longest a stream under load may go without a complete pair: the env's image timeout is
 /// 10 s, and the cell publishes a pair every 0.5 s when idle.
 const LONGEST_GAP: Duration = Duration::from_secs(2);
-
-fn link(name: &str, domain_id: u16) -> RosLink {
-    RosLink::new(&LinkOptions {
-        domain_id,
-        loopback_only: true,
-        node_name: name.into(),
-    })
-    .unwrap()
-}
-
-/// A per-process domain within DDS's 0–232.
-fn domain() -> u16 {
-    (std::process::id() % 100) as u16 + 120
-}
 
 fn frame(stamp: Time, encoding: &str, bytes_per_pixel: u32, fill: u8) -> Image {
     Image {
@@ -213,7 +202,7 @@ fn cores() -> usize {
 
 #[test]
 fn full_size_frames_keep_arriving_while_every_core_is_busy() {
-    let mut stream = Stream::open(domain(), "one");
+    let mut stream = Stream::open(domain() + 5, "one");
     stream.connect();
     let idle = stream.stream();
     let loaded = {

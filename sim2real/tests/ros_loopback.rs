@@ -7,19 +7,8 @@ use drape_sim2real::RealError;
 use drape_sim2real::msgs::{Header, Image, PoseStamped, Time};
 use drape_sim2real::ros::{LinkOptions, MAX_DOMAIN_ID, RosLink, publish, stream_qos, wait_next};
 
-fn link(name: &str, domain_id: u16) -> RosLink {
-    RosLink::new(&LinkOptions {
-        domain_id,
-        loopback_only: true,
-        node_name: name.into(),
-    })
-    .unwrap()
-}
-
-/// A per-process domain, so parallel test runs do not hear each other.
-fn domain() -> u16 {
-    (std::process::id() % 200) as u16 + 10
-}
+mod loopback;
+use loopback::{domain, link};
 
 fn image(stamp: f64) -> Image {
     Image {
