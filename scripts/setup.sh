@@ -14,8 +14,8 @@
 # The main job (scripts/demo.sh) needs less:
 #   --bench-only  only what `drape bench` and `drape leaderboard` need: the venv with the MuJoCo
 #               wheel and the loader registration; no OpenCV, clang, Chromium, rosbags or Python
-#               package (the real-robot crate, the tests and the Python side need those: run
-#               this again without the option before `bash scripts/test.sh`)
+#               package (the real-robot crate, the tests and the Python side need those;
+#               `bash scripts/test.sh` runs the whole set-up itself)
 #
 # Optional CPU training backends (see docs/performance.md; measured side by side in
 #   docs/experiments/2026-12-17-training-backends.md):
