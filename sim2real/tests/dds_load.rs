@@ -6,6 +6,7 @@
 //! frame rate between two links, on an idle process, then beside twice as many spinning threads
 //! as cores, then idle again, and requires complete pairs to keep arriving throughout.
 
+use std::collections::BTreeSet;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::thread::JoinHandle;
@@ -154,7 +155,7 @@ impl Stream {
     /// Streams for `PHASE`, polling as the env does, and counts what arrived.
     fn stream(&mut self) -> Delivery {
         let drops_before = udp_receive_buffer_errors();
-        let (mut colours, mut depths) = (Vec::<Time>::new(), Vec::<Time>::new());
+        let (mut colours, mut depths) = (BTreeSet::<Time>::new(), BTreeSet::<Time>::new());
         let (mut sent, mut complete) = (0, 0);
         let start = Instant::now();
         let (mut last_pair, mut longest_gap) = (start, Duration::ZERO);
@@ -165,18 +166,17 @@ impl Stream {
                 sent += 1;
                 next_send += PERIOD;
             }
-            colours.extend(
-                drain(&self.color_in, "color")
-                    .unwrap()
-                    .iter()
-                    .map(|m| m.header.stamp),
-            );
-            for d in drain(&self.depth_in, "depth").unwrap() {
-                depths.push(d.header.stamp);
+            // a pair completes when the second of its two frames arrives, whichever it is
+            let before = complete;
+            for m in drain(&self.color_in, "color").unwrap() {
+                complete += usize::from(depths.contains(&m.header.stamp));
+                colours.insert(m.header.stamp);
             }
-            let pairs = depths.iter().filter(|d| colours.contains(d)).count();
-            if pairs > complete {
-                complete = pairs;
+            for m in drain(&self.depth_in, "depth").unwrap() {
+                complete += usize::from(colours.contains(&m.header.stamp));
+                depths.insert(m.header.stamp);
+            }
+            if complete > before {
                 longest_gap = longest_gap.max(last_pair.elapsed());
                 last_pair = Instant::now();
             }
