@@ -99,17 +99,21 @@ fn training_on_each_backend_is_deterministic_for_a_seed() {
     }
 }
 
-/// The encoder's layer, `sum(leaky_relu(conv2d(x, w), 0.2) * g)`, on fixed pseudo-random `x`
-/// (2×3×9×9), `w` (4×3×4×4) and `g`.
+/// The encoder's layer, `sum(leaky_relu(conv2d(x, w, b), 0.2) * g)`, on fixed pseudo-random `x`
+/// (11×3×9×9), `w` (4×3×4×4), `b` (4) and `g`.
 struct Layer {
     x: Vec<f32>,
     w: Vec<f32>,
+    b: Vec<f32>,
     g: Vec<f32>,
     options: ConvOptions<2>,
     out: [usize; 2],
 }
 
-const X: [usize; 4] = [2, 3, 9, 9];
+/// Eleven images: more than flex's backward puts into one GEMM (four of these at stride 1) and
+/// than the parts it splits the weight gradient's batch sum into (eight), so that both splits
+/// are exercised (vendor/burn-flex/src/ops/conv2d_backward.rs).
+const X: [usize; 4] = [11, 3, 9, 9];
 const W: [usize; 4] = [4, 3, 4, 4];
 const SLOPE: f64 = 0.2;
 
@@ -124,36 +128,44 @@ impl Layer {
                 + 1
         });
         let (x, w) = (values(X.iter().product()), values(W.iter().product()));
+        let b = values(W[0]);
         let g = values(X[0] * W[0] * out[0] * out[1]);
         Layer {
             x,
             w,
+            b,
             g,
             options,
             out,
         }
     }
 
-    /// The gradients with respect to `x` and `w` on `kind`.
-    fn gradients(&self, kind: DeviceKind) -> (Vec<f32>, Vec<f32>) {
+    /// The gradients with respect to `x`, `w` and `b` on `kind`.
+    fn gradients(&self, kind: DeviceKind) -> [Vec<f32>; 3] {
         let device = kind.device().unwrap().autodiff();
         let tensor = |v: &[f32], dims: [usize; 4]| {
             Tensor::<4>::from_data(TensorData::new(v.to_vec(), dims), &device)
         };
         let x = tensor(&self.x, X).require_grad();
         let w = tensor(&self.w, W).require_grad();
+        let b =
+            Tensor::<1>::from_data(TensorData::new(self.b.clone(), [W[0]]), &device).require_grad();
         let y = leaky_relu(
-            conv2d(x.clone(), w.clone(), None, self.options.clone()),
+            conv2d(x.clone(), w.clone(), Some(b.clone()), self.options.clone()),
             SLOPE,
         );
         let g = tensor(&self.g, [X[0], W[0], self.out[0], self.out[1]]);
         let grads = (y * g).sum().backward();
-        let read = |t: Tensor<4>| t.into_data().try_to_vec::<f32>().unwrap();
-        (read(x.grad(&grads).unwrap()), read(w.grad(&grads).unwrap()))
+        let read = |t: burn::tensor::TensorData| t.try_to_vec::<f32>().unwrap();
+        [
+            read(x.grad(&grads).unwrap().into_data()),
+            read(w.grad(&grads).unwrap().into_data()),
+            read(b.grad(&grads).unwrap().into_data()),
+        ]
     }
 
     /// The same gradients from the definitions, in f64 loops: the reference no backend shares.
-    fn reference_gradients(&self) -> (Vec<f32>, Vec<f32>) {
+    fn reference_gradients(&self) -> [Vec<f32>; 3] {
         let (o, s, d) = (&self.options, self.options.stride, self.options.dilation);
         let xi = |b: usize, c: usize, h: usize, v: usize| ((b * X[1] + c) * X[2] + h) * X[3] + v;
         let wi = |k: usize, c: usize, i: usize, j: usize| ((k * W[1] + c) * W[2] + i) * W[3] + j;
@@ -169,7 +181,11 @@ impl Layer {
                 }
             }
         }
-        let mut y = vec![0.0f64; self.g.len()];
+        let per_channel = self.out[0] * self.out[1];
+        let channel = |out: usize| (out / per_channel) % W[0];
+        let mut y: Vec<f64> = (0..self.g.len())
+            .map(|out| f64::from(self.b[channel(out)]))
+            .collect();
         for &(a, b, out) in &taps {
             y[out] += f64::from(self.x[a]) * f64::from(self.w[b]);
         }
@@ -183,8 +199,12 @@ impl Layer {
             dx[a] += dy[out] * f64::from(self.w[b]);
             dw[b] += dy[out] * f64::from(self.x[a]);
         }
+        let mut db = vec![0.0f64; W[0]];
+        for (out, dy) in dy.iter().enumerate() {
+            db[channel(out)] += dy;
+        }
         let f32s = |v: Vec<f64>| v.into_iter().map(|v| v as f32).collect();
-        (f32s(dx), f32s(dw))
+        [f32s(dx), f32s(dw), f32s(db)]
     }
 }
 
@@ -202,18 +222,24 @@ fn index_grid(
 
 #[test]
 fn every_backend_differentiates_the_encoder_layer_as_its_definition_says() {
-    // the encoder's shapes (stride 1 and 2, padding 1), and asymmetric padding with dilation
+    // the encoder's shapes (stride 1 and 2, padding 1), no padding (6×6 outputs: not a multiple
+    // of eight positions), and asymmetric padding with dilation
     let cases = [
         ConvOptions::new([1, 1], [1, 1], [1, 1], 1),
+        ConvOptions::new([1, 1], [0, 0], [1, 1], 1),
         ConvOptions::new([2, 2], [1, 1], [1, 1], 1),
         ConvOptions::new_with_padding([2, 1], [(0, 2), (1, 0)], [1, 2], 1),
     ];
     for options in cases {
         let layer = Layer::new(options.clone());
-        let (x_ref, w_ref) = layer.reference_gradients();
+        let reference = layer.reference_gradients();
         for kind in cpu_backends() {
-            let (x, w) = layer.gradients(kind);
-            for (what, got, want) in [("input", &x, &x_ref), ("weight", &w, &w_ref)] {
+            let got = layer.gradients(kind);
+            for (what, got, want) in [
+                ("input", &got[0], &reference[0]),
+                ("weight", &got[1], &reference[1]),
+                ("bias", &got[2], &reference[2]),
+            ] {
                 assert_eq!(
                     got.len(),
                     want.len(),
