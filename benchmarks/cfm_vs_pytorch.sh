@@ -5,11 +5,15 @@
 # machine, one process per backend, one after the other.
 #
 #   bash benchmarks/cfm_vs_pytorch.sh [--backends cpu,libtorch,ndarray] [--channels 4] \
-#        [--batch 64] [--width 1.0] [--steps 5] [--profile] [--allocator keep|default]
+#        [--batch 64] [--width 1.0] [--steps 5] [--profile] [--allocator keep|default] [--rounds 1]
 #
 # --backends: the `--device` names to measure (default: cpu, burn's flex). `libtorch` and
 # `ndarray` are crate features; the script runs the set-up they need (`scripts/setup.sh --torch`,
 # `--openblas`) and builds `drape` in release with them. The other options go to both sides.
+#
+# --rounds N: run every backend and PyTorch in turn, N rounds; each figure is then the median
+# over the rounds and each ratio the median of the per-round ratios, so that a host whose speed
+# drifts from minute to minute (a shared machine) moves both sides of a ratio alike.
 #
 # --allocator: `keep` (default) is how `drape` runs: it tells glibc to keep freed memory for
 # reuse (src/allocator.rs), and PyTorch gets the same setting through GLIBC_TUNABLES, so the
@@ -30,17 +34,22 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 backends=cpu
 allocator=keep
+rounds=1
 pass=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --backends) backends="${2:?--backends needs a list such as cpu,libtorch,ndarray}"; shift 2 ;;
     --backends=*) backends="${1#--backends=}"; shift ;;
     --allocator) allocator="${2:?--allocator needs keep or default}"; shift 2 ;;
+    --rounds) rounds="${2:?--rounds needs a count such as 5}"; shift 2 ;;
     *) pass+=("$1"); shift ;;
   esac
 done
 # The same values src/allocator.rs sets with mallopt; glibc.malloc.mmap_max=65536 is glibc's
 # default, and naming it makes drape leave the allocator alone.
+case "$rounds" in
+  ''|*[!0-9]*|0) echo "--rounds must be a whole number of at least 1, not '$rounds'" >&2; exit 2 ;;
+esac
 case "$allocator" in
   keep) burn_tunables=""; torch_tunables="glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=2147483647" ;;
   default) burn_tunables="glibc.malloc.mmap_max=65536"; torch_tunables="" ;;
@@ -76,26 +85,40 @@ print(json.dumps({"when": sys.argv[1], "busy_cpu_fraction": round(busy, 3), "loa
 PY
 }
 before=$(machine_load before)
-rm -f out/bench/burn-*.json
-for d in "${devices[@]}"; do
-  GLIBC_TUNABLES="$burn_tunables" ./target/release/drape perf model "${pass[@]}" --device "$d" --json "out/bench/burn-$d.json"
+rm -f out/bench/burn-*.json out/bench/pytorch*.json
+for r in $(seq 1 "$rounds"); do
+  [ "$rounds" -gt 1 ] && echo "[bench] round $r of $rounds"
+  for d in "${devices[@]}"; do
+    GLIBC_TUNABLES="$burn_tunables" ./target/release/drape perf model "${pass[@]}" --device "$d" --json "out/bench/burn-$d-$r.json"
+  done
+  GLIBC_TUNABLES="$torch_tunables" .venv/bin/python benchmarks/cfm_pytorch.py "${pass[@]}" --threads "$threads" | tee "out/bench/pytorch-$r.json"
 done
-GLIBC_TUNABLES="$torch_tunables" .venv/bin/python benchmarks/cfm_pytorch.py "${pass[@]}" --threads "$threads" | tee out/bench/pytorch.json
+# the first round also under the names scripts/perf.sh reads
+for d in "${devices[@]}"; do cp "out/bench/burn-$d-1.json" "out/bench/burn-$d.json"; done
+cp out/bench/pytorch-1.json out/bench/pytorch.json
 after=$(machine_load after)
 echo "[$before, $after]" > out/bench/load.json
-.venv/bin/python - "$allocator" "${devices[@]}" <<'PY'
-import json, os, sys
-t = json.load(open("out/bench/pytorch.json"))
+.venv/bin/python - "$allocator" "$rounds" "${devices[@]}" <<'PY'
+import json, os, statistics, sys
+allocator, rounds = sys.argv[1], int(sys.argv[2])
 before, after = json.load(open("out/bench/load.json"))
-allocator = sys.argv[1]
-rows = [json.load(open(f"out/bench/burn-{d}.json")) for d in sys.argv[2:]]
-b0 = rows[0]
-print(f"\n(batch {b0['batch']}, {b0['channels']} channels, width {b0['width']}, {b0['threads']} threads, allocator {allocator}; ratio > 1: burn faster)")
+# every round of every side; the first round's files also keep their per-layer profiles
+runs = {d: [json.load(open(f"out/bench/burn-{d}-{i}.json")) for i in range(1, rounds + 1)] for d in sys.argv[3:]}
+runs["pytorch"] = [json.load(open(f"out/bench/pytorch-{i}.json")) for i in range(1, rounds + 1)]
+torch_runs = runs["pytorch"]
+med = statistics.median
+b0 = runs[sys.argv[3]][0]
+over = f"medians of {rounds} rounds, ratios the median of the per-round ratios; " if rounds > 1 else ""
+print(f"\n(batch {b0['batch']}, {b0['channels']} channels, width {b0['width']}, {b0['threads']} threads, allocator {allocator}; {over}ratio > 1: burn faster)")
 print(f"{'backend':24}{'train samples/s':>16}{'ratio':>7}{'encode ms':>11}{'ratio':>7}{'peak MB':>9}")
-for r in rows + [t]:
-    print(f"{r['framework']:24}{r['samples_per_s']:16.1f}{r['samples_per_s'] / t['samples_per_s']:7.2f}"
-          f"{r['encode_ms']:11.2f}{t['encode_ms'] / r['encode_ms']:7.2f}{r.get('peak_rss_mb') or float('nan'):9.0f}")
-profiled = [r for r in rows + [t] if (r.get("profile") or {}).get("layers")]
+for side in runs.values():
+    sps = med(r["samples_per_s"] for r in side)
+    enc = med(r["encode_ms"] for r in side)
+    train_ratio = med(r["samples_per_s"] / t["samples_per_s"] for r, t in zip(side, torch_runs))
+    encode_ratio = med(t["encode_ms"] / r["encode_ms"] for r, t in zip(side, torch_runs))
+    peak = max((r.get("peak_rss_mb") or float("nan")) for r in side)
+    print(f"{side[0]['framework']:24}{sps:16.1f}{train_ratio:7.2f}{enc:11.2f}{encode_ratio:7.2f}{peak:9.0f}")
+profiled = [side[0] for side in runs.values() if (side[0].get("profile") or {}).get("layers")]
 if profiled:
     print("\nper convolution at the step's shapes, ms (forward | forward + backward):")
     print(f"{'layer':8}" + "".join(f"{r['framework']:>26}" for r in profiled))
