@@ -100,8 +100,10 @@ fn training_on_each_backend_is_deterministic_for_a_seed() {
 }
 
 /// The encoder's layer, `sum(leaky_relu(conv2d(x, w, b), 0.2) * g)`, on fixed pseudo-random `x`
-/// (11×3×9×9), `w` (4×3×4×4), `b` (4) and `g`.
+/// (11×3×S×S), `w` (4×3×4×4), `b` (4) and `g`.
 struct Layer {
+    /// `x`'s shape.
+    dims: [usize; 4],
     x: Vec<f32>,
     w: Vec<f32>,
     b: Vec<f32>,
@@ -110,27 +112,31 @@ struct Layer {
     out: [usize; 2],
 }
 
-/// Eleven images: more than flex's backward puts into one GEMM (four of these at stride 1) and
-/// than the parts it splits the weight gradient's batch sum into (eight), so that both splits
-/// are exercised (vendor/burn-flex/src/ops/conv2d_backward.rs).
+/// Eleven 9×9 images: more than flex's backward puts into one GEMM (four of these at stride 1)
+/// and than the parts it splits the weight gradient's batch sum into (eight), so that both
+/// splits are exercised (vendor/burn-flex/src/ops/conv2d_backward.rs).
 const X: [usize; 4] = [11, 3, 9, 9];
+/// Images large enough (16×16 outputs at stride 1) that flex's backward takes one per GEMM.
+const X_LARGE: [usize; 4] = [11, 3, 17, 17];
 const W: [usize; 4] = [4, 3, 4, 4];
 const SLOPE: f64 = 0.2;
 
 impl Layer {
-    fn new(options: ConvOptions<2>) -> Layer {
+    fn new(dims: [usize; 4], options: ConvOptions<2>) -> Layer {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
         let mut values =
             |n: usize| -> Vec<f32> { (0..n).map(|_| rng.random_range(-1.0f32..1.0)).collect() };
         let out = [0, 1].map(|d| {
             let (begin, end) = options.padding[d];
-            (X[2 + d] + begin + end - options.dilation[d] * (W[2 + d] - 1) - 1) / options.stride[d]
+            (dims[2 + d] + begin + end - options.dilation[d] * (W[2 + d] - 1) - 1)
+                / options.stride[d]
                 + 1
         });
-        let (x, w) = (values(X.iter().product()), values(W.iter().product()));
+        let (x, w) = (values(dims.iter().product()), values(W.iter().product()));
         let b = values(W[0]);
-        let g = values(X[0] * W[0] * out[0] * out[1]);
+        let g = values(dims[0] * W[0] * out[0] * out[1]);
         Layer {
+            dims,
             x,
             w,
             b,
@@ -146,7 +152,7 @@ impl Layer {
         let tensor = |v: &[f32], dims: [usize; 4]| {
             Tensor::<4>::from_data(TensorData::new(v.to_vec(), dims), &device)
         };
-        let x = tensor(&self.x, X).require_grad();
+        let x = tensor(&self.x, self.dims).require_grad();
         let w = tensor(&self.w, W).require_grad();
         let b =
             Tensor::<1>::from_data(TensorData::new(self.b.clone(), [W[0]]), &device).require_grad();
@@ -154,7 +160,7 @@ impl Layer {
             conv2d(x.clone(), w.clone(), Some(b.clone()), self.options.clone()),
             SLOPE,
         );
-        let g = tensor(&self.g, [X[0], W[0], self.out[0], self.out[1]]);
+        let g = tensor(&self.g, [self.dims[0], W[0], self.out[0], self.out[1]]);
         let grads = (y * g).sum().backward();
         let read = |t: burn::tensor::TensorData| t.try_to_vec::<f32>().unwrap();
         [
@@ -167,16 +173,19 @@ impl Layer {
     /// The same gradients from the definitions, in f64 loops: the reference no backend shares.
     fn reference_gradients(&self) -> [Vec<f32>; 3] {
         let (o, s, d) = (&self.options, self.options.stride, self.options.dilation);
-        let xi = |b: usize, c: usize, h: usize, v: usize| ((b * X[1] + c) * X[2] + h) * X[3] + v;
+        let dims = self.dims;
+        let xi = |b: usize, c: usize, h: usize, v: usize| {
+            ((b * dims[1] + c) * dims[2] + h) * dims[3] + v
+        };
         let wi = |k: usize, c: usize, i: usize, j: usize| ((k * W[1] + c) * W[2] + i) * W[3] + j;
         // every (input index, weight index, output index) product of the convolution
         let mut taps = Vec::new();
-        for (b, k, p, q) in index_grid(X[0], W[0], self.out[0], self.out[1]) {
+        for (b, k, p, q) in index_grid(dims[0], W[0], self.out[0], self.out[1]) {
             let out = ((b * W[0] + k) * self.out[0] + p) * self.out[1] + q;
             for (_, c, i, j) in index_grid(1, W[1], W[2], W[3]) {
                 let h = (p * s[0] + i * d[0]) as isize - o.padding[0].0 as isize;
                 let v = (q * s[1] + j * d[1]) as isize - o.padding[1].0 as isize;
-                if h >= 0 && v >= 0 && (h as usize) < X[2] && (v as usize) < X[3] {
+                if h >= 0 && v >= 0 && (h as usize) < dims[2] && (v as usize) < dims[3] {
                     taps.push((xi(b, c, h as usize, v as usize), wi(k, c, i, j), out));
                 }
             }
@@ -222,16 +231,21 @@ fn index_grid(
 
 #[test]
 fn every_backend_differentiates_the_encoder_layer_as_its_definition_says() {
-    // the encoder's shapes (stride 1 and 2, padding 1), no padding (6×6 outputs: not a multiple
-    // of eight positions), and asymmetric padding with dilation
+    // the encoder's shapes (stride 1 and 2, padding 1; stride 1 on small and on large images),
+    // no padding (6×6 outputs: not a multiple of eight positions), and asymmetric padding with
+    // dilation
     let cases = [
-        ConvOptions::new([1, 1], [1, 1], [1, 1], 1),
-        ConvOptions::new([1, 1], [0, 0], [1, 1], 1),
-        ConvOptions::new([2, 2], [1, 1], [1, 1], 1),
-        ConvOptions::new_with_padding([2, 1], [(0, 2), (1, 0)], [1, 2], 1),
+        (X, ConvOptions::new([1, 1], [1, 1], [1, 1], 1)),
+        (X_LARGE, ConvOptions::new([1, 1], [1, 1], [1, 1], 1)),
+        (X, ConvOptions::new([1, 1], [0, 0], [1, 1], 1)),
+        (X, ConvOptions::new([2, 2], [1, 1], [1, 1], 1)),
+        (
+            X,
+            ConvOptions::new_with_padding([2, 1], [(0, 2), (1, 0)], [1, 2], 1),
+        ),
     ];
-    for options in cases {
-        let layer = Layer::new(options.clone());
+    for (dims, options) in cases {
+        let layer = Layer::new(dims, options.clone());
         let reference = layer.reference_gradients();
         for kind in cpu_backends() {
             let got = layer.gradients(kind);
@@ -243,7 +257,7 @@ fn every_backend_differentiates_the_encoder_layer_as_its_definition_says() {
                 assert_eq!(
                     got.len(),
                     want.len(),
-                    "{kind} {options:?}: {what} gradient shape"
+                    "{kind} {dims:?} {options:?}: {what} gradient shape"
                 );
                 let worst = got
                     .iter()
@@ -252,7 +266,7 @@ fn every_backend_differentiates_the_encoder_layer_as_its_definition_says() {
                     .fold(0.0f32, f32::max);
                 assert!(
                     worst <= 1e-4,
-                    "{kind} {options:?}: the {what} gradient differs from its definition by {worst}"
+                    "{kind} {dims:?} {options:?}: the {what} gradient differs from its definition by {worst}"
                 );
             }
         }
