@@ -3,7 +3,8 @@
 //! libtorch,ndarray --test backends`, after `bash scripts/setup.sh --torch --openblas`) — loads
 //! every shipped model unchanged and encodes as flex does, differentiates the encoder's layer (a
 //! convolution and leaky ReLU, whose backward the patched burn crates replace: vendor/README.md)
-//! as its definition says, and trains deterministically for a fixed seed.
+//! as its definition says, and trains deterministically for a fixed seed; and flex computes each
+//! convolution output in the rounding order of its GEMM, which its faster forward keeps.
 
 mod common;
 
@@ -270,6 +271,151 @@ fn every_backend_differentiates_the_encoder_layer_as_its_definition_says() {
                 );
             }
         }
+    }
+}
+
+/// One convolution `x ⊛ w + b` with the given stride, padding and dilation (the same on both
+/// sides), as flex computes it (on the device without autodiff, as planning runs it).
+fn flex_conv2d(
+    x: &[f32],
+    x_dims: [usize; 4],
+    w: &[f32],
+    w_dims: [usize; 4],
+    b: &[f32],
+    options: ConvOptions<2>,
+) -> Vec<f32> {
+    let device = DeviceKind::Cpu.device().unwrap();
+    let tensor = |v: &[f32], dims: [usize; 4]| {
+        Tensor::<4>::from_data(TensorData::new(v.to_vec(), dims), &device)
+    };
+    let bias = Tensor::<1>::from_data(TensorData::new(b.to_vec(), [b.len()]), &device);
+    conv2d(tensor(x, x_dims), tensor(w, w_dims), Some(bias), options)
+        .into_data()
+        .try_to_vec::<f32>()
+        .unwrap()
+}
+
+/// The same convolution as the arithmetic of flex's im2col + GEMM path: per image, one GEMM per
+/// tile of 512 output positions, which gemm (with FMA) computes as one chain
+/// `acc ← fma(w, x, acc)` from zero per output and depth block, over (kernel row, kernel column,
+/// channel) in order, the padding's zeros included, the blocks' sums added in order; then flex
+/// adds the bias.
+fn fma_chain_conv2d(
+    x: &[f32],
+    [n, c, h, v]: [usize; 4],
+    w: &[f32],
+    [o, _, kh, kw]: [usize; 4],
+    b: &[f32],
+    options: &ConvOptions<2>,
+) -> Vec<f32> {
+    let (s, d, p) = (
+        options.stride,
+        options.dilation,
+        [options.padding[0].0, options.padding[1].0],
+    );
+    let out = [0, 1].map(|a| ([h, v][a] + 2 * p[a] - d[a] * ([kh, kw][a] - 1) - 1) / s[a] + 1);
+    let (positions, depth) = (out[0] * out[1], c * kh * kw);
+    // gemm multiplies each tile's product transposed (positions × channels) and sizes its depth
+    // blocks from its f32 FMA kernel (16 × 6) and the cache, or 512 for small products
+    let block = |tile: usize| {
+        if tile <= 64 && o <= 64 {
+            depth.min(512)
+        } else {
+            gemm_common::cache::kernel_params(tile, o, depth, 16, 6, 4).kc
+        }
+    };
+    let mut y = Vec::with_capacity(n * o * positions);
+    for (image, k, r, q) in index_grid(n, o, out[0], out[1]) {
+        let tile_start = (r * out[1] + q) / 512 * 512;
+        let block = block((positions - tile_start).min(512));
+        let (mut sum, mut acc) = (0.0f32, 0.0f32);
+        for (at, (_, i, j, ch)) in index_grid(1, kh, kw, c).enumerate() {
+            let row = (r * s[0] + i * d[0]) as isize - p[0] as isize;
+            let col = (q * s[1] + j * d[1]) as isize - p[1] as isize;
+            let inside = row >= 0 && col >= 0 && (row as usize) < h && (col as usize) < v;
+            let xv = if inside {
+                x[((image * c + ch) * h + row as usize) * v + col as usize]
+            } else {
+                0.0
+            };
+            acc = w[((k * c + ch) * kh + i) * kw + j].mul_add(xv, acc);
+            if (at + 1) % block == 0 || at + 1 == depth {
+                sum = if at < block { acc } else { sum + acc };
+                acc = 0.0;
+            }
+        }
+        y.push(sum + b[k]);
+    }
+    y
+}
+
+#[test]
+fn flex_convolves_as_its_gemm_rounds_so_faster_convolutions_keep_every_plan() {
+    // The benchmark's records are bit for bit reproducible; a convolution that summed in
+    // another order would change every plan. gemm runs one FMA chain per output only on CPUs
+    // with FMA.
+    #[cfg(target_arch = "x86_64")]
+    let fma = std::arch::is_x86_feature_detected!("fma");
+    #[cfg(not(target_arch = "x86_64"))]
+    let fma = false;
+    if !fma {
+        eprintln!("skipped: this CPU has no FMA, so flex's GEMM rounds each product on its own");
+        return;
+    }
+    let same = |p: usize| ConvOptions::new([1, 1], [p, p], [1, 1], 1);
+    let stride2 = ConvOptions::new([2, 2], [1, 1], [1, 1], 1);
+    // the encoder's six convolutions at the `cpu` preset's width (3 channels, width 0.5; depths
+    // 27 to 2,048, the last two in several depth blocks), the first four at full width (4
+    // channels; depths 36 to 1,024), and an odd one: channels not a multiple of 16, rows and
+    // columns strided and dilated differently, outputs not a multiple of 6
+    let cases = [
+        ([2, 3, 64, 64], [32, 3, 3, 3], same(1)),
+        ([2, 32, 64, 64], [32, 32, 4, 4], stride2.clone()),
+        ([2, 32, 32, 32], [32, 32, 3, 3], same(1)),
+        ([2, 32, 32, 32], [64, 32, 4, 4], stride2.clone()),
+        ([2, 64, 16, 16], [128, 64, 4, 4], stride2.clone()),
+        ([2, 128, 8, 8], [128, 128, 4, 4], stride2.clone()),
+        ([1, 4, 64, 64], [64, 4, 3, 3], same(1)),
+        ([1, 64, 64, 64], [64, 64, 4, 4], stride2.clone()),
+        ([1, 64, 32, 32], [64, 64, 3, 3], same(1)),
+        ([1, 64, 32, 32], [128, 64, 4, 4], stride2),
+        (
+            [3, 5, 9, 11],
+            [24, 5, 3, 2],
+            ConvOptions::new([2, 1], [1, 1], [1, 2], 1),
+        ),
+    ];
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+    for (non_finite, (x_dims, w_dims, options)) in [false, true]
+        .into_iter()
+        .flat_map(|f| cases.clone().map(|c| (f, c)))
+    {
+        let mut values =
+            |n: usize| -> Vec<f32> { (0..n).map(|_| rng.random_range(-1.0f32..1.0)).collect() };
+        let (x, mut w, b) = (
+            values(x_dims.iter().product()),
+            values(w_dims.iter().product()),
+            values(w_dims[0]),
+        );
+        if non_finite {
+            // an infinite weight makes the outputs whose window covers the padding NaN (0 · ∞)
+            w[0] = f32::INFINITY;
+        }
+        let got = flex_conv2d(&x, x_dims, &w, w_dims, &b, options.clone());
+        let want = fma_chain_conv2d(&x, x_dims, &w, w_dims, &b, &options);
+        assert_eq!(got.len(), want.len(), "{x_dims:?} {w_dims:?}: output size");
+        let differs =
+            |(a, b): &(&f32, &f32)| !(a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()));
+        let wrong = got.iter().zip(&want).filter(differs).count();
+        let first = got.iter().zip(&want).position(|p| differs(&p));
+        assert!(
+            wrong == 0,
+            "{x_dims:?} ⊛ {w_dims:?} {options:?} (infinite weight: {non_finite}): {wrong} of {} \
+             outputs differ from the FMA chain, the first at {first:?}: {:?} against {:?}",
+            got.len(),
+            first.map(|i| got[i]),
+            first.map(|i| want[i]),
+        );
     }
 }
 
