@@ -5,7 +5,8 @@
 # machine, one process per backend, one after the other.
 #
 #   bash benchmarks/cfm_vs_pytorch.sh [--backends cpu,libtorch,ndarray] [--channels 4] \
-#        [--batch 64] [--width 1.0] [--steps 5] [--profile] [--allocator keep|default] [--rounds 1]
+#        [--batch 64] [--width 1.0] [--steps 5] [--profile] [--allocator keep|default] [--rounds 1] \
+#        [--baseline BINARY]
 #
 # --backends: the `--device` names to measure (default: cpu, burn's flex). `libtorch` and
 # `ndarray` are crate features; the script runs the set-up they need (`scripts/setup.sh --torch`,
@@ -14,6 +15,10 @@
 # --rounds N: run every backend and PyTorch in turn, N rounds; each figure is then the median
 # over the rounds and each ratio the median of the per-round ratios, so that a host whose speed
 # drifts from minute to minute (a shared machine) moves both sides of a ratio alike.
+#
+# --baseline BINARY: also run another `drape` binary (an earlier build, on flex) in every round
+# and print this build's speed over it, the same medians: how much a change to the backend moved
+# training, measured side by side.
 #
 # --allocator: `keep` (default) is how `drape` runs: it tells glibc to keep freed memory for
 # reuse (src/allocator.rs), and PyTorch gets the same setting through GLIBC_TUNABLES, so the
@@ -35,6 +40,7 @@ cd "$(dirname "$0")/.."
 backends=cpu
 allocator=keep
 rounds=1
+baseline=""
 pass=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -42,6 +48,7 @@ while [ $# -gt 0 ]; do
     --backends=*) backends="${1#--backends=}"; shift ;;
     --allocator) allocator="${2:?--allocator needs keep or default}"; shift 2 ;;
     --rounds) rounds="${2:?--rounds needs a count such as 5}"; shift 2 ;;
+    --baseline) baseline="${2:?--baseline needs the path of a drape binary}"; shift 2 ;;
     *) pass+=("$1"); shift ;;
   esac
 done
@@ -50,6 +57,9 @@ done
 case "$rounds" in
   ''|*[!0-9]*|0) echo "--rounds must be a whole number of at least 1, not '$rounds'" >&2; exit 2 ;;
 esac
+if [ -n "$baseline" ] && ! "$baseline" --version >/dev/null 2>&1; then
+  echo "--baseline '$baseline' is not a drape binary that runs here (try: a copy of target/release/drape from an earlier commit)" >&2; exit 2
+fi
 case "$allocator" in
   keep) burn_tunables=""; torch_tunables="glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=2147483647" ;;
   default) burn_tunables="glibc.malloc.mmap_max=65536"; torch_tunables="" ;;
@@ -85,12 +95,15 @@ print(json.dumps({"when": sys.argv[1], "busy_cpu_fraction": round(busy, 3), "loa
 PY
 }
 before=$(machine_load before)
-rm -f out/bench/burn-*.json out/bench/pytorch*.json
+rm -f out/bench/burn-*.json out/bench/pytorch*.json out/bench/baseline-*.json
 for r in $(seq 1 "$rounds"); do
   [ "$rounds" -gt 1 ] && echo "[bench] round $r of $rounds"
   for d in "${devices[@]}"; do
     GLIBC_TUNABLES="$burn_tunables" ./target/release/drape perf model "${pass[@]}" --device "$d" --json "out/bench/burn-$d-$r.json"
   done
+  if [ -n "$baseline" ]; then
+    GLIBC_TUNABLES="$burn_tunables" "$baseline" perf model "${pass[@]}" --device cpu --json "out/bench/baseline-$r.json"
+  fi
   GLIBC_TUNABLES="$torch_tunables" .venv/bin/python benchmarks/cfm_pytorch.py "${pass[@]}" --threads "$threads" | tee "out/bench/pytorch-$r.json"
 done
 # the first round also under the names scripts/perf.sh reads
@@ -98,12 +111,17 @@ for d in "${devices[@]}"; do cp "out/bench/burn-$d-1.json" "out/bench/burn-$d.js
 cp out/bench/pytorch-1.json out/bench/pytorch.json
 after=$(machine_load after)
 echo "[$before, $after]" > out/bench/load.json
-.venv/bin/python - "$allocator" "$rounds" "${devices[@]}" <<'PY'
+.venv/bin/python - "$allocator" "$rounds" "$baseline" "${devices[@]}" <<'PY'
 import json, os, statistics, sys
-allocator, rounds = sys.argv[1], int(sys.argv[2])
+allocator, rounds, baseline = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+del sys.argv[3]
 before, after = json.load(open("out/bench/load.json"))
 # every round of every side; the first round's files also keep their per-layer profiles
 runs = {d: [json.load(open(f"out/bench/burn-{d}-{i}.json")) for i in range(1, rounds + 1)] for d in sys.argv[3:]}
+if baseline:
+    runs["baseline"] = [json.load(open(f"out/bench/baseline-{i}.json")) for i in range(1, rounds + 1)]
+    for r in runs["baseline"]:
+        r["framework"] += " (baseline)"
 runs["pytorch"] = [json.load(open(f"out/bench/pytorch-{i}.json")) for i in range(1, rounds + 1)]
 torch_runs = runs["pytorch"]
 med = statistics.median
@@ -118,6 +136,11 @@ for side in runs.values():
     encode_ratio = med(t["encode_ms"] / r["encode_ms"] for r, t in zip(side, torch_runs))
     peak = max((r.get("peak_rss_mb") or float("nan")) for r in side)
     print(f"{side[0]['framework']:24}{sps:16.1f}{train_ratio:7.2f}{enc:11.2f}{encode_ratio:7.2f}{peak:9.0f}")
+if baseline:
+    new, old = runs[sys.argv[3]], runs["baseline"]
+    train = med(a["samples_per_s"] / b["samples_per_s"] for a, b in zip(new, old))
+    encode = med(b["encode_ms"] / a["encode_ms"] for a, b in zip(new, old))
+    print(f"this build over the baseline ({baseline}): train {train:.2f}x, encode {encode:.2f}x")
 profiled = [side[0] for side in runs.values() if (side[0].get("profile") or {}).get("layers")]
 if profiled:
     print("\nper convolution at the step's shapes, ms (forward | forward + backward):")
