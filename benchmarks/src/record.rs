@@ -185,7 +185,9 @@ pub struct Provenance {
     /// `false` or `unknown`; empty in records made before builds embedded it).
     #[serde(default)]
     pub build_dirty: String,
-    /// CPU model and core count, e.g. `Intel Xeon ... (2 cores)`.
+    /// CPU model, core count and one core's data caches, e.g. `AMD EPYC (2 cores, L1d 48K,
+    /// L2 1024K, L3 32768K)` (records made before the caches were named give the first two):
+    /// the latents are bit for bit the same only where this is.
     pub machine: String,
     /// The runner: `rust` or `python`.
     pub runner: String,

@@ -530,7 +530,9 @@ fn commit() -> String {
         .unwrap_or_else(|| "unknown".into())
 }
 
-/// CPU model and core count.
+/// CPU model, core count and one core's data caches. The caches belong in it because the
+/// encoder's GEMMs size their depth blocks from them: two CPUs of one model name with other
+/// caches sum the latents in other blocks (the same actions, latents apart in the last bits).
 pub fn machine() -> String {
     let cpu = File::open("/proc/cpuinfo")
         .ok()
@@ -543,5 +545,31 @@ pub fn machine() -> String {
         })
         .unwrap_or_else(|| std::env::consts::ARCH.into());
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    format!("{cpu} ({cores} cores)")
+    let caches = data_caches();
+    if caches.is_empty() {
+        format!("{cpu} ({cores} cores)")
+    } else {
+        format!("{cpu} ({cores} cores, {caches})")
+    }
+}
+
+/// The first core's data and unified caches as Linux lists them, e.g. `L1d 48K, L2 1024K,
+/// L3 32768K`; empty where the system does not say.
+fn data_caches() -> String {
+    let cache = |index: usize, what: &str| {
+        std::fs::read_to_string(format!(
+            "/sys/devices/system/cpu/cpu0/cache/index{index}/{what}"
+        ))
+        .ok()
+        .map(|s| s.trim().to_string())
+    };
+    (0..8)
+        .map_while(|i| Some((cache(i, "level")?, cache(i, "type")?, cache(i, "size")?)))
+        .filter(|(_, kind, _)| kind != "Instruction")
+        .map(|(level, kind, size)| {
+            let suffix = if kind == "Data" { "d" } else { "" };
+            format!("L{level}{suffix} {size}")
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
 }

@@ -95,7 +95,24 @@ def _machine() -> str:
                     break
     except OSError:
         pass
-    return f"{model} ({os.cpu_count() or 1} cores)"
+    caches = _data_caches()
+    cores = f"{os.cpu_count() or 1} cores"
+    return f"{model} ({cores}, {caches})" if caches else f"{model} ({cores})"
+
+
+def _data_caches() -> str:
+    """The first core's data and unified caches, as the Rust runner names them (the encoder's
+    GEMMs size their depth blocks from them, so they decide the latents' last bits)."""
+    found = []
+    for i in range(8):
+        base = f"/sys/devices/system/cpu/cpu0/cache/index{i}"
+        try:
+            level, kind, size = (open(f"{base}/{w}").read().strip() for w in ("level", "type", "size"))
+        except OSError:
+            break
+        if kind != "Instruction":
+            found.append(f"L{level}{'d' if kind == 'Data' else ''} {size}")
+    return ", ".join(found)
 
 
 def _final(info: dict[str, Any]) -> tuple[float, float | None]:

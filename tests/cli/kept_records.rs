@@ -90,9 +90,10 @@ fn a_rerun_reproduces_the_kept_records_bit_for_bit() {
     );
     let fresh = drape_bench::runner::read_records(&out.join("results.jsonl")).unwrap();
     assert_eq!(fresh.len(), 4);
-    // The encoder's float kernels are chosen by the CPU's SIMD instruction set, so latents
-    // (and the costs made of them) are bit-identical only on the same kind of CPU; elsewhere
-    // they agree to float precision and everything the agent did must still be identical.
+    // The encoder's float kernels are chosen by the CPU's SIMD instruction set and their depth
+    // blocks sized by its caches (which the machine names), so latents (and the costs made of
+    // them) are bit-identical only on the same kind of CPU; elsewhere they agree to float
+    // precision and everything the agent did must still be identical.
     let same_cpu = kept[0].provenance.machine == fresh[0].provenance.machine;
     if !same_cpu {
         eprintln!(
