@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # (kept as the record of how variants.txt was made: the environment hooks are not in the tree)
 # A/B of the implicit-GEMM forward's two settings, in turn, round after round
-cd /work/main
-T=/var/tmp/s8/var; rm -rf $T; mkdir -p $T
+#   bash docs/perf-runs/2026-12-24-flex-forward/variants.sh BASELINE_DRAPE_BINARY
+BASE=${1:?usage: variants.sh BASELINE_DRAPE_BINARY (a drape release binary of 3640d23)}
+cd "$(dirname "${BASH_SOURCE[0]}")/../../.."
+T=$(mktemp -d)
 variants=("64 128" "100000 128" "100000 100000" "64 100000")
 for size in "--channels 3 --batch 32 --width 0.5 --steps 6" "--channels 4 --batch 64 --width 1.0 --steps 3"; do
   name=$(echo $size | cut -d' ' -f2)
@@ -11,12 +13,12 @@ for size in "--channels 3 --batch 32 --width 0.5 --steps 6" "--channels 4 --batc
       set -- $v
       DRAPE_MAXC=$1 DRAPE_PASS=$2 ./target/release/drape perf model $size --json $T/c$name-m$1-p$2-$r.json > /dev/null 2>&1
     done
-    /var/tmp/s8/drape-base-3640d23 perf model $size --json $T/c$name-base-$r.json > /dev/null 2>&1
+    "$BASE" perf model $size --json $T/c$name-base-$r.json > /dev/null 2>&1
   done
 done
-python3 - <<'PY'
-import json, glob, statistics as st
-T='/var/tmp/s8/var'
+python3 - "$T" <<'PY'
+import json, statistics as st, sys
+T=sys.argv[1]
 for c in ('3','4'):
     base=[json.load(open(f'{T}/c{c}-base-{r}.json')) for r in range(1,6)]
     print(f'channels {c}: baseline {st.median(b["samples_per_s"] for b in base):.1f} samples/s, encode {st.median(b["encode_ms"] for b in base):.2f} ms')
