@@ -11,4 +11,4 @@ print(f"this build against a release build of 3640d23 (without the forward patch
 key = lambda r: (r['start_iou'], r['final_iou'], [(s['action'], s['iou']) for s in r['steps']])
 acts = sum(key(new[k]) == key(board[k]) for k in board if k in new)
 lat = sum(strip(new[k]) == strip(board[k]) for k in board if k in new)
-print(f"this build against the board of record (docs/records/board-quick, made on another machine that also calls itself "AMD EPYC (2 cores)"): {acts} of {len(board)} equal in start, final IoU and every step's action and IoU; {lat} equal in every field (the others' latents differ in the last bits: the GEMMs' depth blocks follow the cache sizes, which those records do not name)")
+print(f"this build against the board of record (docs/records/board-quick, made on another machine that also calls itself 'AMD EPYC (2 cores)'): {acts} of {len(board)} equal in start, final IoU and every step's action and IoU; {lat} equal in every field (the others' latents differ in the last bits: the GEMMs' depth blocks follow the cache sizes, which those records do not name)")
