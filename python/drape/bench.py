@@ -100,6 +100,11 @@ def _machine() -> str:
     return f"{model} ({cores}, {caches})" if caches else f"{model} ({cores})"
 
 
+def _read(path: str) -> str:
+    with open(path) as f:
+        return f.read().strip()
+
+
 def _data_caches() -> str:
     """The first core's data and unified caches, as the Rust runner names them (the encoder's
     GEMMs size their depth blocks from them, so they decide the latents' last bits)."""
@@ -107,7 +112,7 @@ def _data_caches() -> str:
     for i in range(8):
         base = f"/sys/devices/system/cpu/cpu0/cache/index{i}"
         try:
-            level, kind, size = (open(f"{base}/{w}").read().strip() for w in ("level", "type", "size"))
+            level, kind, size = (_read(f"{base}/{w}") for w in ("level", "type", "size"))
         except OSError:
             break
         if kind != "Instruction":
