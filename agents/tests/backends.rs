@@ -101,10 +101,12 @@ fn training_on_each_backend_is_deterministic_for_a_seed() {
 }
 
 /// The encoder's layer, `sum(leaky_relu(conv2d(x, w, b), 0.2) * g)`, on fixed pseudo-random `x`
-/// (11×3×S×S), `w` (4×3×4×4), `b` (4) and `g`.
+/// (N×C×S×S), `w` (O×C×kh×kw), `b` (O) and `g`.
 struct Layer {
     /// `x`'s shape.
     dims: [usize; 4],
+    /// `w`'s shape.
+    w_dims: [usize; 4],
     x: Vec<f32>,
     w: Vec<f32>,
     b: Vec<f32>,
@@ -120,24 +122,39 @@ const X: [usize; 4] = [11, 3, 9, 9];
 /// Images large enough (16×16 outputs at stride 1) that flex's backward takes one per GEMM.
 const X_LARGE: [usize; 4] = [11, 3, 17, 17];
 const W: [usize; 4] = [4, 3, 4, 4];
+/// Channels in multiples of eight, as the encoder's are from its second layer on: flex's
+/// backward reads these from padded images (conv2d_backward/direct.rs), the input gradient one
+/// phase of the stride at a time; 24 output channels are one block of sixteen and one of eight.
+const X_WIDE: [usize; 4] = [11, 16, 9, 9];
+const W_WIDE: [usize; 4] = [24, 16, 4, 4];
+const W_WIDE_3: [usize; 4] = [8, 16, 3, 3];
+const W_WIDE_2: [usize; 4] = [8, 16, 2, 2];
+/// Long enough sums (256 output positions, 256 input-gradient depths) to take the block more
+/// than one pass.
+const X_WIDE_LARGE: [usize; 4] = [2, 16, 17, 17];
+const W_WIDE_16: [usize; 4] = [16, 16, 4, 4];
 const SLOPE: f64 = 0.2;
 
 impl Layer {
-    fn new(dims: [usize; 4], options: ConvOptions<2>) -> Layer {
+    fn new(dims: [usize; 4], w_dims: [usize; 4], options: ConvOptions<2>) -> Layer {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
         let mut values =
             |n: usize| -> Vec<f32> { (0..n).map(|_| rng.random_range(-1.0f32..1.0)).collect() };
         let out = [0, 1].map(|d| {
             let (begin, end) = options.padding[d];
-            (dims[2 + d] + begin + end - options.dilation[d] * (W[2 + d] - 1) - 1)
+            (dims[2 + d] + begin + end - options.dilation[d] * (w_dims[2 + d] - 1) - 1)
                 / options.stride[d]
                 + 1
         });
-        let (x, w) = (values(dims.iter().product()), values(W.iter().product()));
-        let b = values(W[0]);
-        let g = values(dims[0] * W[0] * out[0] * out[1]);
+        let (x, w) = (
+            values(dims.iter().product()),
+            values(w_dims.iter().product()),
+        );
+        let b = values(w_dims[0]);
+        let g = values(dims[0] * w_dims[0] * out[0] * out[1]);
         Layer {
             dims,
+            w_dims,
             x,
             w,
             b,
@@ -154,14 +171,17 @@ impl Layer {
             Tensor::<4>::from_data(TensorData::new(v.to_vec(), dims), &device)
         };
         let x = tensor(&self.x, self.dims).require_grad();
-        let w = tensor(&self.w, W).require_grad();
-        let b =
-            Tensor::<1>::from_data(TensorData::new(self.b.clone(), [W[0]]), &device).require_grad();
+        let w = tensor(&self.w, self.w_dims).require_grad();
+        let b = Tensor::<1>::from_data(TensorData::new(self.b.clone(), [self.w_dims[0]]), &device)
+            .require_grad();
         let y = leaky_relu(
             conv2d(x.clone(), w.clone(), Some(b.clone()), self.options.clone()),
             SLOPE,
         );
-        let g = tensor(&self.g, [self.dims[0], W[0], self.out[0], self.out[1]]);
+        let g = tensor(
+            &self.g,
+            [self.dims[0], self.w_dims[0], self.out[0], self.out[1]],
+        );
         let grads = (y * g).sum().backward();
         let read = |t: burn::tensor::TensorData| t.try_to_vec::<f32>().unwrap();
         [
@@ -174,16 +194,18 @@ impl Layer {
     /// The same gradients from the definitions, in f64 loops: the reference no backend shares.
     fn reference_gradients(&self) -> [Vec<f32>; 3] {
         let (o, s, d) = (&self.options, self.options.stride, self.options.dilation);
-        let dims = self.dims;
+        let (dims, w_dims) = (self.dims, self.w_dims);
         let xi = |b: usize, c: usize, h: usize, v: usize| {
             ((b * dims[1] + c) * dims[2] + h) * dims[3] + v
         };
-        let wi = |k: usize, c: usize, i: usize, j: usize| ((k * W[1] + c) * W[2] + i) * W[3] + j;
+        let wi = |k: usize, c: usize, i: usize, j: usize| {
+            ((k * w_dims[1] + c) * w_dims[2] + i) * w_dims[3] + j
+        };
         // every (input index, weight index, output index) product of the convolution
         let mut taps = Vec::new();
-        for (b, k, p, q) in index_grid(dims[0], W[0], self.out[0], self.out[1]) {
-            let out = ((b * W[0] + k) * self.out[0] + p) * self.out[1] + q;
-            for (_, c, i, j) in index_grid(1, W[1], W[2], W[3]) {
+        for (b, k, p, q) in index_grid(dims[0], w_dims[0], self.out[0], self.out[1]) {
+            let out = ((b * w_dims[0] + k) * self.out[0] + p) * self.out[1] + q;
+            for (_, c, i, j) in index_grid(1, w_dims[1], w_dims[2], w_dims[3]) {
                 let h = (p * s[0] + i * d[0]) as isize - o.padding[0].0 as isize;
                 let v = (q * s[1] + j * d[1]) as isize - o.padding[1].0 as isize;
                 if h >= 0 && v >= 0 && (h as usize) < dims[2] && (v as usize) < dims[3] {
@@ -192,7 +214,7 @@ impl Layer {
             }
         }
         let per_channel = self.out[0] * self.out[1];
-        let channel = |out: usize| (out / per_channel) % W[0];
+        let channel = |out: usize| (out / per_channel) % w_dims[0];
         let mut y: Vec<f64> = (0..self.g.len())
             .map(|out| f64::from(self.b[channel(out)]))
             .collect();
@@ -209,7 +231,7 @@ impl Layer {
             dx[a] += dy[out] * f64::from(self.w[b]);
             dw[b] += dy[out] * f64::from(self.x[a]);
         }
-        let mut db = vec![0.0f64; W[0]];
+        let mut db = vec![0.0f64; w_dims[0]];
         for (out, dy) in dy.iter().enumerate() {
             db[channel(out)] += dy;
         }
@@ -234,19 +256,48 @@ fn index_grid(
 fn every_backend_differentiates_the_encoder_layer_as_its_definition_says() {
     // the encoder's shapes (stride 1 and 2, padding 1; stride 1 on small and on large images),
     // no padding (6×6 outputs: not a multiple of eight positions), and asymmetric padding with
-    // dilation
+    // dilation; then channels in multiples of eight at the encoder's kernels and strides, a
+    // stride of 2 with a 3×3 kernel (phases of two and of one tap), a 2×2 kernel at strides 3×2
+    // without padding (rows no tap reaches), and asymmetric padding
     let cases = [
-        (X, ConvOptions::new([1, 1], [1, 1], [1, 1], 1)),
-        (X_LARGE, ConvOptions::new([1, 1], [1, 1], [1, 1], 1)),
-        (X, ConvOptions::new([1, 1], [0, 0], [1, 1], 1)),
-        (X, ConvOptions::new([2, 2], [1, 1], [1, 1], 1)),
+        (X, W, ConvOptions::new([1, 1], [1, 1], [1, 1], 1)),
+        (X_LARGE, W, ConvOptions::new([1, 1], [1, 1], [1, 1], 1)),
+        (X, W, ConvOptions::new([1, 1], [0, 0], [1, 1], 1)),
+        (X, W, ConvOptions::new([2, 2], [1, 1], [1, 1], 1)),
         (
             X,
+            W,
             ConvOptions::new_with_padding([2, 1], [(0, 2), (1, 0)], [1, 2], 1),
         ),
+        (X_WIDE, W_WIDE, ConvOptions::new([2, 2], [1, 1], [1, 1], 1)),
+        (
+            X_WIDE_LARGE,
+            W_WIDE_16,
+            ConvOptions::new([1, 1], [1, 1], [1, 1], 1),
+        ),
+        (
+            X_WIDE,
+            W_WIDE_3,
+            ConvOptions::new([1, 1], [1, 1], [1, 1], 1),
+        ),
+        (
+            X_WIDE,
+            W_WIDE_3,
+            ConvOptions::new([2, 2], [1, 1], [1, 1], 1),
+        ),
+        (
+            X_WIDE,
+            W_WIDE_2,
+            ConvOptions::new([3, 2], [0, 0], [1, 1], 1),
+        ),
+        (
+            X_WIDE,
+            W_WIDE,
+            ConvOptions::new_with_padding([2, 1], [(0, 2), (1, 0)], [1, 1], 1),
+        ),
     ];
-    for (dims, options) in cases {
-        let layer = Layer::new(dims, options.clone());
+    for (dims, w_dims, options) in cases {
+        let layer = Layer::new(dims, w_dims, options.clone());
         let reference = layer.reference_gradients();
         for kind in cpu_backends() {
             let got = layer.gradients(kind);
@@ -265,8 +316,10 @@ fn every_backend_differentiates_the_encoder_layer_as_its_definition_says() {
                     .zip(want)
                     .map(|(a, b)| (a - b).abs())
                     .fold(0.0f32, f32::max);
+                // f32 sums of a few thousand terms: relative to the largest value
+                let scale = want.iter().fold(1.0f32, |m, v| m.max(v.abs()));
                 assert!(
-                    worst <= 1e-4,
+                    worst <= 1e-5 * scale.max(10.0),
                     "{kind} {dims:?} {options:?}: the {what} gradient differs from its definition by {worst}"
                 );
             }
