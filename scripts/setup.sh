@@ -5,7 +5,8 @@
 #     chromium, in which the tests load the leaderboard page (only if missing)
 #   - the project venv .venv with the MuJoCo 3.17.0 wheel (it carries libmujoco.so.3.17.0)
 #   - .venv/mujoco-lib/libmujoco.so for linking (.cargo/config.toml points mujoco-rs there)
-#   - the dynamic loader told about that folder (/etc/ld.so.conf.d/drape-mujoco.conf), so
+#   - the dynamic loader told about that folder (/etc/ld.so.conf.d/drape-mujoco-<checkout>.conf,
+#     one per checkout, so clones side by side do not unregister each other), so
 #     plain `cargo build/test/run` and the built binaries work with no exported variables.
 #   - the Python side: gymnasium, maturin and pytest (pinned) in .venv, and the `drape` Python
 #     package (python/) built with maturin and installed into .venv, rebuilt only when its
@@ -120,7 +121,15 @@ LIB="$SITE/libmujoco.so.$MUJOCO_VERSION"
 mkdir -p .venv/mujoco-lib
 ln -sfn "$LIB" .venv/mujoco-lib/libmujoco.so
 ln -sfn "$LIB" ".venv/mujoco-lib/libmujoco.so.$MUJOCO_VERSION"
-CONF=/etc/ld.so.conf.d/drape-mujoco.conf
+# One loader file per checkout, named after its path: two checkouts on one machine (a clone
+# beside a working copy) each keep theirs instead of overwriting one shared file, which left
+# the other checkout's binaries unable to load libmujoco. Files of checkouts that are gone
+# are removed, so the loader is never told about a folder that does not exist.
+for old_conf in /etc/ld.so.conf.d/drape-mujoco*.conf; do
+  [ -f "$old_conf" ] || continue
+  [ -d "$(head -n 1 "$old_conf")" ] || { say "removing $old_conf (its folder is gone)"; $SUDO rm -f "$old_conf"; }
+done
+CONF="/etc/ld.so.conf.d/drape-mujoco-$(printf '%s' "$ROOT" | sha1sum | cut -c1-12).conf"
 if [ "$(cat "$CONF" 2>/dev/null)" != "$ROOT/.venv/mujoco-lib" ]; then
   say "registering $ROOT/.venv/mujoco-lib with the dynamic loader ($CONF)"
   echo "$ROOT/.venv/mujoco-lib" | $SUDO tee "$CONF" >/dev/null
