@@ -15,6 +15,7 @@ use drape_bench::leaderboard;
   drape leaderboard out/new-models --against-run out/old-models --out out/new-models/leaderboard
   drape leaderboard out/short-test out/tracking-test --publish --out out/board
   drape leaderboard out/tracking-test --publish --brief --out out/board     # without the stage tables
+  drape leaderboard out/tracking-dev --calibration --out out/calibration   # are predicted gains real?
 Each folder is a `drape bench --out` folder (all its *.jsonl files are read) or a results file.
 A trial found in several places is counted once; the same trial with two different records
 (runs with other models, say) is refused: give each run its own folder and use --against-run.")]
@@ -45,6 +46,12 @@ pub struct LeaderboardArgs {
     /// diagnosed.
     #[arg(long)]
     pub brief: bool,
+    /// Add a table of whether the planners' predicted gains are real: each learned agent's
+    /// pulls in five groups by predicted gain (its hold's cost minus its pull's), beside what
+    /// they did to the IoU with the sub-goal aimed at. The predicted gain above which pulls
+    /// gain on average is the hold margin (`/hold=F`) the records call for.
+    #[arg(long)]
+    pub calibration: bool,
 }
 
 /// Builds the leaderboard and prints it.
@@ -80,6 +87,9 @@ pub fn run(args: &LeaderboardArgs) -> Result<()> {
             .iter_mut()
             .flat_map(|t| t.entries.iter_mut())
             .for_each(|e| e.stages.clear());
+    }
+    if args.calibration {
+        board.calibration = leaderboard::calibrate(&records);
     }
     if let Some(baseline) = &args.against {
         board.paired = leaderboard::pair_against(&records, baseline)?;

@@ -3,6 +3,7 @@
 //! `leaderboard.md`, `leaderboard.csv` and a static `index.html` with plots (IoU over the
 //! episode per agent, the hybrids' model-switching histograms) and the runs' rollout GIFs.
 
+mod calibration;
 mod html;
 mod paired;
 mod plots;
@@ -18,6 +19,7 @@ use crate::error::{BenchError, Result};
 use crate::record::{TrialKey, TrialRecord};
 use crate::runner::read_records;
 
+pub use calibration::{Calibration, GainGroup, calibrate};
 pub use paired::{Baseline, Paired, pair_against, pair_runs};
 pub use stages::Stage;
 pub use stats::{Summary, summarise};
@@ -125,6 +127,9 @@ pub struct Leaderboard {
     /// Every agent against a baseline on the same starts (empty unless asked for with
     /// [`pair_against`] or [`pair_runs`]).
     pub paired: Vec<Paired>,
+    /// Every learned agent's pulls by predicted gain beside what they did (empty unless asked
+    /// for with [`calibrate`]).
+    pub calibration: Vec<Calibration>,
 }
 
 /// Reads every `*.jsonl` (or gzipped `*.jsonl.gz`) file in `dirs` (or the files themselves)
@@ -268,6 +273,7 @@ pub fn rank(records: &[TrialRecord], duplicates: usize) -> Leaderboard {
         provenance,
         sim_vs_real,
         paired: Vec::new(),
+        calibration: Vec::new(),
     }
 }
 

@@ -204,6 +204,7 @@ pub fn to_markdown(board: &Leaderboard) -> String {
         }
         let _ = writeln!(md);
     }
+    md.push_str(&super::calibration::to_markdown(&board.calibration));
     if !board.provenance.is_empty() {
         let _ = writeln!(md, "Records from: {}.", board.provenance.join("; "));
     }
