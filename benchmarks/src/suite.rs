@@ -72,19 +72,38 @@ impl Suite {
                 ),
             ),
             "tracking" => (
-                "the multi-stage tracking tasks along the oracle's sub-goals",
-                cross(
-                    &tasks("tracking"),
-                    &pick(&[
-                        "random",
-                        "mpc:8",
-                        "mpc:8/small=0.3",
-                        "mpc:8/cost=critic",
-                        "mpc:32",
-                        "hybrid-prox:8,32",
-                        "oracle",
-                    ]),
-                ),
+                "the multi-stage tracking tasks along the oracle's sub-goals; on the rope, the true-dynamics search as the ceiling",
+                match agents {
+                    Some(a) => cross(&tasks("tracking"), a),
+                    None => {
+                        let mut e = cross(
+                            &tasks("tracking"),
+                            &specs(&[
+                                "random",
+                                "mpc:8",
+                                "mpc:8/small=0.3",
+                                "mpc:8/cost=critic",
+                                "mpc:8/cost=critic/hold=0.08",
+                                "mpc:32",
+                                "hybrid-prox:8,32",
+                                "oracle",
+                            ]),
+                        );
+                        // The ceiling where it is cheap: a rope trial of it takes about a
+                        // minute on a core, a cloth one about nine (the cloth simulates its
+                        // pulls several times slower), which would triple the suite's time.
+                        let rope: Vec<String> = tasks("tracking")
+                            .into_iter()
+                            .filter(|t| {
+                                drape_envs::registry::spec(t).is_ok_and(|s| {
+                                    s.task.scene == drape_envs::scenes::SceneKind::Rope
+                                })
+                            })
+                            .collect();
+                        e.extend(cross(&rope, &specs(&["true-cem/score=iou+shape"])));
+                        e
+                    }
+                },
             ),
             "thesis" => (
                 "the controller/model configurations of the thesis's Tables 4.1, 4.3 and 4.4, with its thresholds ε",
@@ -191,6 +210,17 @@ mod tests {
         assert!(has("quick", "mpc:8/small=0.3/cost=critic"));
         assert!(has("short", "mpc:8/cost=critic") && has("short", "mpc:8/small=0.3/cost=critic"));
         assert!(has("tracking", "mpc:8/cost=critic"));
+        // the critic planner with the hold margin its dev records call for, and the rope's
+        // ceiling on the rope's tracking task only
+        assert!(has("tracking", "mpc:8/hold=0.08/cost=critic"));
+        let tracking = Suite::named("tracking", None).unwrap();
+        let ceiling: Vec<&str> = tracking
+            .entries
+            .iter()
+            .filter(|(_, a)| a.to_string() == "true-cem/score=iou+shape")
+            .map(|(t, _)| t.as_str())
+            .collect();
+        assert_eq!(ceiling, ["drape/RopeUnloop-v0"]);
         assert!(!has("thesis", "mpc:8/small=0.3") && !has("thesis", "mpc:8/cost=critic"));
         assert!(has("thesis", "hybrid-prox=8:8,32") && has("thesis", "hybrid-conv=1:8,64"));
         assert!(has("thesis", "hybrid-prox=4:32,64") && !has("thesis", "hybrid-prox:8,32"));
