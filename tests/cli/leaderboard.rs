@@ -1,4 +1,4 @@
-//! `drape leaderboard`: each agent paired with itself in another run.
+//! `drape leaderboard`: each agent paired with itself in another run, and the calibration of predicted gains.
 
 use crate::{refused, run_ok};
 
@@ -50,5 +50,38 @@ fn leaderboard_pairs_each_agent_with_itself_in_another_run() {
         out.to_str().unwrap(),
     ]);
     assert!(err.contains("cannot be used with"), "{err}");
+    std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn leaderboard_calibration_sets_each_planners_predicted_gains_beside_the_real_ones() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let records = root.join("docs/records/2026-12-24-judge");
+    let out = std::env::temp_dir().join(format!("drape-calibration-{}", std::process::id()));
+    let with = run_ok(
+        &[
+            "leaderboard",
+            records.to_str().unwrap(),
+            "--brief",
+            "--calibration",
+            "--out",
+        ],
+        &out,
+    );
+    // the critic planner's lowest fifth of pulls on ClothFold lost, its highest gained
+    // (docs/experiments/2026-12-24-hold-calibration.md)
+    assert!(
+        with.contains("## Predicted against actual gains")
+            && with.contains(
+                "| drape/ClothFold-v4 | mpc:8/cost=critic | 0.001 to 0.042 | 155 | -0.0087 ± 0.0052 | 48 % | 2 |"
+            )
+            && with.contains("| 0.093 to 0.235 | 156 | +0.0060 ± 0.0047 | 56 % |"),
+        "{with}"
+    );
+    let without = run_ok(
+        &["leaderboard", records.to_str().unwrap(), "--brief", "--out"],
+        &out,
+    );
+    assert!(!without.contains("Predicted against actual"), "{without}");
     std::fs::remove_dir_all(&out).ok();
 }
