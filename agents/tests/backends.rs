@@ -124,7 +124,8 @@ const X_LARGE: [usize; 4] = [11, 3, 17, 17];
 const W: [usize; 4] = [4, 3, 4, 4];
 /// Channels in multiples of eight, as the encoder's are from its second layer on: flex's
 /// backward reads these from padded images (conv2d_backward/direct.rs), the input gradient one
-/// phase of the stride at a time; 24 output channels are one block of sixteen and one of eight.
+/// phase of the stride at a time; 24 output channels are one block of three 8-lane vectors
+/// (on AVX-512 a 16-lane register and an 8-lane one; on AVX2 a block of two and one of one).
 const X_WIDE: [usize; 4] = [11, 16, 9, 9];
 const W_WIDE: [usize; 4] = [24, 16, 4, 4];
 const W_WIDE_3: [usize; 4] = [8, 16, 3, 3];
@@ -133,6 +134,10 @@ const W_WIDE_2: [usize; 4] = [8, 16, 2, 2];
 /// than one pass.
 const X_WIDE_LARGE: [usize; 4] = [2, 16, 17, 17];
 const W_WIDE_16: [usize; 4] = [16, 16, 4, 4];
+/// A full block of 32 columns and one more of 8: 40 output channels for the weight gradient,
+/// 32 input channels for the input gradient.
+const X_WIDE_32: [usize; 4] = [3, 32, 9, 9];
+const W_WIDE_40: [usize; 4] = [40, 32, 3, 3];
 const SLOPE: f64 = 0.2;
 
 impl Layer {
@@ -294,6 +299,11 @@ fn every_backend_differentiates_the_encoder_layer_as_its_definition_says() {
             X_WIDE,
             W_WIDE,
             ConvOptions::new_with_padding([2, 1], [(0, 2), (1, 0)], [1, 1], 1),
+        ),
+        (
+            X_WIDE_32,
+            W_WIDE_40,
+            ConvOptions::new([2, 2], [1, 1], [1, 1], 1),
         ),
     ];
     for (dims, w_dims, options) in cases {
@@ -472,6 +482,33 @@ fn flex_convolves_as_its_gemm_rounds_so_faster_convolutions_keep_every_plan() {
             first.map(|i| want[i]),
         );
     }
+}
+
+/// flex's FMA block runs on AVX-512 registers where the CPU has them and on AVX2 ones elsewhere
+/// (`BURN_FLEX_AVX512=0` keeps a CPU with AVX-512 on the AVX2 kernels): the two tests that check
+/// the convolutions against their definitions run again, in a child process, on the kernels
+/// this CPU would not otherwise take.
+#[test]
+fn the_convolutions_keep_their_definitions_on_the_avx2_kernels_too() {
+    if std::env::var_os("BURN_FLEX_AVX512").is_some() {
+        return; // the child: its two tests are the check
+    }
+    let tests = [
+        "every_backend_differentiates_the_encoder_layer_as_its_definition_says",
+        "flex_convolves_as_its_gemm_rounds_so_faster_convolutions_keep_every_plan",
+    ];
+    let out = std::process::Command::new(std::env::current_exe().unwrap())
+        .args(["--exact", "--test-threads", "1"])
+        .args(tests)
+        .env("BURN_FLEX_AVX512", "0")
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success() && stdout.contains("2 passed"),
+        "on the AVX2 kernels:\n{stdout}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 #[test]
