@@ -428,7 +428,7 @@ fn flex_convolves_as_its_gemm_rounds_so_faster_convolutions_keep_every_plan() {
     let same = |p: usize| ConvOptions::new([1, 1], [p, p], [1, 1], 1);
     let stride2 = ConvOptions::new([2, 2], [1, 1], [1, 1], 1);
     // the encoder's six convolutions at the `cpu` preset's width (3 channels, width 0.5; depths
-    // 27 to 2,048), the first four at full width (4 channels; depths 36 to 1,024), one in two
+    // 27 to 2,048), all six at full width (4 channels; depths 36 to 4,096), one in two
     // depth blocks, and an odd one: channels not a multiple of 16, rows and columns strided and
     // dilated differently, outputs not a multiple of 6
     let cases = [
@@ -442,6 +442,8 @@ fn flex_convolves_as_its_gemm_rounds_so_faster_convolutions_keep_every_plan() {
         ([1, 64, 64, 64], [64, 64, 4, 4], stride2.clone()),
         ([1, 64, 32, 32], [64, 64, 3, 3], same(1)),
         ([1, 64, 32, 32], [128, 64, 4, 4], stride2.clone()),
+        ([1, 128, 16, 16], [256, 128, 4, 4], stride2.clone()),
+        ([1, 256, 8, 8], [256, 256, 4, 4], stride2.clone()),
         // 64 positions and 64 channels: gemm's small-product blocks of 512, so two of them
         ([2, 64, 16, 16], [64, 64, 4, 4], stride2),
         (
