@@ -38,8 +38,6 @@ pub struct Calibration {
     pub task: String,
     /// The agent spec.
     pub agent: String,
-    /// Whether the agent's cost is the goal critic's (its gains are predicted IoU).
-    pub critic: bool,
     /// The pulls' groups, lowest predicted gain first.
     pub groups: Vec<GainGroup>,
     /// Actions left alone in the same trials (not in any group).
@@ -109,18 +107,12 @@ pub fn calibrate(records: &[TrialRecord]) -> Vec<Calibration> {
             if groups.is_empty() {
                 continue;
             }
-            let critic = trials[0]
-                .agent_config
-                .get("cost")
-                .and_then(|c| c.as_str())
-                .is_some_and(|c| c == "critic");
             out.push(Calibration {
                 task: match cell {
                     None => task.to_string(),
                     Some(c) => format!("{task} (cell {c})"),
                 },
                 agent: agent.to_string(),
-                critic,
                 groups,
                 holds,
             });
@@ -212,12 +204,10 @@ mod tests {
         }
         steps.push(step(1, 0.1, false, Some(5.0)));
         let mut r = record("mpc:8/cost=critic", 0, 0.5, iou, None);
-        r.agent_config = serde_json::json!({"cost": "critic"});
         r.steps = steps;
         let cal = calibrate(&[r]);
         assert_eq!(cal.len(), 1);
         let c = &cal[0];
-        assert!(c.critic);
         assert_eq!(c.holds, 1);
         // the first step and the next stage's first step are left out: 25 pulls in 5 groups
         assert_eq!(c.groups.len(), 5);
