@@ -6,7 +6,7 @@ mod common;
 use common::{TempDir, collect_into, tiny_config};
 use drape_agents::NoProgress;
 use drape_agents::dataset::manifest::{Manifest, shard_path};
-use drape_agents::dataset::{Dataset, DatasetError, collect};
+use drape_agents::dataset::{Dataset, DatasetError, Planes, collect};
 
 fn checksums(m: &Manifest) -> Vec<String> {
     m.shards
@@ -283,6 +283,58 @@ fn hard_negatives_leave_the_recorded_trajectories_as_they_are() {
         err.contains("--hard-negatives 4") && err.contains("0 to 3"),
         "{err}"
     );
+}
+
+#[test]
+fn a_load_without_depth_keeps_everything_else_and_the_depth_range() {
+    let config = drape_agents::dataset::CollectConfig {
+        hard_negatives: 1,
+        ..tiny_config(4, 3, 41)
+    };
+    let dir = TempDir::new("planes");
+    collect_into(&config, dir.path(), 1);
+    let all = Dataset::load(dir.path()).unwrap();
+    let colour = Dataset::load_planes(
+        dir.path(),
+        Planes {
+            rgb: true,
+            depth: false,
+        },
+    )
+    .unwrap();
+    let depth = Dataset::load_planes(
+        dir.path(),
+        Planes {
+            rgb: false,
+            depth: true,
+        },
+    )
+    .unwrap();
+    for tr in 0..4 {
+        for t in 0..=3 {
+            assert_eq!(colour.rgb(tr, t), all.rgb(tr, t));
+            assert_eq!(colour.mask(tr, t), all.mask(tr, t));
+            assert!(colour.depth(tr, t).is_empty());
+            assert_eq!(depth.depth(tr, t), all.depth(tr, t));
+            assert!(depth.rgb(tr, t).is_empty());
+        }
+        for t in 0..3 {
+            assert_eq!(colour.action(tr, t), all.action(tr, t));
+            assert_eq!(colour.negative_rgb(tr, t, 0), all.negative_rgb(tr, t, 0));
+            assert!(colour.negative_depth(tr, t, 0).is_empty());
+        }
+    }
+    // the range a model's depth input is normalised by, from the frames themselves
+    let (mut lo, mut hi) = (f32::INFINITY, f32::NEG_INFINITY);
+    for t in 0..=3 {
+        for &d in all.depth(1, t).iter().chain(all.depth(3, t)) {
+            (lo, hi) = (lo.min(d), hi.max(d));
+        }
+    }
+    assert!(lo < hi, "the rope lies above the floor");
+    for ds in [&all, &colour, &depth] {
+        assert_eq!(ds.depth_range(&[1, 3]), (lo, hi));
+    }
 }
 
 #[test]

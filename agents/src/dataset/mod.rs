@@ -22,4 +22,4 @@ pub use error::DatasetError;
 pub use manifest::{CollectConfig, Manifest, Scene, Split};
 pub use merge::{MergeReport, merge};
 pub use part::Part;
-pub use reader::Dataset;
+pub use reader::{Dataset, Planes};

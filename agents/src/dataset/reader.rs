@@ -7,6 +7,25 @@ use super::error::DatasetError;
 use super::manifest::{Manifest, ShardRecord};
 use super::npy::{self, NpyArray};
 
+/// Which image planes a load keeps in memory. The masks and actions are always kept; a model
+/// that reads colour alone needs no depth frames, which are half of a dataset's bytes (a 220k
+/// rope set with three hard negatives holds 27 GB of frames, 13 GB of them depth).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Planes {
+    /// Keep the colour frames.
+    pub rgb: bool,
+    /// Keep the depth frames.
+    pub depth: bool,
+}
+
+impl Planes {
+    /// Every plane.
+    pub const ALL: Planes = Planes {
+        rgb: true,
+        depth: true,
+    };
+}
+
 /// A dataset in memory: all trajectories of all shards, in global trajectory order.
 #[derive(Debug, Clone)]
 pub struct Dataset {
@@ -18,6 +37,12 @@ pub struct Dataset {
     rgb: Vec<u8>,
     /// `[trajectories, traj_len + 1, size, size]` depth frames in metres.
     depth: Vec<f32>,
+    /// The planes kept (the others' vectors are empty).
+    planes: Planes,
+    /// Each trajectory's smallest and largest depth over its frames, kept with or without the
+    /// depth frames (the training split's range normalises a model's depth input and is part
+    /// of its settings).
+    depth_ranges: Vec<(f32, f32)>,
     /// `[trajectories, traj_len + 1, size, size]` object masks.
     mask: Vec<u8>,
     /// `[trajectories, traj_len, 6]` pick-pull actions.
@@ -31,8 +56,14 @@ pub struct Dataset {
 }
 
 impl Dataset {
-    /// Reads a complete dataset from `dir`.
+    /// Reads a complete dataset from `dir`, every plane.
     pub fn load(dir: &Path) -> Result<Self, DatasetError> {
+        Self::load_planes(dir, Planes::ALL)
+    }
+
+    /// Reads a complete dataset from `dir`, keeping only the image planes in `planes`: every
+    /// shard is still checked in full, and the depth ranges are kept either way.
+    pub fn load_planes(dir: &Path, planes: Planes) -> Result<Self, DatasetError> {
         let manifest = Manifest::read(dir)?;
         if let Some(part) = manifest.part {
             return Err(DatasetError::Incomplete {
@@ -59,8 +90,10 @@ impl Dataset {
         let frames = manifest.trajectories * (c.traj_len + 1);
         let mut ds = Dataset {
             dir: dir.to_path_buf(),
-            rgb: Vec::with_capacity(frames * frame * 3),
-            depth: Vec::with_capacity(frames * frame),
+            rgb: Vec::with_capacity(if planes.rgb { frames * frame * 3 } else { 0 }),
+            depth: Vec::with_capacity(if planes.depth { frames * frame } else { 0 }),
+            planes,
+            depth_ranges: Vec::with_capacity(manifest.trajectories),
             mask: Vec::with_capacity(frames * frame),
             actions: Vec::with_capacity(manifest.trajectories * c.traj_len * 6),
             neg_rgb: Vec::new(),
@@ -79,37 +112,37 @@ impl Dataset {
                 });
             }
             Manifest::verify_shard(dir, shard)?;
-            ds.rgb.extend_from_slice(
-                read_checked(dir, shard, "rgb", c, 3)?
-                    .as_u8()
-                    .unwrap_or(&[]),
-            );
+            let rgb = read_checked(dir, shard, "rgb", c, 3)?;
+            if planes.rgb {
+                ds.rgb.extend_from_slice(rgb.as_u8().unwrap_or(&[]));
+            }
             ds.mask.extend_from_slice(
                 read_checked(dir, shard, "mask", c, 0)?
                     .as_u8()
                     .unwrap_or(&[]),
             );
-            ds.depth.extend(
-                read_checked(dir, shard, "depth", c, 0)?
-                    .to_f32()
-                    .unwrap_or_default(),
-            );
+            let depth = read_checked(dir, shard, "depth", c, 0)?
+                .to_f32()
+                .unwrap_or_default();
+            ds.depth_ranges
+                .extend(depth.chunks(frame * (c.traj_len + 1)).map(value_range));
+            if planes.depth {
+                ds.depth.extend(depth);
+            }
             ds.actions.extend(
                 read_checked(dir, shard, "actions", c, 0)?
                     .to_f32()
                     .unwrap_or_default(),
             );
             if c.hard_negatives > 0 {
-                ds.neg_rgb.extend_from_slice(
-                    read_checked(dir, shard, "neg_rgb", c, 3)?
-                        .as_u8()
-                        .unwrap_or(&[]),
-                );
-                ds.neg_depth.extend(
-                    read_checked(dir, shard, "neg_depth", c, 0)?
-                        .to_f32()
-                        .unwrap_or_default(),
-                );
+                let rgb = read_checked(dir, shard, "neg_rgb", c, 3)?;
+                if planes.rgb {
+                    ds.neg_rgb.extend_from_slice(rgb.as_u8().unwrap_or(&[]));
+                }
+                let depth = read_checked(dir, shard, "neg_depth", c, 0)?;
+                if planes.depth {
+                    ds.neg_depth.extend(depth.to_f32().unwrap_or_default());
+                }
                 ds.neg_mask.extend_from_slice(
                     read_checked(dir, shard, "neg_mask", c, 0)?
                         .as_u8()
@@ -144,15 +177,28 @@ impl Dataset {
         traj * (self.traj_len() + 1) + t
     }
 
-    /// Colour frame `t` of trajectory `traj`, `size × size × 3`.
+    /// The image planes this load kept.
+    pub fn planes(&self) -> Planes {
+        self.planes
+    }
+
+    /// Colour frame `t` of trajectory `traj`, `size × size × 3`; empty when the load left the
+    /// colour frames out ([`Dataset::load_planes`]).
     pub fn rgb(&self, traj: usize, t: usize) -> &[u8] {
+        if !self.planes.rgb {
+            return &[];
+        }
         let n = self.image_size() * self.image_size() * 3;
         let i = self.frame_index(traj, t) * n;
         &self.rgb[i..i + n]
     }
 
-    /// Depth frame `t` of trajectory `traj` in metres, `size × size`.
+    /// Depth frame `t` of trajectory `traj` in metres, `size × size`; empty when the load left
+    /// the depth frames out ([`Dataset::load_planes`]).
     pub fn depth(&self, traj: usize, t: usize) -> &[f32] {
+        if !self.planes.depth {
+            return &[];
+        }
         let n = self.image_size() * self.image_size();
         let i = self.frame_index(traj, t) * n;
         &self.depth[i..i + n]
@@ -181,15 +227,22 @@ impl Dataset {
     }
 
     /// Colour frame of hard negative `j` of action `t` of trajectory `traj`: where another
-    /// random action from frame `t` left the object.
+    /// random action from frame `t` left the object; empty without the colour plane.
     pub fn negative_rgb(&self, traj: usize, t: usize, j: usize) -> &[u8] {
+        if !self.planes.rgb {
+            return &[];
+        }
         let n = self.image_size() * self.image_size() * 3;
         let i = self.negative_index(traj, t, j) * n;
         &self.neg_rgb[i..i + n]
     }
 
-    /// Depth frame of hard negative `j` of action `t` of trajectory `traj`, in metres.
+    /// Depth frame of hard negative `j` of action `t` of trajectory `traj`, in metres; empty
+    /// without the depth plane.
     pub fn negative_depth(&self, traj: usize, t: usize, j: usize) -> &[f32] {
+        if !self.planes.depth {
+            return &[];
+        }
         let n = self.image_size() * self.image_size();
         let i = self.negative_index(traj, t, j) * n;
         &self.neg_depth[i..i + n]
@@ -208,20 +261,25 @@ impl Dataset {
         &self.neg_actions[i..i + 6]
     }
 
-    /// Smallest and largest depth over the given trajectories (for normalisation).
+    /// Smallest and largest depth over the frames of the given trajectories (for
+    /// normalisation), with or without the depth plane in memory.
     pub fn depth_range(&self, trajectories: &[usize]) -> (f32, f32) {
-        let mut lo = f32::INFINITY;
-        let mut hi = f32::NEG_INFINITY;
-        for &tr in trajectories {
-            for t in 0..=self.traj_len() {
-                for &d in self.depth(tr, t) {
-                    lo = lo.min(d);
-                    hi = hi.max(d);
-                }
-            }
-        }
-        (lo, hi)
+        trajectories
+            .iter()
+            .map(|&tr| self.depth_ranges[tr])
+            .fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), (l, h)| {
+                (lo.min(l), hi.max(h))
+            })
     }
+}
+
+/// The smallest and largest of `values` (∞ and −∞ for none).
+fn value_range(values: &[f32]) -> (f32, f32) {
+    values
+        .iter()
+        .fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), &d| {
+            (lo.min(d), hi.max(d))
+        })
 }
 
 /// Reads one array of a shard and checks dtype and shape against the manifest and the

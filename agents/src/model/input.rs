@@ -23,6 +23,15 @@ pub fn frames_to_tensor(frames: &[Frame<'_>], config: &ModelConfig, device: &Dev
     let scale = 2.0 / (hi - lo);
     let mut out = Vec::with_capacity(frames.len() * c * n);
     for f in frames {
+        // a dataset loaded without a plane the model reads hands out empty frames of it
+        assert!(
+            (config.channels == Channels::Depth || f.rgb.len() == 3 * n)
+                && (config.channels == Channels::Rgb || f.depth.len() == n),
+            "a frame lacks a plane the model's {:?} input reads ({} colour bytes, {} depths for {s}×{s}); load the dataset with the planes the model reads (planes_read_by)",
+            config.channels,
+            f.rgb.len(),
+            f.depth.len()
+        );
         if config.channels != Channels::Depth {
             for ch in 0..3 {
                 out.extend((0..n).map(|p| f.rgb[p * 3 + ch] as f32 / 127.5 - 1.0));

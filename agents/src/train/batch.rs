@@ -11,9 +11,18 @@ use rand::SeedableRng;
 use rand::seq::index;
 use rand_chacha::ChaCha8Rng;
 
-use crate::dataset::Dataset;
+use crate::dataset::{Dataset, Planes};
 use crate::model::loss::negatives_mask;
-use crate::model::{Frame, ModelConfig, actions_to_tensor, frames_to_tensor};
+use crate::model::{Channels, Frame, ModelConfig, actions_to_tensor, frames_to_tensor};
+
+/// The image planes a model with these input channels reads: what training, evaluating or
+/// training its critic loads of a dataset.
+pub fn planes_read_by(channels: Channels) -> Planes {
+    Planes {
+        rgb: channels != Channels::Depth,
+        depth: channels != Channels::Rgb,
+    }
+}
 
 /// One transition: frame `t` of trajectory `traj`, the action after it, and frame `t + 1`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -29,6 +29,7 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use super::TrainedModel;
+use super::batch::planes_read_by;
 use super::checkpoint::{files, read_json, save_module, write_json};
 use super::critic_data::CandidateTable;
 use super::device::DeviceKind;
@@ -224,16 +225,16 @@ pub fn train_critic(
 ) -> Result<CriticReport, TrainError> {
     config.validate()?;
     check_out(model_dir, out)?;
-    let ds = Dataset::load(data)?;
+    let device = device.device()?;
+    let model = TrainedModel::load(model_dir, &device)?;
+    let mc = model.model_config().clone();
+    let ds = Dataset::load_planes(data, planes_read_by(mc.channels))?;
     if ds.hard_negatives() == 0 {
         return Err(TrainError::Config(format!(
             "a critic learns to order the pulls from one state, and {} records one pull per state; collect a dataset with `drape collect --hard-negatives N` (1 to 3)",
             data.display()
         )));
     }
-    let device = device.device()?;
-    let model = TrainedModel::load(model_dir, &device)?;
-    let mc = model.model_config().clone();
     if mc.image_size != ds.image_size() {
         return Err(TrainError::Config(format!(
             "the model sees {0}×{0} images and {1} holds {2}×{2}; train the critic on data of the model's image size",

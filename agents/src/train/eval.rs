@@ -4,7 +4,7 @@ use std::path::Path;
 
 use serde::Serialize;
 
-use super::batch::eval_batches;
+use super::batch::{eval_batches, planes_read_by};
 use super::checkpoint::TrainedModel;
 use super::device::DeviceKind;
 use super::error::TrainError;
@@ -36,8 +36,8 @@ pub fn eval_model(
 ) -> Result<EvalReport, TrainError> {
     let device = device.device()?;
     let model = TrainedModel::load(model_dir, &device)?;
-    let ds = Dataset::load(data)?;
     let c = model.model_config();
+    let ds = Dataset::load_planes(data, planes_read_by(c.channels))?;
     if ds.image_size() != c.image_size {
         return Err(TrainError::Config(format!(
             "the model takes {0}×{0} images, the dataset in {1} has {2}×{2}; evaluate on a dataset collected at --image-size {0}",

@@ -10,7 +10,7 @@ use burn::optim::decay::WeightDecayConfig;
 use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
 use burn::tensor::{Device, Tensor, TensorData, s};
 
-use super::batch::{Batch, Pick, draw, eval_batches, stream_rng};
+use super::batch::{Batch, Pick, draw, eval_batches, planes_read_by, stream_rng};
 use super::checkpoint::{
     RunState, files, load_module, load_optim, read_json, save_module, save_optim, write_json,
 };
@@ -66,7 +66,7 @@ pub fn train(
     device: DeviceKind,
     progress: &dyn Progress,
 ) -> Result<TrainReport, TrainError> {
-    let ds = Dataset::load(data)?;
+    let ds = Dataset::load_planes(data, planes_read_by(config.model.channels))?;
     fit_to_data(&mut config, &ds);
     config.validate()?;
     if config.every_pull && (ds.hard_negatives() == 0 || !config.use_hard_negatives) {
