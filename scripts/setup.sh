@@ -5,9 +5,10 @@
 #     chromium, in which the tests load the leaderboard page (only if missing)
 #   - the project venv .venv with the MuJoCo 3.17.0 wheel (it carries libmujoco.so.3.17.0)
 #   - .venv/mujoco-lib/libmujoco.so for linking (.cargo/config.toml points mujoco-rs there)
-#   - the dynamic loader told about that folder (/etc/ld.so.conf.d/drape-mujoco-<checkout>.conf,
-#     one per checkout, so clones side by side do not unregister each other), so
-#     plain `cargo build/test/run` and the built binaries work with no exported variables.
+#   - a copy of that library in /usr/local/lib/drape-mujoco-3.17.0, told to the dynamic loader
+#     (/etc/ld.so.conf.d/drape-mujoco-3.17.0.conf): one for every checkout of this version, so
+#     deleting one clone never leaves another's binaries unable to load it, and plain
+#     `cargo build/test/run` and the built binaries work with no exported variables.
 #   - the Python side: gymnasium, maturin and pytest (pinned) in .venv, and the `drape` Python
 #     package (python/) built with maturin and installed into .venv, rebuilt only when its
 #     sources (or those of the crates it wraps) changed.
@@ -121,18 +122,30 @@ LIB="$SITE/libmujoco.so.$MUJOCO_VERSION"
 mkdir -p .venv/mujoco-lib
 ln -sfn "$LIB" .venv/mujoco-lib/libmujoco.so
 ln -sfn "$LIB" ".venv/mujoco-lib/libmujoco.so.$MUJOCO_VERSION"
-# One loader file per checkout, named after its path: two checkouts on one machine (a clone
-# beside a working copy) each keep theirs instead of overwriting one shared file, which left
-# the other checkout's binaries unable to load libmujoco. Files of checkouts that are gone
-# are removed, so the loader is never told about a folder that does not exist.
+# The loader finds libmujoco through one copy per MuJoCo version outside every checkout: the
+# wheel's file is the same in every checkout of this version, and a loader entry that points
+# into a checkout breaks the binaries of every other one once that checkout is deleted (the
+# loader's cache hands out its first entry for a library name, even when that file is gone).
+# Entries of earlier set-ups that point into checkouts, or at folders that are gone, are removed.
+SHARED_LIB="/usr/local/lib/drape-mujoco-$MUJOCO_VERSION"
+if ! cmp -s "$LIB" "$SHARED_LIB/libmujoco.so.$MUJOCO_VERSION"; then
+  say "copying libmujoco $MUJOCO_VERSION to $SHARED_LIB for the dynamic loader"
+  $SUDO mkdir -p "$SHARED_LIB"
+  $SUDO cp "$LIB" "$SHARED_LIB/libmujoco.so.$MUJOCO_VERSION.tmp"
+  $SUDO mv -f "$SHARED_LIB/libmujoco.so.$MUJOCO_VERSION.tmp" "$SHARED_LIB/libmujoco.so.$MUJOCO_VERSION"
+fi
+CONF="/etc/ld.so.conf.d/drape-mujoco-$MUJOCO_VERSION.conf"
 for old_conf in /etc/ld.so.conf.d/drape-mujoco*.conf; do
-  [ -f "$old_conf" ] || continue
-  [ -d "$(head -n 1 "$old_conf")" ] || { say "removing $old_conf (its folder is gone)"; $SUDO rm -f "$old_conf"; }
+  [ -f "$old_conf" ] && [ "$old_conf" != "$CONF" ] || continue
+  case "$(head -n 1 "$old_conf")" in
+    /usr/local/lib/drape-mujoco-*) [ -d "$(head -n 1 "$old_conf")" ] && continue ;;
+  esac
+  say "removing $old_conf (it points into a checkout or at a folder that is gone)"
+  $SUDO rm -f "$old_conf"
 done
-CONF="/etc/ld.so.conf.d/drape-mujoco-$(printf '%s' "$ROOT" | sha1sum | cut -c1-12).conf"
-if [ "$(cat "$CONF" 2>/dev/null)" != "$ROOT/.venv/mujoco-lib" ]; then
-  say "registering $ROOT/.venv/mujoco-lib with the dynamic loader ($CONF)"
-  echo "$ROOT/.venv/mujoco-lib" | $SUDO tee "$CONF" >/dev/null
+if [ "$(cat "$CONF" 2>/dev/null)" != "$SHARED_LIB" ]; then
+  say "registering $SHARED_LIB with the dynamic loader ($CONF)"
+  echo "$SHARED_LIB" | $SUDO tee "$CONF" >/dev/null
 fi
 $SUDO ldconfig
 if [ "$BENCH_ONLY" = 1 ]; then
