@@ -134,10 +134,14 @@ const W_WIDE_2: [usize; 4] = [8, 16, 2, 2];
 /// than one pass.
 const X_WIDE_LARGE: [usize; 4] = [2, 16, 17, 17];
 const W_WIDE_16: [usize; 4] = [16, 16, 4, 4];
-/// A full block of 32 columns and one more of 8: 40 output channels for the weight gradient,
-/// 32 input channels for the input gradient.
+/// A block of five 8-lane vectors (on AVX-512 two 16-lane registers and an 8-lane one): 40
+/// output channels for the weight gradient; four for the input gradient's 32 input channels.
 const X_WIDE_32: [usize; 4] = [3, 32, 9, 9];
 const W_WIDE_40: [usize; 4] = [40, 32, 3, 3];
+/// A full block of 64 columns and one more of 8, in both gradients: 72 output channels for the
+/// weight gradient, 72 input channels for the input gradient.
+const X_WIDE_72: [usize; 4] = [2, 72, 9, 9];
+const W_WIDE_72: [usize; 4] = [72, 72, 3, 3];
 const SLOPE: f64 = 0.2;
 
 impl Layer {
@@ -304,6 +308,11 @@ fn every_backend_differentiates_the_encoder_layer_as_its_definition_says() {
             X_WIDE_32,
             W_WIDE_40,
             ConvOptions::new([2, 2], [1, 1], [1, 1], 1),
+        ),
+        (
+            X_WIDE_72,
+            W_WIDE_72,
+            ConvOptions::new([1, 1], [1, 1], [1, 1], 1),
         ),
     ];
     for (dims, w_dims, options) in cases {
