@@ -96,7 +96,7 @@ pub enum PerfCommand {
 /// Runs the parsed command line.
 pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
-        Command::Envs(a) => commands::envs::run(&a),
+        Command::Envs(a) => commands::envs::run(&a)?,
         Command::Rollout(a) => commands::rollout::run(&a)?,
         Command::Oracle(c) => commands::oracle::run(&c)?,
         Command::Perf(PerfCommand::Env(a)) => commands::perf::env::run(&a)?,

@@ -1,7 +1,8 @@
-//! `drape envs`: list the registered environment ids.
+//! `drape envs`: list the registered environment ids, or print one's MuJoCo scene.
 
+use anyhow::Result;
 use clap::Args;
-use drape_envs::registry::tasks;
+use drape_envs::registry::{self, tasks};
 
 /// Options of `drape envs`.
 #[derive(Debug, Args)]
@@ -10,12 +11,22 @@ pub struct EnvsArgs {
     /// their records rerun, but that `make` warns about.
     #[arg(long)]
     pub all: bool,
+    /// Print the MuJoCo XML (MJCF) that this id's env compiles, before any domain
+    /// randomisation, instead of the list: to open the scene in MuJoCo's own viewer
+    /// (`drape envs --mjcf drape/SmoothCloth-v4 > cloth.xml`, then `python -m mujoco.viewer
+    /// --mjcf cloth.xml`) or to time its physics with another MuJoCo build.
+    #[arg(long, value_name = "ID", conflicts_with = "all")]
+    pub mjcf: Option<String>,
 }
 
 /// Prints each task's current id (and the thesis's `-v0` reference where the task has a newer
 /// version) with its horizon and a one-line description; with `all`, every id, the deprecated
-/// ones marked.
-pub fn run(args: &EnvsArgs) {
+/// ones marked; with `mjcf`, that id's scene instead.
+pub fn run(args: &EnvsArgs) -> Result<()> {
+    if let Some(id) = &args.mjcf {
+        print!("{}", registry::spec(id)?.task.scene_spec().to_mjcf());
+        return Ok(());
+    }
     let all = args.all;
     println!(
         "{:<26} {:>7}  {:<17} description",
@@ -44,4 +55,5 @@ pub fn run(args: &EnvsArgs) {
             "\n{hidden} deprecated ids (older cloth dynamics, kept so their records rerun) are not shown: `drape envs --all` lists them"
         );
     }
+    Ok(())
 }

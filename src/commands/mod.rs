@@ -18,7 +18,7 @@ pub mod train;
 
 /// The `--device` help of the training, evaluation and benchmark commands: one text for all.
 pub const DEVICE_HELP: &str = "Where the model runs: cpu (burn's flex backend, always built), \
-libtorch (PyTorch's CPU kernels through burn: trains at PyTorch's own speed, cpu at 0.8-0.9x of \
+libtorch (PyTorch's CPU kernels through burn: trains at PyTorch's own speed, cpu at about 0.9x of \
 it on an AVX-512 CPU; build with --features libtorch after `bash scripts/setup.sh --torch`), ndarray \
 (OpenBLAS; --features ndarray after `bash scripts/setup.sh --openblas`) or cuda (--features cuda). Checkpoints load on every \
 device; docs/performance.md compares their speed";

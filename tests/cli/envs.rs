@@ -54,3 +54,28 @@ fn a_misspelt_env_id_fails_and_lists_the_ids() {
         "{err}"
     );
 }
+
+#[test]
+fn envs_prints_the_scene_an_id_compiles_and_refuses_an_unknown_id() {
+    let mjcf = |id: &str| {
+        let out = drape().args(["envs", "--mjcf", id]).output().unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        String::from_utf8(out.stdout).unwrap()
+    };
+    for id in ["drape/SmoothCloth-v4", "drape/SmoothCloth-v0", "drape/FlattenRope-v0"] {
+        let want = drape_envs::registry::spec(id)
+            .unwrap()
+            .task
+            .scene_spec()
+            .to_mjcf();
+        assert_eq!(mjcf(id), want, "{id}");
+    }
+    // each version's own solver settings, not one scene for every id
+    assert!(mjcf("drape/SmoothCloth-v4").contains(r#"iterations="25""#));
+    assert!(mjcf("drape/SmoothCloth-v0").contains(r#"iterations="30""#));
+    let err = refused(&["envs", "--mjcf", "drape/SmoothClot-v4"]);
+    assert!(
+        err.contains("unknown environment id") && err.contains("drape/SmoothCloth-v4"),
+        "{err}"
+    );
+}
