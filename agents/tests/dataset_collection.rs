@@ -392,6 +392,14 @@ fn parts_collected_apart_merge_into_the_one_machine_dataset() {
     );
     assert_eq!(m.split, w.split);
     assert!(Dataset::load(merged.path()).is_ok());
+    // on one file system the merged files are the parts' own, linked: no second copy on disk
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        let file = &Manifest::read(p1.path()).unwrap().shards[0].files["rgb"].file;
+        let inode = |dir: &std::path::Path| std::fs::metadata(dir.join(file)).unwrap().ino();
+        assert_eq!(inode(merged.path()), inode(p1.path()), "{file}");
+    }
     // a part of another dataset is refused
     let other = TempDir::new("parts-other");
     collect_part(

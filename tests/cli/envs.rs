@@ -59,10 +59,18 @@ fn a_misspelt_env_id_fails_and_lists_the_ids() {
 fn envs_prints_the_scene_an_id_compiles_and_refuses_an_unknown_id() {
     let mjcf = |id: &str| {
         let out = drape().args(["envs", "--mjcf", id]).output().unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         String::from_utf8(out.stdout).unwrap()
     };
-    for id in ["drape/SmoothCloth-v4", "drape/SmoothCloth-v0", "drape/FlattenRope-v0"] {
+    for id in [
+        "drape/SmoothCloth-v4",
+        "drape/SmoothCloth-v0",
+        "drape/FlattenRope-v0",
+    ] {
         let want = drape_envs::registry::spec(id)
             .unwrap()
             .task

@@ -5,7 +5,7 @@
 //! the parts must have been collected with the same settings. Merging into a folder that
 //! already holds shards of the same dataset adds to it (a shard present on both sides must have
 //! the same checksums), so parts can be merged as they finish. Nothing is moved or deleted: the
-//! parts stay as they were.
+//! parts stay as they were (on one file system the merged folder hard-links their files).
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -110,11 +110,19 @@ fn same_dataset(
 }
 
 /// Copies the files of `shard` from `from` to `to` through temporary names and checks them.
+/// On one file system a file is hard-linked instead of copied: shard files are never written
+/// again once their manifest names them (collection writes a new file and renames it), so the
+/// link is the copy without the disk space — a thesis-scale set is tens of GB, and a copy next
+/// to its parts would need as much again. Elsewhere (another disk, a file system without links)
+/// it is copied.
 fn copy_shard(from: &Path, to: &Path, shard: &ShardRecord) -> Result<(), DatasetError> {
     for rec in shard.files.values() {
         let (src, dst) = (from.join(&rec.file), to.join(&rec.file));
         let tmp = to.join(format!("{}.tmp", rec.file));
-        fs::copy(&src, &tmp).map_err(|e| DatasetError::io(&src, e))?;
+        let _ = fs::remove_file(&tmp);
+        if fs::hard_link(&src, &tmp).is_err() {
+            fs::copy(&src, &tmp).map_err(|e| DatasetError::io(&src, e))?;
+        }
         fs::rename(&tmp, &dst).map_err(|e| DatasetError::io(&dst, e))?;
     }
     Manifest::verify_shard(to, shard)
