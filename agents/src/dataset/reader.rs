@@ -177,11 +177,6 @@ impl Dataset {
         traj * (self.traj_len() + 1) + t
     }
 
-    /// The image planes this load kept.
-    pub fn planes(&self) -> Planes {
-        self.planes
-    }
-
     /// Colour frame `t` of trajectory `traj`, `size × size × 3`; empty when the load left the
     /// colour frames out ([`Dataset::load_planes`]).
     pub fn rgb(&self, traj: usize, t: usize) -> &[u8] {
