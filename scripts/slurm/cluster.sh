@@ -29,11 +29,11 @@ WAIT_S="${DRAPE_SLURM_WAIT_S:-60}"
 DAEMONS=(munged slurmctld slurmd)
 
 # the pid recorded for a daemon, if that process is still that daemon (an ended one waiting to
-# be reaped has an empty cmdline, so it counts as ended)
+# be reaped has an empty cmdline, so it counts as ended; a reused pid names another program)
 alive() {
   local pid
   pid="$(cat "$DIR/pids/$1.pid" 2>/dev/null)" || return 1
-  [ -n "$pid" ] && tr '\0' ' ' <"/proc/$pid/cmdline" 2>/dev/null | grep -q "$1" || return 1
+  [ -n "$pid" ] && tr '\0' ' ' 2>/dev/null <"/proc/$pid/cmdline" | grep -q "$1" || return 1
   echo "$pid"
 }
 
@@ -61,11 +61,22 @@ munge_key() {
 }
 
 # run a daemon in the foreground, in the background of this script, in a session of its own
-# (so it outlives this script), its output in DIR/log/NAME.out
+# (so it outlives this script), its output in DIR/log/NAME.out. Returns once the forked shell
+# has become the daemon: until its exec the process still shows this script's command line, and
+# on a busy machine that lasts long enough for `alive` to call a starting daemon dead.
 launch() {
   local name="$1"; shift
   setsid "$@" >"$DIR/log/$name.out" 2>&1 </dev/null &
-  echo $! >"$DIR/pids/$name.pid"
+  local pid=$! i
+  echo "$pid" >"$DIR/pids/$name.pid"
+  for ((i = 0; i < 100; i++)); do
+    alive "$name" >/dev/null && return 0
+    [ "$(awk '{print $3}' 2>/dev/null <"/proc/$pid/stat")" = Z ] && return 1
+    kill -0 "$pid" 2>/dev/null || return 1
+    sleep 0.1
+  done
+  kill -KILL "$pid" 2>/dev/null || true
+  return 1
 }
 
 port_free() { ! (exec 3<>"/dev/tcp/127.0.0.1/$1") 2>/dev/null; }
@@ -78,6 +89,8 @@ show_logs() {
     tail -n 15 "$f" >&2
   done
 }
+
+start_failed() { show_logs; stop; die "$1 ended before it was running (logs above)"; }
 
 start() {
   [ "$(id -u)" -eq 0 ] || die "run as root: the daemons run as root here"
@@ -96,15 +109,15 @@ start() {
   munge_key
   launch munged munged --foreground --force --socket="$DIR/munge/munge.socket" \
     --key-file="$DIR/munge/munge.key" --log-file="$DIR/log/munged.log" \
-    --pid-file="$DIR/run/munged.pid" --seed-file="$DIR/munge/munged.seed"
+    --pid-file="$DIR/run/munged.pid" --seed-file="$DIR/munge/munged.seed" || start_failed munged
   local i
   for ((i = 0; i < 20; i++)); do
     munge -n -S "$DIR/munge/munge.socket" 2>/dev/null | unmunge -S "$DIR/munge/munge.socket" >/dev/null 2>&1 && break
     sleep 0.5
   done
   ((i < 20)) || { show_logs; stop; die "munged did not answer within 10 s"; }
-  launch slurmctld slurmctld -D -c -f "$CONF"
-  launch slurmd slurmd -D -N localhost -f "$CONF"
+  launch slurmctld slurmctld -D -c -f "$CONF" || start_failed slurmctld
+  launch slurmd slurmd -D -N localhost -f "$CONF" || start_failed slurmd
   local state=""
   for ((i = 0; i < WAIT_S; i++)); do
     for d in "${DAEMONS[@]}"; do
