@@ -201,7 +201,7 @@ read -r C D <<<"$(block_lines "$DOC" 'and a Kubernetes indexed Job')"
 say "collect: mirroring $DOC lines $A-$B (the batch script's line) and $C-$D (the merge)"
 LINE="$(sed -n "${A},${B}p" "$DOC")"
 # shrunk: the rope (one dynamics only), 14 trajectories of 2 pulls in 4 shards, one worker
-LINE="$(must_sub "$LINE" "--scene cloth --dynamics v1 --samples 200000" \
+LINE="$(must_sub "$LINE" "--scene cloth --dynamics v4 --samples 200000" \
   "--scene rope --samples 40 --traj-len 2 --shard-size 4 --workers 1")"
 grep -q -- '--part ${SLURM_ARRAY_TASK_ID}/${SLURM_ARRAY_TASK_COUNT}' <<<"$LINE" \
   || fail "$DOC line $A: the collect line has no --part \${SLURM_ARRAY_TASK_ID}/\${SLURM_ARRAY_TASK_COUNT}"
