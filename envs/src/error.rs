@@ -65,8 +65,11 @@ pub enum EnvError {
         #[source]
         source: std::io::Error,
     },
-    /// A worker thread of a vector environment stopped.
-    #[error("vector env worker {0} stopped unexpectedly (it panicked or its channel closed)")]
+    /// A sub-environment of a vector environment was lost: its step or reset panicked, or the
+    /// worker threads stopped.
+    #[error(
+        "vector env sub-environment {0} was lost (its step panicked or the worker threads stopped); make a new vector env"
+    )]
     WorkerLost(usize),
     /// An environment backed by something outside this crate (a real robot, a recording)
     /// failed; the source is that backend's own typed error (downcast it, e.g. to

@@ -21,7 +21,7 @@ _MODES = {
 
 
 class DrapeVectorEnv(VectorEnv):
-    """``num_envs`` copies of one drape env, each on its own Rust worker thread; a step runs
+    """``num_envs`` copies of one drape env on a pool of Rust worker threads; a step runs
     them in parallel with the GIL released.
 
     Observations are batched dicts (``rgb`` ``(n, H, W, 3)``, ``depth`` and ``mask``
@@ -40,7 +40,7 @@ class DrapeVectorEnv(VectorEnv):
 
     Args:
         env_id: the registered id.
-        num_envs: number of sub-environments (threads).
+        num_envs: number of sub-environments.
         autoreset_mode: an ``AutoresetMode`` or its value as a string.
         image_size: observation size in pixels.
         domain_randomization: randomise the domain per episode.
@@ -48,6 +48,10 @@ class DrapeVectorEnv(VectorEnv):
         render_mode: only ``None`` (render a single :class:`drape.DrapeEnv` for pictures).
         obs_type: ``"sensor"`` (raw units, the default) or ``"image"`` (uint8 images in
             ``[0, 255]``), as for :class:`drape.DrapeEnv`.
+        num_threads: worker threads; ``None`` is one per sub-env up to the machine's cores.
+            Fewer threads than sub-envs share them: a step waits for its slowest pull, and
+            several sub-envs per thread even out the pulls' unequal lengths. Which thread
+            steps a sub-env never changes what it returns.
     """
 
     def __init__(
@@ -61,6 +65,7 @@ class DrapeVectorEnv(VectorEnv):
         max_episode_steps: int | None = None,
         render_mode: str | None = None,
         obs_type: str = "sensor",
+        num_threads: int | None = None,
     ) -> None:
         if render_mode is not None:
             raise ValueError(
@@ -83,6 +88,7 @@ class DrapeVectorEnv(VectorEnv):
             domain_randomization=bool(domain_randomization),
             max_episode_steps=max_episode_steps,
             obs_type=str(obs_type),
+            num_threads=None if num_threads is None else int(num_threads),
         )
         self.obs_type = str(obs_type)
         """``"sensor"`` or ``"image"``: the form of the observations (and goals)."""

@@ -175,9 +175,11 @@ impl RustVectorEnv {
 impl RustVectorEnv {
     /// Builds `num_envs` copies of `id`; `autoreset` is `"next_step"` (Gymnasium's default),
     /// `"same_step"` or `"disabled"`. `max_episode_steps=None` uses the task's horizon;
-    /// `obs_type` is `"sensor"` or `"image"` ([`ObsType`]).
+    /// `obs_type` is `"sensor"` or `"image"` ([`ObsType`]). `num_threads` worker threads step
+    /// them (`None`: one per sub-env up to the machine's cores; fewer threads than sub-envs
+    /// share them, which evens out unequal pulls at the step's barrier).
     #[new]
-    #[pyo3(signature = (id, num_envs, *, autoreset = "next_step", image_size = 64, domain_randomization = false, max_episode_steps = None, obs_type = "sensor"))]
+    #[pyo3(signature = (id, num_envs, *, autoreset = "next_step", image_size = 64, domain_randomization = false, max_episode_steps = None, obs_type = "sensor", num_threads = None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -188,6 +190,7 @@ impl RustVectorEnv {
         domain_randomization: bool,
         max_episode_steps: Option<usize>,
         obs_type: &str,
+        num_threads: Option<usize>,
     ) -> PyResult<Self> {
         let obs_type = ObsType::parse(obs_type)?;
         if num_envs == 0 {
@@ -206,13 +209,22 @@ impl RustVectorEnv {
             .map(|e| e.0.observation_space())
             .ok_or_else(|| PyRuntimeError::new_err("no sub-environment was built"))?;
         let slots = Mutex::new(envs);
-        let vector = VectorEnv::new(num_envs, mode, |i| {
+        if num_threads == Some(0) {
+            return Err(PyValueError::new_err(
+                "num_threads = 0 is not allowed; use at least 1 (or None: one per sub-env up to the cores)",
+            ));
+        }
+        let take = |i: usize| {
             slots
                 .lock()
                 .ok()
                 .and_then(|mut s| s.get_mut(i).and_then(Option::take))
                 .ok_or(drape_envs::EnvError::WorkerLost(i))
-        })
+        };
+        let vector = match num_threads {
+            Some(t) => VectorEnv::with_threads(num_envs, t, mode, take),
+            None => VectorEnv::new(num_envs, mode, take),
+        }
         .map_err(env_err)?;
         Ok(Self {
             env: Mutex::new(vector),

@@ -42,6 +42,25 @@ def test_vector_matches_single_envs_seeded_with_seed_plus_i():
         assert r == vrew[i]
 
 
+@pytest.mark.parametrize("num_threads", [1, 2])
+def test_a_pool_of_fewer_threads_gives_the_same_steps(num_threads):
+    envs = drape.DrapeVectorEnv(ROPE_ID, N)
+    pooled = gym.make_vec(ROPE_ID, num_envs=N, num_threads=num_threads)
+    a, _ = envs.reset(seed=30)
+    b, _ = pooled.reset(seed=30)
+    assert_obs_equal(a, b)
+    actions = np.random.default_rng(2).uniform(-1, 1, (N, 6)).astype(np.float32)
+    a, ra, *_ = envs.step(actions)
+    b, rb, *_ = pooled.step(actions)
+    assert_obs_equal(a, b)
+    np.testing.assert_array_equal(ra, rb)
+
+
+def test_zero_threads_is_refused():
+    with pytest.raises(ValueError, match="num_threads = 0"):
+        drape.DrapeVectorEnv(ROPE_ID, 2, num_threads=0)
+
+
 def test_sync_vector_env_gives_the_same_batches():
     rust = gym.make_vec(ROPE_ID, num_envs=2)
     sync = gym.make_vec(ROPE_ID, num_envs=2, vectorization_mode="sync")

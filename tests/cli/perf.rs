@@ -312,3 +312,40 @@ fn the_faster_cloths_agree_with_v0_about_as_well_as_v0_agrees_with_itself() {
 
 /// How far below the chaos floor a faster cloth's agreement with -v0 may fall over 8 states.
 const AGREEMENT_MARGIN: f64 = 0.1;
+
+#[test]
+fn perf_vector_plays_the_same_trajectories_on_both_sides_for_every_row() {
+    let json = std::env::temp_dir().join(format!("drape-vector-{}.json", std::process::id()));
+    run_ok(
+        &[
+            "perf",
+            "vector",
+            "--threads",
+            "2",
+            "--envs",
+            "1,3",
+            "--steps",
+            "2",
+            "--rounds",
+            "2",
+            "--json",
+        ],
+        &json,
+    );
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    std::fs::remove_file(&json).unwrap();
+    assert_eq!(report["threads"], 2);
+    let rows = report["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 2, "{report}");
+    for (row, envs) in rows.iter().zip([1, 3]) {
+        assert_eq!(row["envs"], envs);
+        assert_eq!(row["rounds"].as_array().unwrap().len(), 2);
+        let bound = row["sync_bound"].as_f64().unwrap();
+        // one sub-env cannot gain; three on two threads can, but not beyond 2
+        assert!(bound > 0.0 && bound <= envs.min(2) as f64 + 1e-9, "{row}");
+        assert!(row["scaling"].as_f64().unwrap() > 0.0, "{row}");
+    }
+    let err = refused(&["perf", "vector", "--envs", "2,0"]);
+    assert!(err.contains("at least 1 sub-environment"), "{err}");
+}
