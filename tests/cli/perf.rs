@@ -345,6 +345,16 @@ fn perf_vector_plays_the_same_trajectories_on_both_sides_for_every_row() {
         // one sub-env cannot gain; three on two threads can, but not beyond 2
         assert!(bound > 0.0 && bound <= envs.min(2) as f64 + 1e-9, "{row}");
         assert!(row["scaling"].as_f64().unwrap() > 0.0, "{row}");
+        // the speed-up splits exactly into busy threads and slower pulls:
+        // scaling = threads used × (1 − idle share) / pull slowdown, round by round
+        for r in row["rounds"].as_array().unwrap() {
+            let f = |k: &str| r[k].as_f64().unwrap();
+            let idle = f("idle_share");
+            assert!((-1e-6..1.0).contains(&idle), "{r}");
+            let split = envs.min(2) as f64 * (1.0 - idle) / f("pull_slowdown");
+            let scaling = f("many_per_s") / f("one_per_s");
+            assert!((split - scaling).abs() < 1e-9 * scaling, "{r}");
+        }
     }
     let err = refused(&["perf", "vector", "--envs", "2,0"]);
     assert!(err.contains("at least 1 sub-environment"), "{err}");

@@ -9,7 +9,9 @@ use std::time::Instant;
 
 use anyhow::{Result, bail};
 use clap::Args;
-use drape_envs::{AutoReset, EnvConfig, PickPullSpace, VectorEnv, make};
+use std::sync::{Arc, Mutex};
+
+use drape_envs::{AutoReset, Env, EnvConfig, Info, PickPullSpace, SimEnv, Step, VectorEnv, make};
 use rand::SeedableRng;
 use serde_json::json;
 
@@ -40,12 +42,63 @@ pub struct PerfVectorArgs {
     pub json: Option<PathBuf>,
 }
 
+/// A sub-environment of the vector run that logs how long each of its calls took on the
+/// worker thread, so the report can tell pulls slowed by the other core's work from threads
+/// idle at the barrier.
+struct Timed {
+    env: SimEnv,
+    log: Arc<Mutex<f64>>,
+}
+
+impl Timed {
+    fn timed<T>(&mut self, call: impl FnOnce(&mut SimEnv) -> T) -> T {
+        let t = Instant::now();
+        let out = call(&mut self.env);
+        if let Ok(mut total) = self.log.lock() {
+            *total += t.elapsed().as_secs_f64();
+        }
+        out
+    }
+}
+
+impl Env for Timed {
+    type Obs = <SimEnv as Env>::Obs;
+    type Act = <SimEnv as Env>::Act;
+    type ObsSpace = <SimEnv as Env>::ObsSpace;
+    type ActSpace = <SimEnv as Env>::ActSpace;
+    type Frame = <SimEnv as Env>::Frame;
+    fn reset(&mut self, seed: Option<u64>) -> drape_envs::Result<(Self::Obs, Info)> {
+        self.timed(|e| e.reset(seed))
+    }
+    fn step(&mut self, action: &Self::Act) -> drape_envs::Result<Step<Self::Obs>> {
+        self.timed(|e| e.step(action))
+    }
+    fn observation_space(&self) -> Self::ObsSpace {
+        self.env.observation_space()
+    }
+    fn action_space(&self) -> Self::ActSpace {
+        self.env.action_space()
+    }
+    fn render(&mut self, size: usize) -> drape_envs::Result<Self::Frame> {
+        self.env.render(size)
+    }
+    fn elapsed_steps(&self) -> usize {
+        self.env.elapsed_steps()
+    }
+}
+
 /// One row of one round: the same `n` trajectories (env seed `i`, random picks on the mask
 /// from the stream `7 + i`) stepped one after another in single envs and together in a vector
 /// env of `n` on `threads` threads, interleaved step by step (every single env's pull `s`,
 /// then the vector's step `s`), so a host whose speed drifts slows both sides alike. Returns
-/// every single pull's duration per trajectory and the vector steps' summed wall time (s).
-fn interleaved(id: &str, n: usize, threads: usize, steps: usize) -> Result<(Vec<Vec<f64>>, f64)> {
+/// every single pull's duration per trajectory, the vector steps' summed wall time (s) and the
+/// summed time of the vector's pulls on its worker threads (s).
+fn interleaved(
+    id: &str,
+    n: usize,
+    threads: usize,
+    steps: usize,
+) -> Result<(Vec<Vec<f64>>, f64, f64)> {
     let mut singles = (0..n)
         .map(|_| make(id, &EnvConfig::default()))
         .collect::<drape_envs::Result<Vec<_>>>()?;
@@ -54,10 +107,17 @@ fn interleaved(id: &str, n: usize, threads: usize, steps: usize) -> Result<(Vec<
         .enumerate()
         .map(|(i, e)| e.reset(Some(i as u64)).map(|(o, _)| o))
         .collect::<drape_envs::Result<Vec<_>>>()?;
+    let busy = Arc::new(Mutex::new(0.0));
     let mut venv = VectorEnv::with_threads(n, threads, AutoReset::NextStep, |_| {
-        make(id, &EnvConfig::default())
+        Ok(Timed {
+            env: make(id, &EnvConfig::default())?,
+            log: Arc::clone(&busy),
+        })
     })?;
     let (mut obs, _) = venv.reset(Some(0))?;
+    *busy
+        .lock()
+        .map_err(|_| anyhow::anyhow!("the timing log was poisoned"))? = 0.0;
     let rngs = || -> Vec<_> {
         (0..n)
             .map(|i| rand_chacha::ChaCha8Rng::seed_from_u64(7 + i as u64))
@@ -96,7 +156,10 @@ fn interleaved(id: &str, n: usize, threads: usize, steps: usize) -> Result<(Vec<
             );
         }
     }
-    Ok((durations, wall))
+    let busy = *busy
+        .lock()
+        .map_err(|_| anyhow::anyhow!("the timing log was poisoned"))?;
+    Ok((durations, wall, busy))
 }
 
 /// How long one vector step takes on `threads` threads that each take the next
@@ -129,6 +192,11 @@ struct Round {
     one: f64,
     many: f64,
     bound: f64,
+    /// The vector's pulls on the worker threads over the same pulls in single envs: above 1
+    /// when the threads slow each other's physics (shared caches, memory, the host).
+    slowdown: f64,
+    /// The worker threads' share of the vector steps' wall time spent without a pull.
+    idle: f64,
 }
 
 pub fn run(args: &PerfVectorArgs) -> Result<()> {
@@ -158,7 +226,7 @@ pub fn run(args: &PerfVectorArgs) -> Result<()> {
                 args.rounds,
                 args.steps
             );
-            let (durations, wall) = interleaved(&args.env, n, t, args.steps)?;
+            let (durations, wall, busy) = interleaved(&args.env, n, t, args.steps)?;
             let serial: f64 = durations.iter().flatten().sum();
             // A vector step waits for its slowest thread: even with free cores the speed-up
             // cannot exceed the summed step times over the summed per-step makespans.
@@ -173,6 +241,8 @@ pub fn run(args: &PerfVectorArgs) -> Result<()> {
                 one: pulls / serial,
                 many: pulls / wall,
                 bound: serial / slowest,
+                slowdown: busy / serial,
+                idle: 1.0 - busy / (wall * t.min(n) as f64),
             });
         }
     }
@@ -182,15 +252,20 @@ pub fn run(args: &PerfVectorArgs) -> Result<()> {
         let many = median(rs.iter().map(|r| r.many).collect());
         let scaling = median(rs.iter().map(|r| r.many / r.one).collect());
         let bound = median(rs.iter().map(|r| r.bound).collect());
+        let slowdown = median(rs.iter().map(|r| r.slowdown).collect());
+        let idle = median(rs.iter().map(|r| r.idle).collect());
         println!(
-            "{}: {n} sub-environments on {t} threads, {} pick-pulls each: one after another {one:.1} pick-pulls/s, together {many:.1} pick-pulls/s: scaling {scaling:.2}× (ideal {}; {bound:.2}× is the most a synchronous step allows with these step times; medians of {} rounds)",
+            "{}: {n} sub-environments on {t} threads, {} pick-pulls each: one after another {one:.1} pick-pulls/s, together {many:.1} pick-pulls/s: scaling {scaling:.2}× (ideal {}; {bound:.2}× is the most a synchronous step allows with these step times); in the vector a pull took {slowdown:.2}× as long as alone, and the threads were idle {:.0} % of the steps' time; medians of {} rounds",
             args.env,
             args.steps,
             t.min(n),
+            100.0 * idle,
             args.rounds,
         );
         out.push(json!({"envs": n, "one_per_s": one, "many_per_s": many, "scaling": scaling, "sync_bound": bound,
-            "rounds": rs.iter().map(|r| json!({"one_per_s": r.one, "many_per_s": r.many, "sync_bound": r.bound})).collect::<Vec<_>>()}));
+            "pull_slowdown": slowdown, "idle_share": idle,
+            "rounds": rs.iter().map(|r| json!({"one_per_s": r.one, "many_per_s": r.many, "sync_bound": r.bound,
+                "pull_slowdown": r.slowdown, "idle_share": r.idle})).collect::<Vec<_>>()}));
     }
     if let Some(p) = &args.json {
         let j = json!({"env": args.env, "threads": t, "steps": args.steps, "rows": out});
