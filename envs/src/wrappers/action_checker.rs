@@ -72,13 +72,7 @@ where
 {
     type State = E::State;
 
-    fn get_state(&self) -> Result<E::State> {
-        self.env.get_state()
-    }
-
-    fn set_state(&mut self, state: &E::State) -> Result<()> {
-        self.env.set_state(state)
-    }
+    super::forward_state!();
 
     fn reset_from(&mut self, seed: Option<u64>, state: &E::State) -> Result<(E::Obs, Info)> {
         let (obs, info) = self.env.reset_from(seed, state)?;

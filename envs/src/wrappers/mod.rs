@@ -4,10 +4,12 @@
 mod action_checker;
 mod recorder;
 mod time_limit;
+mod timed;
 
 pub use action_checker::{ActionChecker, CheckAction};
 pub use recorder::{EpisodeRecord, Recorder, StepRecord};
 pub use time_limit::TimeLimit;
+pub use timed::{CallClock, Timed};
 
 use crate::env::{Env, GoalEnv, Info, StatefulEnv, Step};
 use crate::env_spec::EnvSpec;
@@ -46,6 +48,20 @@ macro_rules! forward_env {
     };
 }
 pub(crate) use forward_env;
+
+/// Forwards `get_state` and `set_state` of a wrapper's `StatefulEnv` impl to the inner env `E`
+/// (for wrappers whose own fields a restore does not touch).
+macro_rules! forward_state {
+    () => {
+        fn get_state(&self) -> $crate::error::Result<E::State> {
+            self.env.get_state()
+        }
+        fn set_state(&mut self, state: &E::State) -> $crate::error::Result<()> {
+            self.env.set_state(state)
+        }
+    };
+}
+pub(crate) use forward_state;
 
 /// `impl GoalEnv for Wrapper<E> where E: GoalEnv`, forwarding to the inner env.
 macro_rules! forward_goal_env {

@@ -123,14 +123,8 @@ super::forward_goal_env!(Recorder);
 impl<E: StatefulEnv> StatefulEnv for Recorder<E> {
     type State = E::State;
 
-    fn get_state(&self) -> Result<E::State> {
-        self.env.get_state()
-    }
-
-    /// Restores the state; the record goes on (a restore in mid-episode is not a new episode).
-    fn set_state(&mut self, state: &E::State) -> Result<()> {
-        self.env.set_state(state)
-    }
+    // a restore goes on with the record: a restore in mid-episode is not a new episode
+    super::forward_state!();
 
     fn reset_from(&mut self, seed: Option<u64>, state: &E::State) -> Result<(E::Obs, Info)> {
         let (obs, info) = self.env.reset_from(seed, state)?;

@@ -9,9 +9,8 @@ use std::time::Instant;
 
 use anyhow::{Result, bail};
 use clap::Args;
-use std::sync::{Arc, Mutex};
-
-use drape_envs::{AutoReset, Env, EnvConfig, Info, PickPullSpace, SimEnv, Step, VectorEnv, make};
+use drape_envs::wrappers::{CallClock, Timed};
+use drape_envs::{AutoReset, Env, EnvConfig, PickPullSpace, VectorEnv, make};
 use rand::SeedableRng;
 use serde_json::json;
 
@@ -42,51 +41,6 @@ pub struct PerfVectorArgs {
     pub json: Option<PathBuf>,
 }
 
-/// A sub-environment of the vector run that logs how long each of its calls took on the
-/// worker thread, so the report can tell pulls slowed by the other core's work from threads
-/// idle at the barrier.
-struct Timed {
-    env: SimEnv,
-    log: Arc<Mutex<f64>>,
-}
-
-impl Timed {
-    fn timed<T>(&mut self, call: impl FnOnce(&mut SimEnv) -> T) -> T {
-        let t = Instant::now();
-        let out = call(&mut self.env);
-        if let Ok(mut total) = self.log.lock() {
-            *total += t.elapsed().as_secs_f64();
-        }
-        out
-    }
-}
-
-impl Env for Timed {
-    type Obs = <SimEnv as Env>::Obs;
-    type Act = <SimEnv as Env>::Act;
-    type ObsSpace = <SimEnv as Env>::ObsSpace;
-    type ActSpace = <SimEnv as Env>::ActSpace;
-    type Frame = <SimEnv as Env>::Frame;
-    fn reset(&mut self, seed: Option<u64>) -> drape_envs::Result<(Self::Obs, Info)> {
-        self.timed(|e| e.reset(seed))
-    }
-    fn step(&mut self, action: &Self::Act) -> drape_envs::Result<Step<Self::Obs>> {
-        self.timed(|e| e.step(action))
-    }
-    fn observation_space(&self) -> Self::ObsSpace {
-        self.env.observation_space()
-    }
-    fn action_space(&self) -> Self::ActSpace {
-        self.env.action_space()
-    }
-    fn render(&mut self, size: usize) -> drape_envs::Result<Self::Frame> {
-        self.env.render(size)
-    }
-    fn elapsed_steps(&self) -> usize {
-        self.env.elapsed_steps()
-    }
-}
-
 /// One row of one round: the same `n` trajectories (env seed `i`, random picks on the mask
 /// from the stream `7 + i`) stepped one after another in single envs and together in a vector
 /// env of `n` on `threads` threads, interleaved step by step (every single env's pull `s`,
@@ -107,17 +61,13 @@ fn interleaved(
         .enumerate()
         .map(|(i, e)| e.reset(Some(i as u64)).map(|(o, _)| o))
         .collect::<drape_envs::Result<Vec<_>>>()?;
-    let busy = Arc::new(Mutex::new(0.0));
+    // each sub-env adds its own calls' time on its worker thread
+    let busy = CallClock::new();
     let mut venv = VectorEnv::with_threads(n, threads, AutoReset::NextStep, |_| {
-        Ok(Timed {
-            env: make(id, &EnvConfig::default())?,
-            log: Arc::clone(&busy),
-        })
+        Ok(Timed::new(make(id, &EnvConfig::default())?, &busy))
     })?;
     let (mut obs, _) = venv.reset(Some(0))?;
-    *busy
-        .lock()
-        .map_err(|_| anyhow::anyhow!("the timing log was poisoned"))? = 0.0;
+    busy.clear();
     let rngs = || -> Vec<_> {
         (0..n)
             .map(|i| rand_chacha::ChaCha8Rng::seed_from_u64(7 + i as u64))
@@ -156,10 +106,7 @@ fn interleaved(
             );
         }
     }
-    let busy = *busy
-        .lock()
-        .map_err(|_| anyhow::anyhow!("the timing log was poisoned"))?;
-    Ok((durations, wall, busy))
+    Ok((durations, wall, busy.seconds()))
 }
 
 /// How long one vector step takes on `threads` threads that each take the next
