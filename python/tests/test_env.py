@@ -157,33 +157,40 @@ def test_state_round_trip_is_exact():
 
 
 def test_gil_is_released_while_stepping():
-    """A Python thread keeps running while a cloth pick-pull (about 0.5 s of physics) steps."""
+    """A Python thread runs while a cloth pick-pull (a fraction of a second of physics) steps.
+
+    Timing-free: a spinner thread notes the time every 1,000 iterations, and some note must fall
+    in the middle half of the step. With the GIL held the spinner runs no bytecode until the step
+    returns (its turn then, and before the step, falls in the outer quarters), however loaded
+    the machine; with it released, the spinner needs only any slice of a core during that half.
+    """
     import threading
     import time
 
     env = drape.DrapeEnv(CLOTH_ID)
     obs, _ = env.reset(seed=0)
     action = mask_action(obs, np.random.default_rng(0))
-    count = [0]
+    stamps = []
     stop = threading.Event()
 
     def spin():
+        i = 0
         while not stop.is_set():
-            count[0] += 1
+            i += 1
+            if i % 1000 == 0:
+                stamps.append(time.perf_counter())
 
     t = threading.Thread(target=spin)
     t.start()
     try:
-        time.sleep(0.2)  # the GIL is free while the main thread sleeps: the spinner's pace
-        c0 = count[0]
-        time.sleep(0.2)
-        free_rate = (count[0] - c0) / 0.2
-        c1, t1 = count[0], time.perf_counter()
+        time.sleep(0.05)
+        t1 = time.perf_counter()
         _, _, _, _, info = env.step(action)
-        during_rate = (count[0] - c1) / (time.perf_counter() - t1)
+        t2 = time.perf_counter()
     finally:
         stop.set()
         t.join()
     assert info["grasped"] and info["physics_steps"] > 100, info
-    # with the GIL held the spinner would get at most one 5 ms switch interval of the step
-    assert during_rate > 0.3 * free_rate, (during_rate, free_rate)
+    a, b = t1 + 0.25 * (t2 - t1), t1 + 0.75 * (t2 - t1)
+    inside = sum(1 for s in stamps if a < s < b)
+    assert inside > 0, f"the spinner never ran in the middle of a {t2 - t1:.3f} s step"
