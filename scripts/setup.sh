@@ -35,6 +35,11 @@
 # python/tests/test_ray.py):
 #   --ray       Ray 2.61.0 (its local cluster runs the shards of a Python agent's trials)
 #
+# Optional MuJoCo line:
+#   --mujoco4   the library of the mujoco-core 4.2.0 wheel in .venv/mujoco4-lib (and a copy for
+#               the dynamic loader, as for 3.17), which scripts/build-mujoco4.sh links a drape
+#               binary against: it runs the -v5 previews (MuJoCo 4.2's dynamics), not v0-v4
+#
 # Optional test tools:
 #   --slurm     Debian's slurmctld, slurmd, slurm-client and munge (only if missing), for
 #               scripts/slurm/test.sh, which runs the Slurm recipes of docs/benchmark.md on a
@@ -45,6 +50,7 @@ WITH_OPENBLAS=0
 WITH_SLURM=0
 WITH_RL=0
 WITH_RAY=0
+WITH_MUJOCO4=0
 BENCH_ONLY=0
 for arg in "$@"; do
   case "$arg" in
@@ -53,14 +59,16 @@ for arg in "$@"; do
     --slurm) WITH_SLURM=1 ;;
     --rl) WITH_RL=1 ;;
     --ray) WITH_RAY=1 ;;
+    --mujoco4) WITH_MUJOCO4=1 ;;
     --bench-only) BENCH_ONLY=1 ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
-    *) echo "[setup] unknown option '$arg'; allowed: --bench-only, --torch, --openblas, --rl, --ray, --slurm, --help" >&2; exit 2 ;;
+    *) echo "[setup] unknown option '$arg'; allowed: --bench-only, --torch, --openblas, --rl, --ray, --mujoco4, --slurm, --help" >&2; exit 2 ;;
   esac
 done
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 MUJOCO_VERSION=3.17.0
+MUJOCO4_VERSION=4.2.0
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 
@@ -127,25 +135,58 @@ ln -sfn "$LIB" ".venv/mujoco-lib/libmujoco.so.$MUJOCO_VERSION"
 # into a checkout breaks the binaries of every other one once that checkout is deleted (the
 # loader's cache hands out its first entry for a library name, even when that file is gone).
 # Entries of earlier set-ups that point into checkouts, or at folders that are gone, are removed.
-SHARED_LIB="/usr/local/lib/drape-mujoco-$MUJOCO_VERSION"
-if ! cmp -s "$LIB" "$SHARED_LIB/libmujoco.so.$MUJOCO_VERSION"; then
-  say "copying libmujoco $MUJOCO_VERSION to $SHARED_LIB for the dynamic loader"
-  $SUDO mkdir -p "$SHARED_LIB"
-  $SUDO cp "$LIB" "$SHARED_LIB/libmujoco.so.$MUJOCO_VERSION.tmp"
-  $SUDO mv -f "$SHARED_LIB/libmujoco.so.$MUJOCO_VERSION.tmp" "$SHARED_LIB/libmujoco.so.$MUJOCO_VERSION"
-fi
-CONF="/etc/ld.so.conf.d/drape-mujoco-$MUJOCO_VERSION.conf"
+# The two lines' libraries have their own names (libmujoco.so.3.17.0, .4.2.0), so both can be
+# registered at once.
+register_with_loader() { # LIB VERSION
+  local lib="$1" version="$2"
+  local shared="/usr/local/lib/drape-mujoco-$version"
+  if ! cmp -s "$lib" "$shared/libmujoco.so.$version"; then
+    say "copying libmujoco $version to $shared for the dynamic loader"
+    $SUDO mkdir -p "$shared"
+    $SUDO cp "$lib" "$shared/libmujoco.so.$version.tmp"
+    $SUDO mv -f "$shared/libmujoco.so.$version.tmp" "$shared/libmujoco.so.$version"
+  fi
+  local conf="/etc/ld.so.conf.d/drape-mujoco-$version.conf"
+  if [ "$(cat "$conf" 2>/dev/null)" != "$shared" ]; then
+    say "registering $shared with the dynamic loader ($conf)"
+    echo "$shared" | $SUDO tee "$conf" >/dev/null
+  fi
+}
 for old_conf in /etc/ld.so.conf.d/drape-mujoco*.conf; do
-  [ -f "$old_conf" ] && [ "$old_conf" != "$CONF" ] || continue
+  [ -f "$old_conf" ] || continue
   case "$(head -n 1 "$old_conf")" in
     /usr/local/lib/drape-mujoco-*) [ -d "$(head -n 1 "$old_conf")" ] && continue ;;
   esac
   say "removing $old_conf (it points into a checkout or at a folder that is gone)"
   $SUDO rm -f "$old_conf"
 done
-if [ "$(cat "$CONF" 2>/dev/null)" != "$SHARED_LIB" ]; then
-  say "registering $SHARED_LIB with the dynamic loader ($CONF)"
-  echo "$SHARED_LIB" | $SUDO tee "$CONF" >/dev/null
+register_with_loader "$LIB" "$MUJOCO_VERSION"
+# MuJoCo 4.2 for scripts/build-mujoco4.sh: its library only (the mujoco-core wheel, unpacked
+# by Python's zipfile), since one venv cannot hold two versions of the mujoco package
+if [ "$WITH_MUJOCO4" = 1 ]; then
+  LIB4_DIR=.venv/mujoco4-lib
+  LIB4="$LIB4_DIR/libmujoco.so.$MUJOCO4_VERSION"
+  if [ ! -f "$LIB4" ]; then
+    say "fetching libmujoco $MUJOCO4_VERSION (the mujoco-core==$MUJOCO4_VERSION wheel) into $LIB4_DIR"
+    WHEELS="$(mktemp -d)"
+    .venv/bin/pip download -q --disable-pip-version-check --no-deps --only-binary=:all: \
+      -d "$WHEELS" "mujoco-core==$MUJOCO4_VERSION"
+    mkdir -p "$LIB4_DIR"
+    .venv/bin/python - "$WHEELS" "$LIB4" "$MUJOCO4_VERSION" <<'PY'
+import glob, os, sys, zipfile
+wheels, target, version = sys.argv[1:]
+(wheel,) = glob.glob(os.path.join(wheels, "mujoco_core-*.whl"))
+with zipfile.ZipFile(wheel) as z:
+    data = z.read(f"mujoco/libmujoco.so.{version}")
+with open(target + ".tmp", "wb") as f:
+    f.write(data)
+os.chmod(target + ".tmp", 0o755)
+os.replace(target + ".tmp", target)
+PY
+    rm -rf "$WHEELS"
+  fi
+  ln -sfn "libmujoco.so.$MUJOCO4_VERSION" "$LIB4_DIR/libmujoco.so"
+  register_with_loader "$LIB4" "$MUJOCO4_VERSION"
 fi
 $SUDO ldconfig
 if [ "$BENCH_ONLY" = 1 ]; then
@@ -192,7 +233,7 @@ fi
 # the drape Python package: rebuilt when the hash of everything it is built from changes
 STAMP=.venv/drape-python.stamp
 HASH="$(find Cargo.toml Cargo.lock python/Cargo.toml python/pyproject.toml python/build.rs \
-  python/src python/drape envs/Cargo.toml envs/src oracle/Cargo.toml oracle/src \
+  python/src python/drape envs/Cargo.toml envs/src oracle/Cargo.toml oracle/src vendor/mujoco-rs \
   -type f ! -name '*.pyc' ! -name '*.so' -print0 | sort -z | xargs -0 sha256sum | sha256sum | cut -d' ' -f1)"
 if [ "$(cat "$STAMP" 2>/dev/null)" != "$HASH" ] || ! (cd / && "$ROOT/.venv/bin/python" -c "import drape") >/dev/null 2>&1; then
   say "building the drape Python package (maturin, release) into .venv"

@@ -8,6 +8,8 @@
 #   the long runs behind the numbers in docs/testing.md are `drape perf stability` and the
 #   release command given there.
 #   DRAPE_CHECK_CUDA=1 adds the type-check of the CUDA feature (8-11 minutes; CI leaves it out).
+#   DRAPE_TEST_MUJOCO4=0 leaves out the MuJoCo 4.2 line (the -v5 previews, built against the
+#   mujoco-core 4.2 wheel's library in target/mujoco4; about 5 minutes the first time).
 #   DRAPE_TEST_SLURM=1 adds the Slurm recipes on a one-node Slurm cluster (scripts/slurm/test.sh,
 #   under a minute; needs root) and runs setup.sh with --slurm, which installs Slurm and munge.
 set -euo pipefail
@@ -33,6 +35,17 @@ if ! .venv/bin/python -c "import ray" >/dev/null 2>&1; then
 fi
 # -rs lists every skipped test with its reason
 .venv/bin/python -m pytest -q -rs python/tests
+# The MuJoCo 4.2 line in its own build: the -v5 ids conform (determinism, restore, spaces) and
+# pass the cloth's fold and layer gates there, v0-v4 are refused with the build that runs them
+if [[ "${DRAPE_TEST_MUJOCO4:-1}" == 1 ]]; then
+  step "the MuJoCo 4.2 line (the -v5 previews), target/mujoco4"
+  bash scripts/build-mujoco4.sh --test -p drape-envs --test conformance --test deformation
+  bash scripts/build-mujoco4.sh --test -p drape-envs --test layer_crossings -- faster_cloth
+  bash scripts/build-mujoco4.sh --test -p drape-envs --lib -- mujoco_line:: v5 \
+    every_version_names every_task_has_a_mujoco
+else
+  echo "[test] SKIPPED the MuJoCo 4.2 line (DRAPE_TEST_MUJOCO4=0)"
+fi
 # burn's libtorch backend (and the libtorch half of vendor/drape.patch) against the f64
 # reference, whenever `setup.sh --torch` has put the torch wheel into the venv
 if [[ -e .venv/libtorch/lib ]]; then

@@ -24,7 +24,7 @@ impl EnvSpec {
     }
 
     /// How the id's dynamics version stands: current, the thesis's reference (`-v0` of a
-    /// cloth task) or deprecated.
+    /// cloth task), deprecated, or a preview on a newer MuJoCo line.
     pub fn standing(&self) -> Standing {
         self.task
             .dynamics

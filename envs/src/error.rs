@@ -50,6 +50,19 @@ pub enum EnvError {
         /// MuJoCo's message.
         message: String,
     },
+    /// The dynamics asked for are defined on another MuJoCo line than the one this build
+    /// links, so they cannot run here (they would not be the version's dynamics).
+    #[error("{what} is defined on {needs}, and this build links {linked}: {hint}")]
+    OtherMujoco {
+        /// What was asked for, e.g. `drape/SmoothCloth-v5` or `the cloth scene`.
+        what: String,
+        /// The line its dynamics are defined on.
+        needs: crate::mujoco_line::MujocoLine,
+        /// The line this build links.
+        linked: crate::mujoco_line::MujocoLine,
+        /// How to get a binary that runs it.
+        hint: &'static str,
+    },
     /// A saved state does not fit this environment.
     #[error("state does not fit this environment: {0}")]
     StateMismatch(String),

@@ -1,4 +1,5 @@
-//! Rope and cloth manipulation environments on MuJoCo 3, with Gymnasium 1.x semantics.
+//! Rope and cloth manipulation environments on MuJoCo (3.17; 4.2 in its own build), with
+//! Gymnasium 1.x semantics.
 //!
 //! ```no_run
 //! use drape_envs::{make, EnvConfig, Env, PickPull};
@@ -13,7 +14,7 @@
 //! Layout (one concept per module): [`env`](mod@env) (the traits), [`pickpull_env`] (the pick-pull
 //! bundles agents run on), [`env_spec`], [`space`], [`registry`](mod@registry) (`make`), [`wrappers`],
 //! [`vector`], [`checker`], [`protocol`] (the benchmark's suites and trial seeds); the simulation: [`scenes`], [`physics`], [`primitive`],
-//! [`physics_profile`], [`mujoco_log`], [`randomisation`] (domain randomisation), [`tasks`], [`manipulation`] (the
+//! [`physics_profile`], [`mujoco_line`] (which MuJoCo a build links), [`mujoco_log`], [`randomisation`] (domain randomisation), [`tasks`], [`manipulation`] (the
 //! environment itself); the camera and pictures: [`camera`], [`render`], [`obs`]; scores:
 //! [`metrics`].
 #![deny(missing_docs)]
@@ -30,6 +31,7 @@ pub mod ids;
 pub mod layer_crossings;
 pub mod manipulation;
 pub mod metrics;
+pub mod mujoco_line;
 pub mod mujoco_log;
 pub mod obs;
 pub mod physics;

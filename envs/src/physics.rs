@@ -103,6 +103,14 @@ impl Physics {
             scene: spec.kind.name().into(),
             message,
         };
+        if !spec.mujoco.is_linked() {
+            return Err(EnvError::OtherMujoco {
+                what: format!("this {} scene", spec.kind.name()),
+                needs: spec.mujoco,
+                linked: crate::mujoco_line::MujocoLine::linked(),
+                hint: spec.mujoco.build_hint(),
+            });
+        }
         crate::mujoco_log::install();
         let model =
             MjModel::from_xml_string(&spec.to_mjcf()).map_err(|e| model_err(e.to_string()))?;

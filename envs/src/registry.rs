@@ -104,8 +104,8 @@ fn versions(name: &str, task: TaskSpec, description: &str) -> Vec<EnvSpec> {
 }
 
 /// Every registered environment, in a stable order: the short-horizon tasks, then the tracking
-/// tasks, each once per dynamics version of its scene (`-v0` for every task, `-v1` to
-/// `-v4` for the cloth tasks).
+/// tasks, each once per dynamics version of its scene (`-v0` and the MuJoCo 4.2 preview `-v5`
+/// for every task, `-v1` to `-v4` for the cloth tasks).
 pub fn registry() -> Vec<EnvSpec> {
     let short = SHORT_TASKS.iter().flat_map(|t| {
         versions(
@@ -139,13 +139,29 @@ impl TaskIds {
     }
 
     /// The ids a user is shown by default: the current one, then the thesis's reference where
-    /// the task has one (`-v0` of a cloth task).
+    /// the task has one (`-v0` of a cloth task), then, in a build that links a newer MuJoCo
+    /// line, the previews it runs.
     pub fn listed(&self) -> Vec<&EnvSpec> {
         let reference = self
             .versions
             .iter()
             .filter(|s| s.standing() == Standing::Reference);
-        std::iter::once(self.current()).chain(reference).collect()
+        let previews_here = self
+            .versions
+            .iter()
+            .filter(|s| s.standing() == Standing::Preview && s.task.dynamics.runs_here());
+        std::iter::once(self.current())
+            .chain(reference)
+            .chain(previews_here)
+            .collect()
+    }
+
+    /// The preview ids (versions on a newer MuJoCo line), oldest first.
+    pub fn previews(&self) -> Vec<&EnvSpec> {
+        self.versions
+            .iter()
+            .filter(|s| s.standing() == Standing::Preview)
+            .collect()
     }
 
     /// The deprecated ids, oldest first.
@@ -189,7 +205,7 @@ pub fn spec(id: &str) -> Result<EnvSpec> {
 }
 
 /// The id of the task registered as `id` on `dynamics` where its scene has that version (the
-/// cloth tasks have v1 to v4, the rope tasks only v0); otherwise `id` itself.
+/// cloth tasks have v1 to v5, the rope tasks v0 and v5); otherwise `id` itself.
 pub fn on_dynamics(id: &str, dynamics: Dynamics) -> Result<String> {
     let spec = spec(id)?;
     Ok(if dynamics.exists_for(spec.task.scene) {
@@ -253,6 +269,15 @@ fn registered_stack(
     config: &EnvConfig,
     starts: impl FnOnce(ManipulationEnv) -> Result<ManipulationEnv>,
 ) -> Result<SimEnv> {
+    let needs = spec.task.dynamics.mujoco();
+    if !needs.is_linked() {
+        return Err(EnvError::OtherMujoco {
+            what: spec.id,
+            needs,
+            linked: crate::mujoco_line::MujocoLine::linked(),
+            hint: needs.build_hint(),
+        });
+    }
     crate::deprecation::warn_once(&spec);
     let max_steps = config.max_episode_steps.unwrap_or(spec.task.horizon);
     let base = starts(ManipulationEnv::new(spec.task.clone(), config.clone())?.with_spec(spec))?;
@@ -350,6 +375,31 @@ mod tests {
             spec("drape/ClothUnfoldII-v1").unwrap().name(),
             "ClothUnfoldII"
         );
+    }
+
+    #[test]
+    fn every_task_has_a_mujoco_4_2_preview_that_other_builds_refuse_with_the_fix() {
+        let all = registry();
+        let v5: Vec<_> = all
+            .iter()
+            .filter(|s| s.task.dynamics == Dynamics::V5)
+            .collect();
+        assert_eq!(v5.len(), SHORT_TASKS.len() + TrackingTask::ALL.len());
+        assert!(v5.iter().all(|s| s.standing() == Standing::Preview));
+        assert_eq!(
+            on_dynamics("drape/FlattenRope-v0", Dynamics::V5).unwrap(),
+            "drape/FlattenRope-v5"
+        );
+        if !Dynamics::V5.runs_here() {
+            let refused = make("drape/SmoothCloth-v5", &EnvConfig::default())
+                .err()
+                .expect("a 3.17 build cannot run v5");
+            assert_eq!(
+                refused.to_string(),
+                "drape/SmoothCloth-v5 is defined on MuJoCo 4.2.0, and this build links MuJoCo 3.17.0: \
+                 build one that links MuJoCo 4.2 with `bash scripts/build-mujoco4.sh` (it prints the binary's path)"
+            );
+        }
     }
 
     #[test]

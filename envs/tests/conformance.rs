@@ -2,14 +2,34 @@
 //! their space, non-constant observations, randomised (or fixed) initial states, rejected bad
 //! actions, exact state restore, and `TimeLimit` truncation at the task's horizon.
 
+use drape_envs::scenes::{Dynamics, SceneKind};
 use drape_envs::tasks::Start;
-use drape_envs::{CheckOptions, EnvConfig, check_stateful_env, make, registry};
+use drape_envs::{CheckOptions, EnvConfig, EnvError, check_stateful_env, make, registry};
 
+/// Checks `id`; an id of another MuJoCo line than this build's must instead be refused with
+/// the build that runs it.
 fn conform(id: &str) {
     let spec = registry()
         .into_iter()
         .find(|s| s.id == id)
         .expect("registered");
+    if !spec.task.dynamics.runs_here() {
+        let needs = spec.task.dynamics.mujoco();
+        match make(id, &EnvConfig::default()) {
+            Err(e @ EnvError::OtherMujoco { .. }) => {
+                let text = e.to_string();
+                assert!(
+                    text.contains(id) && text.contains(needs.build_hint()),
+                    "{text}"
+                );
+            }
+            Err(e) => panic!("{id}: refused for another reason: {e}"),
+            Ok(_) => {
+                panic!("{id} is defined on {needs} and was made by a build that does not link it")
+            }
+        }
+        return;
+    }
     let mut env = make(id, &EnvConfig::default()).expect("makes");
     let opts = CheckOptions {
         seed: 11,
@@ -104,6 +124,36 @@ fn smooth_cloth_x_v4_conforms() {
 }
 
 #[test]
+fn flatten_rope_v5_conforms() {
+    conform("drape/FlattenRope-v5");
+}
+
+#[test]
+fn random_rope_v5_conforms() {
+    conform("drape/RandomRope-v5");
+}
+
+#[test]
+fn flatten_rope_x_v5_conforms() {
+    conform("drape/FlattenRopeX-v5");
+}
+
+#[test]
+fn smooth_cloth_v5_conforms() {
+    conform("drape/SmoothCloth-v5");
+}
+
+#[test]
+fn random_cloth_v5_conforms() {
+    conform("drape/RandomCloth-v5");
+}
+
+#[test]
+fn smooth_cloth_x_v5_conforms() {
+    conform("drape/SmoothClothX-v5");
+}
+
+#[test]
 fn every_registered_id_has_a_conformance_test() {
     let src = include_str!("conformance.rs");
     // tracking ids start from oracle demonstrations; drape-oracle's tests check them
@@ -122,7 +172,9 @@ fn domain_randomisation_changes_pictures_but_not_the_mask_semantics() {
         domain_randomization: true,
         ..EnvConfig::default()
     };
-    let mut env = make("drape/FlattenRopeX-v0", &config).unwrap();
+    // the rope's first version this build runs (v0; v5 in a build linking MuJoCo 4.2)
+    let rope = Dynamics::here(SceneKind::Rope)[0];
+    let mut env = make(&format!("drape/FlattenRopeX-{rope}"), &config).unwrap();
     let (a, _) = env.reset(Some(1)).unwrap();
     let (b, _) = env.reset(Some(2)).unwrap();
     assert_ne!(
@@ -131,7 +183,7 @@ fn domain_randomisation_changes_pictures_but_not_the_mask_semantics() {
     );
     let (a2, _) = env.reset(Some(1)).unwrap();
     assert_eq!(a, a2, "the same seed draws the same domain");
-    let mut plain = make("drape/FlattenRopeX-v0", &EnvConfig::default()).unwrap();
+    let mut plain = make(&format!("drape/FlattenRopeX-{rope}"), &EnvConfig::default()).unwrap();
     let (p, _) = plain.reset(Some(1)).unwrap();
     assert_ne!(p.rgb, a.rgb);
     assert!(a.mask_area() > 0 && b.mask_area() > 0);

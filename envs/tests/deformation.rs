@@ -100,7 +100,7 @@ fn cloth_folds_along_the_other_diagonal_too() {
 /// the flat area in two layers, like the v0 cloth's.
 #[test]
 fn the_faster_cloths_fold_along_both_diagonals() {
-    let faster = Dynamics::of_scene(SceneKind::Cloth)
+    let faster = Dynamics::here(SceneKind::Cloth)
         .into_iter()
         .filter(|d| *d != Dynamics::V0);
     for dynamics in faster {

@@ -43,7 +43,7 @@ fn no_layer_passes_through_another(dynamics: Dynamics, pulls: usize) {
 /// Every faster cloth version, so a version is checked as soon as it is registered.
 #[test]
 fn no_layer_of_any_faster_cloth_passes_through_another_in_40_random_pulls() {
-    for dynamics in Dynamics::of_scene(SceneKind::Cloth)
+    for dynamics in Dynamics::here(SceneKind::Cloth)
         .into_iter()
         .filter(|d| *d != Dynamics::V0)
     {

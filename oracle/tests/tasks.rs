@@ -149,7 +149,7 @@ fn cloth_unfold_one() {
 /// loadable and conform (tests/demos.rs, envs/tests/conformance.rs), and checking every task on
 /// every version cost CI a quarter of its test time.
 fn faster_cloths() -> impl Iterator<Item = Dynamics> {
-    let newest = *Dynamics::of_scene(SceneKind::Cloth)
+    let newest = *Dynamics::here(SceneKind::Cloth)
         .last()
         .expect("the cloth has versions");
     let mut versions = vec![SUITE_DYNAMICS, newest];

@@ -27,7 +27,8 @@ class EnvInfo:
     standing: str
     """``"current"`` (the task's newest dynamics), ``"thesis reference"`` (``-v0`` of a task
     with newer dynamics) or ``"deprecated"`` (an older version: it loads, so its records
-    rerun, but making it warns)."""
+    rerun, but making it warns); ``"preview"`` only in a package linking a newer MuJoCo line
+    than the default build's (the default package lists no preview: it could not make one)."""
     deprecation: str | None
     """The warning a deprecated id gives when made, ``None`` for the others."""
 

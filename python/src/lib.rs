@@ -38,12 +38,16 @@ type RegistryEntry = (
 
 /// Every registered environment as `(id, description, horizon, stages, stage_budget,
 /// standing, deprecation)`: `stages` and `stage_budget` are `None` for the short-horizon
-/// tasks, `standing` is `"current"`, `"thesis reference"` or `"deprecated"`, and `deprecation`
-/// the warning a deprecated id gives (else `None`).
+/// tasks, `standing` is `"current"`, `"thesis reference"`, `"deprecated"` or `"preview"` (an id
+/// of a newer MuJoCo line, listed only where the package links that line), and `deprecation`
+/// the warning a deprecated id gives (else `None`). The ids of a MuJoCo line this package does
+/// not link are left out: it could not make them, and Gymnasium would call every id below them
+/// out of date.
 #[pyfunction]
 fn registry() -> Vec<RegistryEntry> {
     drape_envs::registry()
         .into_iter()
+        .filter(|s| s.task.dynamics.runs_here())
         .map(|s| {
             let tracking = s.task.tracking;
             let standing = s.standing().name();

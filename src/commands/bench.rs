@@ -32,7 +32,9 @@ pub struct BenchArgs {
     pub tasks: Option<Vec<String>>,
     /// Run the suite's cloth tasks on this version of the cloth dynamics: v4 (current), v0
     /// (the thesis's reference) or the deprecated v1, v2 and v3 (to rerun their records; the
-    /// shipped cloth models were trained on v1 data); the rope tasks have only v0.
+    /// shipped cloth models were trained on v1 data); the rope tasks have only v0. v5 (the
+    /// preview on MuJoCo 4.2) moves the rope tasks too, and needs a binary that links MuJoCo
+    /// 4.2 (`bash scripts/build-mujoco4.sh`).
     #[arg(long, default_value_t = drape_envs::protocol::SUITE_DYNAMICS)]
     pub dynamics: Dynamics,
     /// Trials per task and agent; trial t starts from env seed SEED + t for every agent.

@@ -19,7 +19,8 @@ pub struct CollectArgs {
     /// The version of the scene's dynamics: v0 (the reference) or, for the cloth, v1 (the
     /// faster cloth, about 2× the pulls per second of v0) , v2 (v1 settling in 8 ms steps,
     /// about 1.4× v1), v3 (v2 moving in 5 ms steps, about 1.1× v2) or v4 (v3 with at most 25
-    /// CG iterations, about 1.03× v3).
+    /// CG iterations, about 1.03× v3); v5 (both scenes: v4's cloth and v0's rope on MuJoCo 4.2)
+    /// only with a binary that links MuJoCo 4.2 (`bash scripts/build-mujoco4.sh`).
     #[arg(long, default_value = "v0")]
     pub dynamics: Dynamics,
     /// Observations to collect (trajectories = ceil(samples / (traj-len + 1))).

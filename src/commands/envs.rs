@@ -2,13 +2,16 @@
 
 use anyhow::Result;
 use clap::Args;
+use drape_envs::mujoco_line::MujocoLine;
 use drape_envs::registry::{self, tasks};
+use drape_envs::scenes::Dynamics;
 
 /// Options of `drape envs`.
 #[derive(Debug, Args)]
 pub struct EnvsArgs {
-    /// Also list the deprecated ids: older cloth dynamics (-v1 to -v3) that still load, so
-    /// their records rerun, but that `make` warns about.
+    /// Also list the deprecated ids (older cloth dynamics, -v1 to -v3, that still load, so
+    /// their records rerun, but that `make` warns about) and the previews (-v5, the dynamics on
+    /// MuJoCo 4.2, which only a build linking it runs: `bash scripts/build-mujoco4.sh`).
     #[arg(long)]
     pub all: bool,
     /// Print the MuJoCo XML (MJCF) that this id's env compiles, before any domain
@@ -33,6 +36,7 @@ pub fn run(args: &EnvsArgs) -> Result<()> {
         "id", "horizon", "version"
     );
     let mut hidden = 0;
+    let mut previews_hidden = 0;
     for task in tasks() {
         let shown = if all {
             task.versions.iter().collect()
@@ -40,6 +44,11 @@ pub fn run(args: &EnvsArgs) -> Result<()> {
             task.listed()
         };
         hidden += task.deprecated().len();
+        previews_hidden += task
+            .previews()
+            .iter()
+            .filter(|s| !shown.contains(s))
+            .count();
         for s in shown {
             println!(
                 "{:<26} {:>7}  {:<17} {}",
@@ -53,6 +62,20 @@ pub fn run(args: &EnvsArgs) -> Result<()> {
     if !all && hidden > 0 {
         println!(
             "\n{hidden} deprecated ids (older cloth dynamics, kept so their records rerun) are not shown: `drape envs --all` lists them"
+        );
+    }
+    let linked = MujocoLine::linked();
+    if linked != MujocoLine::default() {
+        println!(
+            "\nthis build links {linked}: it makes the preview ids only (the others are {}'s dynamics)",
+            MujocoLine::default()
+        );
+    }
+    if !all && previews_hidden > 0 {
+        println!(
+            "{previews_hidden} preview ids (-v5: the dynamics on {}, which this build, linking {}, cannot run) are not shown: `drape envs --all` lists them",
+            Dynamics::V5.mujoco(),
+            MujocoLine::linked()
         );
     }
     Ok(())

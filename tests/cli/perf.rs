@@ -146,8 +146,7 @@ fn perf_env_measures_every_version_in_interleaved_rounds_against_its_v0() {
             )
         })
         .collect();
-    let cloth_versions =
-        drape_envs::scenes::Dynamics::of_scene(drape_envs::scenes::SceneKind::Cloth);
+    let cloth_versions = drape_envs::scenes::Dynamics::here(drape_envs::scenes::SceneKind::Cloth);
     assert_eq!(names.len(), 1 + cloth_versions.len(), "{names:?}");
     assert_eq!(names[0], "rope-v0");
     for (row, name) in rows.iter().zip(&names) {

@@ -947,7 +947,7 @@ mod tests {
         }
         assert_eq!(
             TOLERANCE_1E_6.verdict_text(),
-            "kept in cloth v1, v2, v3, v4"
+            "kept in cloth v1, v2, v3, v4, v5"
         );
         assert_eq!(TIMESTEP_4MS.verdict_text(), "kept in cloth v1, v2");
         assert!(
@@ -984,14 +984,18 @@ mod tests {
             .map(|c| c.name)
             .collect();
         assert_eq!(all, names);
-        // a version's names, as the command line takes them, give back its changes
+        // a version's names, as the command line takes them, give back its changes (and a
+        // version is its MuJoCo line and its changes: the rope's v5 changes nothing but the line)
         for scene in SceneKind::ALL {
             for d in Dynamics::of_scene(scene).into_iter().skip(1) {
                 let text = d.change_names(scene).unwrap().join("+");
                 let mut by_name = scene.spec();
-                for c in parse_combination(&text).unwrap() {
-                    c.apply(&mut by_name);
+                if !text.is_empty() {
+                    for c in parse_combination(&text).unwrap() {
+                        c.apply(&mut by_name);
+                    }
                 }
+                by_name.mujoco = d.mujoco();
                 assert_eq!(by_name, d.scene(scene), "{d} {scene:?}: {text}");
             }
         }

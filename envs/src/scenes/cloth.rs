@@ -8,6 +8,8 @@
 //! a fold along the other diagonal stands up as a tent about 5 cm high; with alternating
 //! diagonals both diagonal folds lie flat (measured: folded area 50.3 % of flat, both ways).
 
+use crate::mujoco_line::MujocoLine;
+
 use super::{
     PullParams, PullPath, ResetSettle, SceneKind, SceneSpec, SettleMeasure, SolverOptions,
 };
@@ -92,5 +94,6 @@ pub fn spec() -> SceneSpec {
         vertex_damping: 0.0,
         obstacle: None,
         reset_settle: ResetSettle::EveryPull,
+        mujoco: MujocoLine::Mujoco3_17,
     }
 }

@@ -6,12 +6,17 @@
 //! A version never changes once released: records, demonstrations and models made on it stay
 //! reproducible, and changed dynamics get the next number.
 //!
-//! Exactly one version of a scene is **current**: its newest, the one the suites, the README and
-//! `drape envs` use (a candidate change is measured with `drape perf dynamics` before it
-//! becomes a version, so a version is only added once it is chosen). Version 0 stays the
-//! **reference** of the thesis's tables; every other older version is **deprecated**: it still
-//! loads (its records rerun bit for bit), but `make` warns, as Gymnasium does for an
-//! out-of-date id.
+//! A version is also the [`MujocoLine`] it is defined on: the same changes on another MuJoCo
+//! release are other dynamics, so a version on a new line gets a new number, and a build runs
+//! only the versions of the line it links.
+//!
+//! Exactly one version of a scene is **current**: its newest on the default build's MuJoCo
+//! line, the one the suites, the README and `drape envs` use (a candidate change is measured
+//! with `drape perf dynamics` before it becomes a version, so a version is only added once it is
+//! chosen). Version 0 stays the **reference** of the thesis's tables; every other older version
+//! is **deprecated**: it still loads (its records rerun bit for bit), but `make` warns, as
+//! Gymnasium does for an out-of-date id. A version on a newer MuJoCo line is a **preview** until
+//! the board moves to it: it runs in the build that links that line only.
 
 use std::fmt;
 
@@ -21,6 +26,7 @@ use super::changes::{
     DynamicsChange, ITERATIONS_25, SETTLE_8MS, TIMESTEP_4MS, TIMESTEP_5MS, TOLERANCE_1E_6,
 };
 use super::{SceneKind, SceneSpec};
+use crate::mujoco_line::MujocoLine;
 
 /// A version of the dynamics of the scenes.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -46,6 +52,10 @@ pub enum Dynamics {
     /// pick-pulls per second of v3 with the same folds and no layer crossing in 10,000 random
     /// pulls (docs/experiments/2026-12-16-cloth-speed.md).
     V4,
+    /// v4's cloth and v0's rope on MuJoCo 4.2 (a preview, in the build that links it:
+    /// `bash scripts/build-mujoco4.sh`); 4.2 steps the -v4 cloth about 1.85× as fast
+    /// (docs/experiments/2026-12-25-mujoco4.md).
+    V5,
 }
 
 /// How a version of a scene's dynamics stands.
@@ -57,6 +67,9 @@ pub enum Standing {
     Reference,
     /// Any other older version: loadable, so its records rerun, but `make` warns.
     Deprecated,
+    /// A version on a newer MuJoCo line than the default build's: it runs only in a build
+    /// that links that line, and is not current until the board moves to it.
+    Preview,
 }
 
 impl Standing {
@@ -66,18 +79,20 @@ impl Standing {
             Standing::Current => "current",
             Standing::Reference => "thesis reference",
             Standing::Deprecated => "deprecated",
+            Standing::Preview => "preview",
         }
     }
 }
 
 impl Dynamics {
     /// Every version, oldest first.
-    pub const ALL: [Dynamics; 5] = [
+    pub const ALL: [Dynamics; 6] = [
         Dynamics::V0,
         Dynamics::V1,
         Dynamics::V2,
         Dynamics::V3,
         Dynamics::V4,
+        Dynamics::V5,
     ];
 
     /// The version number, as in `-v1`.
@@ -88,6 +103,7 @@ impl Dynamics {
             Dynamics::V2 => 2,
             Dynamics::V3 => 3,
             Dynamics::V4 => 4,
+            Dynamics::V5 => 5,
         }
     }
 
@@ -99,7 +115,21 @@ impl Dynamics {
             Dynamics::V2 => "the faster cloth settling in 8 ms steps (v1 + settle-8ms)",
             Dynamics::V3 => "v2 moving in 5 ms steps (tolerance-1e-6, timestep-5ms, settle-8ms)",
             Dynamics::V4 => "v3 with at most 25 CG iterations (v3 + iterations-25)",
+            Dynamics::V5 => "v4 on MuJoCo 4.2 (the rope: v0 on MuJoCo 4.2)",
         }
+    }
+
+    /// The MuJoCo line the version is defined on: 4.2 for v5, 3.17 for the others.
+    pub fn mujoco(self) -> MujocoLine {
+        match self {
+            Dynamics::V5 => MujocoLine::Mujoco4_2,
+            _ => MujocoLine::Mujoco3_17,
+        }
+    }
+
+    /// Whether this build links the version's MuJoCo line, so that it can run it.
+    pub fn runs_here(self) -> bool {
+        self.mujoco().is_linked()
     }
 
     /// The [`changes`](super::changes::CHANGES) this version applies to `scene`'s reference, in
@@ -115,9 +145,10 @@ impl Dynamics {
             (Dynamics::V3, SceneKind::Cloth) => {
                 Some(&[&TOLERANCE_1E_6, &TIMESTEP_5MS, &SETTLE_8MS])
             }
-            (Dynamics::V4, SceneKind::Cloth) => {
+            (Dynamics::V4 | Dynamics::V5, SceneKind::Cloth) => {
                 Some(&[&TOLERANCE_1E_6, &TIMESTEP_5MS, &SETTLE_8MS, &ITERATIONS_25])
             }
+            (Dynamics::V5, SceneKind::Rope) => Some(&[]),
             (Dynamics::V1 | Dynamics::V2 | Dynamics::V3 | Dynamics::V4, SceneKind::Rope) => None,
         }
     }
@@ -142,10 +173,20 @@ impl Dynamics {
             .collect()
     }
 
-    /// The current version of `scene`: its newest.
+    /// The versions of `scene` this build runs (those on the MuJoCo line it links), oldest
+    /// first.
+    pub fn here(scene: SceneKind) -> Vec<Dynamics> {
+        Self::of_scene(scene)
+            .into_iter()
+            .filter(|d| d.runs_here())
+            .collect()
+    }
+
+    /// The current version of `scene`: its newest on the default build's MuJoCo line.
     pub fn current(scene: SceneKind) -> Dynamics {
         *Self::of_scene(scene)
-            .last()
+            .iter()
+            .rfind(|d| d.mujoco() == MujocoLine::default())
             .expect("every scene has version 0")
     }
 
@@ -153,6 +194,8 @@ impl Dynamics {
     pub fn standing(self, scene: SceneKind) -> Option<Standing> {
         if !self.exists_for(scene) {
             None
+        } else if self.mujoco() != MujocoLine::default() {
+            Some(Standing::Preview)
         } else if self == Self::current(scene) {
             Some(Standing::Current)
         } else if self == Dynamics::V0 {
@@ -176,6 +219,7 @@ impl Dynamics {
         for c in changes {
             c.apply(&mut spec);
         }
+        spec.mujoco = self.mujoco();
         spec
     }
 
@@ -214,12 +258,39 @@ mod tests {
     use super::*;
 
     #[test]
-    fn every_version_names_known_changes_and_builds() {
+    fn every_version_names_known_changes_and_builds_on_its_mujoco_line_only() {
         for d in Dynamics::ALL {
             for kind in SceneKind::ALL.into_iter().filter(|k| d.exists_for(*k)) {
-                crate::physics::Physics::new(d.scene(kind))
-                    .unwrap_or_else(|e| panic!("{d} {kind:?}: {e}"));
+                let built = crate::physics::Physics::new(d.scene(kind));
+                if d.runs_here() {
+                    built.unwrap_or_else(|e| panic!("{d} {kind:?}: {e}"));
+                } else {
+                    match built {
+                        Err(crate::EnvError::OtherMujoco { needs, linked, .. }) => {
+                            assert_eq!((needs, linked), (d.mujoco(), MujocoLine::linked()))
+                        }
+                        Err(e) => panic!("{d} {kind:?}: refused for another reason: {e}"),
+                        Ok(_) => panic!("{d} {kind:?} built without its MuJoCo line"),
+                    }
+                }
             }
+        }
+    }
+
+    #[test]
+    fn v5_is_v4_and_the_rope_v0_on_mujoco_4_2() {
+        for (kind, same_as) in [
+            (SceneKind::Cloth, Dynamics::V4),
+            (SceneKind::Rope, Dynamics::V0),
+        ] {
+            let mut v5 = Dynamics::V5.scene(kind);
+            assert_eq!(v5.mujoco, MujocoLine::Mujoco4_2);
+            v5.mujoco = MujocoLine::Mujoco3_17;
+            assert_eq!(v5, same_as.scene(kind), "{kind:?}");
+            assert_eq!(Dynamics::V5.standing(kind), Some(Standing::Preview));
+        }
+        for d in Dynamics::ALL.into_iter().filter(|d| *d != Dynamics::V5) {
+            assert_eq!(d.mujoco(), MujocoLine::Mujoco3_17, "{d}");
         }
     }
 

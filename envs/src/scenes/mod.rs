@@ -25,6 +25,7 @@ use std::fmt::Write as _;
 use serde::{Deserialize, Serialize};
 
 use crate::camera::Camera;
+use crate::mujoco_line::MujocoLine;
 
 /// Which deformable object a scene holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -357,6 +358,10 @@ pub struct SceneSpec {
     /// Which of the random start's crumpling pulls settle (cloth only).
     #[serde(default)]
     pub reset_settle: ResetSettle,
+    /// The MuJoCo line these dynamics are defined on (3.17 unless a version moves them; left
+    /// out of the JSON then, so the specs of the 3.17 versions read and write as before).
+    #[serde(default, skip_serializing_if = "MujocoLine::is_default")]
+    pub mujoco: MujocoLine,
 }
 
 /// Half side of the square table plane (metres).

@@ -2,6 +2,8 @@
 //! `rope_dr.xml` (25 capsules of radius 8 mm, spacing 2 cm), in a 0.6 m walled arena seen from
 //! 0.73 m with a 45° field of view.
 
+use crate::mujoco_line::MujocoLine;
+
 use super::{
     PullParams, PullPath, ResetSettle, SceneKind, SceneSpec, SettleMeasure, SolverOptions,
 };
@@ -60,5 +62,6 @@ pub fn spec() -> SceneSpec {
         vertex_damping: 0.0,
         obstacle: None,
         reset_settle: ResetSettle::EveryPull,
+        mujoco: MujocoLine::Mujoco3_17,
     }
 }

@@ -5,10 +5,10 @@ use drape_envs::scenes::{Dynamics, SceneKind};
 use drape_envs::tasks::{Goal, Start, TaskSpec};
 use drape_envs::{EnvConfig, ManipulationEnv, PickPull};
 
-/// An env whose episodes start from the flat object.
+/// An env whose episodes start from the flat object, on the scene's first version this build
+/// runs (v0; v5 in a build that links MuJoCo 4.2).
 pub fn flat_env(scene: SceneKind) -> ManipulationEnv {
-    let task = TaskSpec::short(scene, Start::Flat, Goal::Flat);
-    ManipulationEnv::new(task, EnvConfig::default()).expect("scene builds")
+    flat_env_at(scene, Dynamics::here(scene)[0])
 }
 
 /// The same, on the dynamics version `dynamics`.

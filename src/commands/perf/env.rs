@@ -120,11 +120,7 @@ pub fn run(args: &PerfEnvArgs) -> Result<()> {
     }
     let mut measured = SceneKind::ALL
         .into_iter()
-        .flat_map(|scene| {
-            Dynamics::of_scene(scene)
-                .into_iter()
-                .map(move |d| (scene, d))
-        })
+        .flat_map(|scene| Dynamics::here(scene).into_iter().map(move |d| (scene, d)))
         .map(|(scene, d)| Measured::new(scene, d, args.profile))
         .collect::<Result<Vec<_>>>()?;
     // Every row's pulls are played in rounds, each round a share of every row in turn, so a
