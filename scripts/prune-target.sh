@@ -9,7 +9,9 @@
 set -euo pipefail
 target="${1:-${CARGO_TARGET_DIR:-target}}"
 freed=0
-for deps in "$target"/*/deps "$target"/*/examples; do
+# the profiles' folders, and those of the builds kept beside the default one (libtorch/,
+# mujoco4/: scripts/test.sh and scripts/build-mujoco4.sh)
+for deps in "$target"/*/deps "$target"/*/examples "$target"/*/*/deps "$target"/*/*/examples; do
   [[ -d "$deps" ]] || continue
   # executables are the files with no extension; group by the name before the hash
   declare -A seen=()

@@ -161,8 +161,12 @@ impl Suite {
 
 impl Suite {
     /// This suite with every task on its `dynamics` version where its scene has one (the cloth
-    /// tasks have v1; the rope tasks stay on v0).
+    /// tasks have v1; the rope tasks stay on v0). A version of another MuJoCo line than this
+    /// build's is an error at once, with the build that runs it.
     pub fn on_dynamics(mut self, dynamics: drape_envs::scenes::Dynamics) -> Result<Self> {
+        dynamics
+            .mujoco()
+            .require_linked(format!("--dynamics {dynamics}"))?;
         for (task, _) in &mut self.entries {
             *task = drape_envs::registry::on_dynamics(task, dynamics)
                 .map_err(|e| BenchError::Usage(e.to_string()))?;

@@ -103,14 +103,8 @@ impl Physics {
             scene: spec.kind.name().into(),
             message,
         };
-        if !spec.mujoco.is_linked() {
-            return Err(EnvError::OtherMujoco {
-                what: format!("this {} scene", spec.kind.name()),
-                needs: spec.mujoco,
-                linked: crate::mujoco_line::MujocoLine::linked(),
-                hint: spec.mujoco.build_hint(),
-            });
-        }
+        spec.mujoco
+            .require_linked(format!("this {} scene", spec.kind.name()))?;
         crate::mujoco_log::install();
         let model =
             MjModel::from_xml_string(&spec.to_mjcf()).map_err(|e| model_err(e.to_string()))?;

@@ -269,15 +269,10 @@ fn registered_stack(
     config: &EnvConfig,
     starts: impl FnOnce(ManipulationEnv) -> Result<ManipulationEnv>,
 ) -> Result<SimEnv> {
-    let needs = spec.task.dynamics.mujoco();
-    if !needs.is_linked() {
-        return Err(EnvError::OtherMujoco {
-            what: spec.id,
-            needs,
-            linked: crate::mujoco_line::MujocoLine::linked(),
-            hint: needs.build_hint(),
-        });
-    }
+    spec.task
+        .dynamics
+        .mujoco()
+        .require_linked(spec.id.as_str())?;
     crate::deprecation::warn_once(&spec);
     let max_steps = config.max_episode_steps.unwrap_or(spec.task.horizon);
     let base = starts(ManipulationEnv::new(spec.task.clone(), config.clone())?.with_spec(spec))?;

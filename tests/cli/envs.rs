@@ -87,3 +87,43 @@ fn envs_prints_the_scene_an_id_compiles_and_refuses_an_unknown_id() {
         "{err}"
     );
 }
+
+#[test]
+fn a_version_of_another_mujoco_line_is_refused_before_anything_is_written() {
+    use drape_envs::scenes::{Dynamics, SceneKind};
+    let other = *Dynamics::of_scene(SceneKind::Cloth)
+        .iter()
+        .find(|d| !d.runs_here())
+        .expect("every build has the other line's cloth version");
+    let dir = std::env::temp_dir().join(format!("drape-other-line-{}", std::process::id()));
+    let version = other.to_string();
+    for (what, args) in [
+        (
+            "collect",
+            vec!["collect", "--scene", "cloth", "--samples", "22"],
+        ),
+        ("bench", vec!["bench", "--suite", "quick", "--trials", "1"]),
+    ] {
+        let out = dir.join(what);
+        let run = crate::drape()
+            .args(&args)
+            .args(["--dynamics", &version, "--out"])
+            .arg(&out)
+            .env_remove("RUST_BACKTRACE")
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&run.stderr);
+        assert!(!run.status.success(), "{what} ran {version}: {stderr}");
+        assert!(
+            stderr.contains(&format!("is defined on {}", other.mujoco()))
+                && stderr.contains(other.mujoco().build_hint()),
+            "{what}: {stderr}"
+        );
+        assert!(
+            !out.exists(),
+            "{what} wrote {} before refusing",
+            out.display()
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

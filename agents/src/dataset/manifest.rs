@@ -172,6 +172,9 @@ impl CollectConfig {
                 have.join(", ")
             ));
         }
+        if let Err(e) = self.dynamics.mujoco().require_linked(self.env_id()) {
+            return bad(e.to_string());
+        }
         for (flag, share) in [
             ("--flat-starts", self.flat_start_share),
             ("--small-pulls", self.small_pull_share),
