@@ -101,3 +101,20 @@ pub enum EnvError {
 
 /// Result alias for this crate.
 pub type Result<T, E = EnvError> = std::result::Result<T, E>;
+
+impl crate::mujoco_line::MujocoLine {
+    /// `Ok` where this build links the line; otherwise [`EnvError::OtherMujoco`], which names
+    /// `what` (an id, a scene, a flag) and the build that runs it. Written here, beside the
+    /// error, so that `mujoco_line` stays a leaf the error can name.
+    pub fn require_linked(self, what: impl Into<String>) -> Result<()> {
+        if self.is_linked() {
+            return Ok(());
+        }
+        Err(EnvError::OtherMujoco {
+            what: what.into(),
+            needs: self,
+            linked: Self::linked(),
+            hint: self.build_hint(),
+        })
+    }
+}

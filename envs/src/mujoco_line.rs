@@ -11,8 +11,6 @@ use std::fmt;
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::EnvError;
-
 /// A MuJoCo release line drape binds.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum MujocoLine {
@@ -71,20 +69,6 @@ impl MujocoLine {
                 "build one that links MuJoCo 4.2 with `bash scripts/build-mujoco4.sh` (it prints the binary's path)"
             }
         }
-    }
-
-    /// `Ok` where this build links the line; otherwise the error that names `what` (an id, a
-    /// scene, a flag) and the build that runs it.
-    pub fn require_linked(self, what: impl Into<String>) -> Result<(), EnvError> {
-        if self.is_linked() {
-            return Ok(());
-        }
-        Err(EnvError::OtherMujoco {
-            what: what.into(),
-            needs: self,
-            linked: Self::linked(),
-            hint: self.build_hint(),
-        })
     }
 
     /// Whether this is the default line (a `SceneSpec` leaves it out of its JSON).
