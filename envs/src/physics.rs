@@ -65,6 +65,26 @@ pub struct PhysicsState {
     pub scales: PhysicsScales,
 }
 
+/// Where a scene's object is and how it moves ([`Physics::motion`]): the part of a state
+/// that every version of the same scene shares, on either MuJoCo line, where full states
+/// ([`PhysicsState`]) may differ in layout. It is what `drape perf dynamics` carries from one
+/// version (or one process) to another to start them from the same place.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Motion {
+    /// Generalised positions (`qpos`).
+    pub qpos: Vec<f64>,
+    /// Generalised velocities (`qvel`).
+    pub qvel: Vec<f64>,
+    /// The constraint solver's warm start (`qacc_warmstart`).
+    pub qacc_warmstart: Vec<f64>,
+    /// The gripper's (mocap body's) position.
+    pub gripper: [f64; 3],
+    /// Whether each grasp constraint holds a vertex.
+    pub grasps: Vec<bool>,
+    /// The physics parameters in force.
+    pub scales: PhysicsScales,
+}
+
 /// One MuJoCo scene ready to simulate.
 #[derive(Debug)]
 pub struct Physics {
@@ -469,38 +489,64 @@ impl Physics {
         }
     }
 
-    /// Puts this scene's object where `other`'s is, moving as it moves: positions,
-    /// velocities, the solver's warm start, the gripper, the grasps and the physics scales.
-    /// It compares two dynamics of the same object from one state, also where their full
-    /// states ([`Physics::get_state`]) differ in layout (a flex without edge equality rows
-    /// has one equality fewer). The object's vertices must be the same.
-    pub fn take_motion(&mut self, other: &Physics) -> Result<()> {
-        let (mine, theirs) = (self.data.model().ffi(), other.data.model().ffi());
-        if (mine.nq, mine.nv, self.grasp_eq.len()) != (theirs.nq, theirs.nv, other.grasp_eq.len()) {
+    /// Where this scene's object is and how it moves: positions, velocities, the solver's
+    /// warm start, the gripper, the grasps and the physics scales (see [`Motion`]).
+    pub fn motion(&self) -> Motion {
+        Motion {
+            qpos: self.data.qpos().to_vec(),
+            qvel: self.data.qvel().to_vec(),
+            qacc_warmstart: self.data.qacc_warmstart().to_vec(),
+            gripper: self.data.mocap_pos()[0],
+            grasps: self
+                .grasp_eq
+                .iter()
+                .map(|&eq| self.data.eq_active()[eq])
+                .collect(),
+            scales: self.scales,
+        }
+    }
+
+    /// Puts this scene's object in `motion` (saved by [`Physics::motion`] from another
+    /// version of the same scene, possibly in another process on another MuJoCo line). The
+    /// object's degrees of freedom and grasps must be the same in number.
+    pub fn set_motion(&mut self, motion: &Motion) -> Result<()> {
+        let m = self.data.model().ffi();
+        let (nq, nv) = (m.nq as usize, m.nv as usize);
+        if (nq, nv, self.grasp_eq.len())
+            != (motion.qpos.len(), motion.qvel.len(), motion.grasps.len())
+            || motion.qacc_warmstart.len() != nv
+        {
             return Err(EnvError::StateMismatch(format!(
-                "the {} scene has {} positions, {} velocities and {} grasps, the other scene {}, {} and {}",
+                "the {} scene has {nq} positions, {nv} velocities and {} grasps, the given motion {}, {} ({} warm-start values) and {}",
                 self.spec.kind.name(),
-                mine.nq,
-                mine.nv,
                 self.grasp_eq.len(),
-                theirs.nq,
-                theirs.nv,
-                other.grasp_eq.len()
+                motion.qpos.len(),
+                motion.qvel.len(),
+                motion.qacc_warmstart.len(),
+                motion.grasps.len()
             )));
         }
-        self.set_scales(other.scales);
-        self.data.qpos_mut().copy_from_slice(other.data.qpos());
-        self.data.qvel_mut().copy_from_slice(other.data.qvel());
+        self.set_scales(motion.scales);
+        self.data.qpos_mut().copy_from_slice(&motion.qpos);
+        self.data.qvel_mut().copy_from_slice(&motion.qvel);
         self.data
             .qacc_warmstart_mut()
-            .copy_from_slice(other.data.qacc_warmstart());
-        self.data.mocap_pos_mut()[0] = other.data.mocap_pos()[0];
-        for (&eq, &their_eq) in self.grasp_eq.iter().zip(&other.grasp_eq) {
-            self.data.eq_active_mut()[eq] = other.data.eq_active()[their_eq];
+            .copy_from_slice(&motion.qacc_warmstart);
+        self.data.mocap_pos_mut()[0] = motion.gripper;
+        for (&eq, &on) in self.grasp_eq.iter().zip(&motion.grasps) {
+            self.data.eq_active_mut()[eq] = on;
         }
         self.restart_divergence_watch();
         self.data.forward();
         Ok(())
+    }
+
+    /// Puts this scene's object where `other`'s is, moving as it moves ([`Physics::motion`]).
+    /// It compares two dynamics of the same object from one state, also where their full
+    /// states ([`Physics::get_state`]) differ in layout (a flex without edge equality rows
+    /// has one equality fewer). The object's vertices must be the same.
+    pub fn take_motion(&mut self, other: &Physics) -> Result<()> {
+        self.set_motion(&other.motion())
     }
 
     /// Restores a state saved by [`Physics::get_state`] on the same scene.

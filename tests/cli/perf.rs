@@ -64,6 +64,126 @@ fn perf_dynamics_compares_a_change_with_the_unchanged_cloth_from_the_same_states
     );
 }
 
+/// `drape perf dynamics ARGS --json FILE`'s report.
+fn perf_dynamics_report(args: &[&str], tag: &str) -> serde_json::Value {
+    let json = std::env::temp_dir().join(format!("drape-{tag}-{}.json", std::process::id()));
+    run_ok(&[&["perf", "dynamics"], args, &["--json"]].concat(), &json);
+    let report = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    std::fs::remove_file(&json).unwrap();
+    report
+}
+
+#[test]
+fn perf_dynamics_measures_a_version_against_outcomes_saved_by_another_run() {
+    // A saved reference carries v0's starts, pulls and outcomes to a run that cannot make
+    // them itself (a build on another MuJoCo line); here both runs are this build, so a
+    // version measured as the base against the file must give what the same changes gave
+    // as a variant beside v0 in one process, and v0 must meet its own outcomes exactly.
+    use drape_envs::scenes::{Dynamics, SceneKind};
+    let reference = std::env::temp_dir().join(format!("drape-ref-{}.json", std::process::id()));
+    let reference_arg = reference.to_str().unwrap();
+    let v4 = Dynamics::V4.change_names(SceneKind::Cloth).unwrap().join("+");
+    let common = ["--states", "2", "--rest-steps", "20", "--fold-seeds", "1"];
+    let together = perf_dynamics_report(
+        &[
+            &common[..],
+            &["--variants", &v4, "--save-reference", reference_arg],
+        ]
+        .concat(),
+        "ref-save",
+    );
+    let against_v0 = perf_dynamics_report(
+        &[
+            &common[..],
+            &["--variants", "tolerance-1e-6", "--reference", reference_arg],
+        ]
+        .concat(),
+        "ref-v0",
+    );
+    let as_base = perf_dynamics_report(
+        &[
+            &common[..],
+            &[
+                "--base",
+                "v4",
+                "--variants",
+                "tolerance-1e-6",
+                "--reference",
+                reference_arg,
+            ],
+        ]
+        .concat(),
+        "ref-v4",
+    );
+    let row = |report: &serde_json::Value, i: usize| report["variants"][i].clone();
+    let same = |a: &serde_json::Value, b: &serde_json::Value| {
+        for key in [
+            "mean_mask_iou_to_v0",
+            "min_mask_iou_to_v0",
+            "mean_vertex_distance_to_v0_m",
+            "folds_as_v0",
+            "pulls",
+        ] {
+            assert_eq!(a[key], b[key], "{key}: {a} against {b}");
+        }
+    };
+    // v0 from the saved starts with the saved pulls lands on the saved outcomes
+    assert_eq!(row(&against_v0, 0)["variant"], "v0 (unchanged)");
+    assert_eq!(row(&against_v0, 0)["mean_mask_iou_to_v0"], 1.0);
+    assert_eq!(row(&against_v0, 0)["mean_vertex_distance_to_v0_m"], 0.0);
+    assert_eq!(row(&against_v0, 0)["folds_as_v0"], 1);
+    assert!(
+        row(&together, 2)["mean_mask_iou_to_v0"].as_f64().unwrap() < 1.0,
+        "v4 must land elsewhere than v0 for this test to tell anything: {together}"
+    );
+    // v4 as the base against the file = v4's changes as a variant beside v0
+    assert_eq!(row(&as_base, 0)["variant"], "v4 (unchanged)");
+    same(&row(&as_base, 0), &row(&together, 2));
+    assert_eq!(as_base["base"], "v4");
+    assert!(
+        as_base["compared_with"]
+            .as_str()
+            .unwrap()
+            .starts_with("cloth v0 on MuJoCo 3.17.0"),
+        "{as_base}"
+    );
+    // a reference serves only its scene and as many states as it holds
+    let err = refused(&[
+        "perf",
+        "dynamics",
+        "--scene",
+        "rope",
+        "--reference",
+        reference_arg,
+    ]);
+    assert!(err.contains("--scene cloth"), "{err}");
+    let err = refused(&[
+        "perf",
+        "dynamics",
+        "--states",
+        "3",
+        "--reference",
+        reference_arg,
+    ]);
+    assert!(err.contains("--states 2 or fewer"), "{err}");
+    let err = refused(&[
+        "perf",
+        "dynamics",
+        "--states",
+        "2",
+        "--fold-seeds",
+        "1",
+        "--resets",
+        "1",
+        "--reference",
+        reference_arg,
+    ]);
+    assert!(err.contains("--resets 0"), "{err}");
+    std::fs::remove_file(&reference).unwrap();
+    let err = refused(&["perf", "dynamics", "--scene", "rope", "--base", "v4"]);
+    assert!(err.contains("no dynamics v4") && err.contains("v0"), "{err}");
+}
+
 #[test]
 fn perf_dynamics_resets_make_every_variants_starts_from_the_same_draws() {
     let json = std::env::temp_dir().join(format!("drape-perf-resets-{}.json", std::process::id()));

@@ -2,16 +2,18 @@
 //! `scenes::changes::CHANGES`) measured side by side with the unchanged scene in one run, from
 //! the same saved states with the same pulls: speed, and how far each outcome lands from the
 //! unchanged scene's. `--list` prints the candidates with their measured verdicts instead.
+//! `--save-reference` and `--reference` carry the unchanged scene's starts and outcomes from
+//! one run to another: to a build that links another MuJoCo line, say.
 
 use std::time::{Duration, Instant};
 
 use anyhow::{Result, bail};
 use clap::Args;
-use drape_envs::metrics::iou;
 use drape_envs::physics::{Physics, PhysicsState};
 use drape_envs::primitive::pull_vertex;
+use drape_envs::metrics::iou_of;
 use drape_envs::scenes::changes::{CHANGES, DynamicsChange, change_names, parse_combination};
-use drape_envs::scenes::{SceneKind, SceneSpec};
+use drape_envs::scenes::{Dynamics, SceneKind, SceneSpec};
 use drape_envs::tasks::{Goal, Start, TaskSpec, TrackingTask};
 use drape_envs::{Env, EnvConfig, ManipulationEnv};
 use drape_oracle::check::judge;
@@ -19,12 +21,27 @@ use drape_oracle::demo::generate_in;
 use rand::{Rng, SeedableRng};
 use serde_json::json;
 
+use super::dynamics_reference::{MASK_SIDE, Reference, ReferenceState};
+
 /// Options of `drape perf dynamics`.
 #[derive(Debug, Args)]
 pub struct PerfDynamicsArgs {
     /// The scene: rope or cloth.
     #[arg(long, default_value = "cloth")]
     pub scene: SceneKind,
+    /// The version the variants start from (its unchanged scene is the first row, and each
+    /// variant is its changes on top): v0, or any version this build runs (`drape envs --all`).
+    #[arg(long, default_value = "v0")]
+    pub base: Dynamics,
+    /// Write the first row's starts, pulls and outcomes (and its folds) to this file, for a
+    /// later `--reference` run: another build, say one linking another MuJoCo line.
+    #[arg(long, conflicts_with = "reference")]
+    pub save_reference: Option<std::path::PathBuf>,
+    /// Compare every row, the unchanged one included, with the outcomes saved in this file
+    /// by `--save-reference` instead of with this run's first row: the starts and pulls come
+    /// from the file (its first --states of them), and so do the folds compared with.
+    #[arg(long)]
+    pub reference: Option<std::path::PathBuf>,
     /// Saved states (random starts of the scene's short tasks, one pull each).
     #[arg(long, default_value_t = 100)]
     pub states: usize,
@@ -75,7 +92,9 @@ fn oracle_fold(scene: &SceneSpec, seed: u64) -> Result<(usize, f64)> {
 }
 
 /// The row of the unchanged scene from starts displaced by 0.1 mm: the chaos floor.
-const NUDGED: &str = "v0, start moved 0.1 mm (chaos floor)";
+fn nudged_row(base: Dynamics) -> String {
+    format!("{base}, start moved 0.1 mm (chaos floor)")
+}
 
 /// One variant's physics and what it measured.
 struct Variant {
@@ -112,9 +131,36 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
         return Ok(());
     }
     let scene = args.scene;
+    if args.save_reference.is_some() && args.states == 0 {
+        bail!("--save-reference saves the outcomes of pulls: give --states 1 or more");
+    }
     if args.states == 0 && args.resets == 0 {
         bail!("--states 0 --resets 0 measures nothing; give at least 1 of either");
     }
+    if !args.base.exists_for(scene) {
+        bail!(
+            "the {} scene has no dynamics {}; it has {}",
+            scene.name(),
+            args.base,
+            Dynamics::of_scene(scene)
+                .iter()
+                .map(|d| d.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+    }
+    args.base
+        .mujoco()
+        .require_linked(format!("the {} scene's {}", scene.name(), args.base))?;
+    if args.reference.is_some() && args.resets > 0 {
+        bail!(
+            "--resets compares random starts made in this run, and --reference brings the starts from its file: give --resets 0 with --reference"
+        );
+    }
+    let reference = match &args.reference {
+        Some(path) => Some(Reference::read(path, scene, args.states, args.fold_seeds)?),
+        None => None,
+    };
     if args.resets > 0 && scene != SceneKind::Cloth {
         bail!(
             "--resets measures the cloth's random start (crumpling pulls); the {} scene's start is made by forces, so use --scene cloth or --resets 0",
@@ -135,14 +181,14 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
                 .collect::<Result<_>>()?
         }
     };
-    let base = scene.spec();
+    let base = args.base.scene(scene);
     let mut variants = vec![
-        variant("v0 (unchanged)".into(), base.clone())?,
+        variant(format!("{} (unchanged)", args.base), base.clone())?,
         // how far outcomes differ by chaos alone: the same dynamics from a start that differs
         // by 0.1 mm in one vertex
         Variant {
             nudge: true,
-            ..variant(NUDGED.into(), base.clone())?
+            ..variant(nudged_row(args.base), base.clone())?
         },
     ];
     for combo in &combos {
@@ -155,33 +201,64 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
     }
     // the saved states: random starts; the renderer (masks) is this env
     let mut env = ManipulationEnv::new(
-        TaskSpec::short(scene, Start::Random, Goal::Flat),
+        TaskSpec::short(scene, Start::Random, Goal::Flat).with_dynamics(args.base),
         EnvConfig::default(),
     )?;
     let p = base.pull.clone();
-    println!(
-        "{} dynamics: {} states, one pull each, every variant from the same state with the same pull; one core",
-        scene.name(),
-        args.states
-    );
+    match &reference {
+        None => println!(
+            "{} dynamics: {} states, one pull each, every variant from the same state with the same pull; one core",
+            scene.name(),
+            args.states
+        ),
+        Some(r) => println!(
+            "{} dynamics: {} states of {} ({}), one pull each, every variant from its saved start with its pull and compared with its outcome; one core",
+            scene.name(),
+            args.states,
+            args.reference.as_ref().unwrap().display(),
+            r.label()
+        ),
+    }
+    let mut saved = args
+        .save_reference
+        .as_ref()
+        .map(|_| Reference::new(scene, args.base));
     let bar = indicatif::ProgressBar::new(args.states as u64);
     for i in 0..args.states {
-        env.reset(Some(i as u64))?;
+        // the start and the pull: this run's random start and a pull drawn for it, or the
+        // reference's
+        let (vertex, place, lift) = match &reference {
+            Some(r) => {
+                let s = &r.states[i];
+                env.physics_mut().set_motion(&s.start)?;
+                (s.vertex, s.place, s.lift)
+            }
+            None => {
+                env.reset(Some(i as u64))?;
+                let n = env.physics().spec().n_vertices();
+                let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7_000 + i as u64);
+                let vertex = rng.random_range(0..n);
+                let at = env.physics().vertices()[vertex];
+                let (du, dv): (f64, f64) =
+                    (rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
+                let limit = p.workspace_half;
+                let place = [
+                    (at[0] + p.gamma * du).clamp(-limit, limit),
+                    (at[1] + p.gamma * dv).clamp(-limit, limit),
+                    at[2],
+                ];
+                let lift = p.lift_min + (p.lift_max - p.lift_min) * rng.random_range(0.0..1.0);
+                (vertex, place, lift)
+            }
+        };
         let state: PhysicsState = env.physics().get_state();
-        let n = env.physics().spec().n_vertices();
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7_000 + i as u64);
-        let vertex = rng.random_range(0..n);
-        let at = env.physics().vertices()[vertex];
-        let (du, dv): (f64, f64) = (rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
-        let limit = p.workspace_half;
-        let place = [
-            (at[0] + p.gamma * du).clamp(-limit, limit),
-            (at[1] + p.gamma * dv).clamp(-limit, limit),
-            at[2],
-        ];
-        let lift = p.lift_min + (p.lift_max - p.lift_min) * rng.random_range(0.0..1.0);
-        let mut reference: Option<(Vec<[f64; 3]>, drape_envs::Observation)> = None;
-        for v in variants.iter_mut() {
+        let start = env.physics().motion();
+        // what each variant's outcome is compared with: the reference's, or the first row's
+        let mut compared: Option<(Vec<[f64; 3]>, Vec<u8>)> = reference.as_ref().map(|r| {
+            let s = &r.states[i];
+            (s.vertices.clone(), s.mask.clone())
+        });
+        for (row, v) in variants.iter_mut().enumerate() {
             if v.diverged > 0 {
                 // an unstable variant is not stepped again: MuJoCo may end the process on
                 // the NaNs of a second divergence
@@ -208,18 +285,36 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
             v.steps += v.physics.total_steps() - steps;
             let after = v.physics.vertices();
             env.physics_mut().take_motion(&v.physics)?;
-            let seen = env.render(64)?;
+            let seen = env.render(MASK_SIDE)?;
             v.physics.step(args.rest_steps);
             v.drift
                 .push(gaps(&v.physics.vertices(), &after).fold(0.0, f64::max));
-            match &reference {
-                None => reference = Some((after, seen)),
-                Some((ref_v, ref_seen)) => {
+            match &compared {
+                None => {
+                    if let Some(saved) = saved.as_mut().filter(|_| row == 0) {
+                        saved.states.push(ReferenceState {
+                            start: start.clone(),
+                            vertex,
+                            place,
+                            lift,
+                            vertices: after.clone(),
+                            mask: seen.mask.iter().copied().collect(),
+                        });
+                    }
+                    compared = Some((after, seen.mask.iter().copied().collect()));
+                }
+                Some((ref_v, ref_mask)) => {
                     v.distance
                         .push(gaps(&after, ref_v).sum::<f64>() / after.len() as f64);
-                    v.mask_iou.push(iou(&seen.mask, &ref_seen.mask));
+                    v.mask_iou.push(iou_of(seen.mask.iter(), ref_mask.iter()));
                 }
             }
+        }
+        if saved.as_ref().is_some_and(|s| s.states.len() < i + 1) {
+            bail!(
+                "the unchanged {} diverged on state {i}, so it has no outcome to save: save a reference of another version (--base)",
+                args.base
+            );
         }
         bar.inc(1);
     }
@@ -239,13 +334,19 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
         None
     };
     if args.states == 0 {
-        return write_json(args, Vec::new(), resets);
+        return write_json(args, Vec::new(), resets, None);
     }
     // the two-pull fold: v0's outcome per seed, then which variants fold the same way
     let folds: Vec<Option<usize>> = if scene == SceneKind::Cloth && args.fold_seeds > 0 {
-        let v0: Vec<(usize, f64)> = (0..args.fold_seeds)
-            .map(|s| oracle_fold(&variants[0].spec, s))
-            .collect::<Result<_>>()?;
+        let v0: Vec<(usize, f64)> = match &reference {
+            Some(r) => r.folds[..args.fold_seeds as usize].to_vec(),
+            None => (0..args.fold_seeds)
+                .map(|s| oracle_fold(&variants[0].spec, s))
+                .collect::<Result<_>>()?,
+        };
+        if let Some(saved) = saved.as_mut() {
+            saved.folds = v0.clone();
+        }
         variants
             .iter()
             .map(|v| {
@@ -263,12 +364,21 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
     } else {
         vec![None; variants.len()]
     };
+    if let (Some(path), Some(saved)) = (&args.save_reference, &saved) {
+        saved.write(path)?;
+        println!(
+            "saved {} starts, pulls and outcomes of {} to {}",
+            saved.states.len(),
+            saved.label(),
+            path.display()
+        );
+    }
     let v0_rate = variants[0].pulls as f64 / variants[0].time.as_secs_f64();
     println!(
         "{:<48} {:>8} {:>7} {:>10} {:>11} {:>9} {:>9} {:>10} {:>11} {:>9}",
         "variant",
         "pulls/s",
-        "× v0",
+        format!("× {}", args.base),
         "steps/pull",
         "dist mm",
         "mask IoU",
@@ -326,7 +436,14 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
         "dist: mean vertex distance to the unchanged scene's outcome; mask IoU: of the 64x64 masks; drift: largest vertex motion over {} more steps after the pull (at rest: < 2 mm); the chaos floor is how far outcomes part when only the start differs by 0.1 mm; folds: seeds of the oracle's two-pull ClothFold that fold as on v0 (as many pulls, area share within {FOLD_AREA_TOLERANCE})",
         args.rest_steps
     );
-    write_json(args, rows, resets)
+    if let Some(r) = &reference {
+        println!(
+            "every row, the unchanged one included, is compared with the outcomes of {} saved in {}",
+            r.label(),
+            args.reference.as_ref().unwrap().display()
+        );
+    }
+    write_json(args, rows, resets, reference.as_ref())
 }
 
 /// Writes the pulls' rows and the resets' (if measured) to `--json`, if given.
@@ -334,12 +451,19 @@ fn write_json(
     args: &PerfDynamicsArgs,
     rows: Vec<serde_json::Value>,
     resets: Option<Vec<serde_json::Value>>,
+    reference: Option<&Reference>,
 ) -> Result<()> {
     if let Some(path) = &args.json {
         std::fs::write(
             path,
             serde_json::to_string_pretty(&json!({
                 "scene": args.scene.name(),
+                "base": args.base,
+                "mujoco": drape_envs::mujoco_line::MujocoLine::linked().release(),
+                "compared_with": reference.map_or_else(
+                    || "the first row".to_string(),
+                    |r| format!("{} ({})", r.label(), args.reference.as_ref().unwrap().display())
+                ),
                 "states": args.states,
                 "rest_steps": args.rest_steps,
                 "fold_seeds": args.fold_seeds,

@@ -2,6 +2,7 @@
 //! for each subcommand's `--profile` or `--resets` part).
 
 pub mod dynamics;
+pub mod dynamics_reference;
 pub mod dynamics_resets;
 pub mod env;
 pub mod env_profile;
