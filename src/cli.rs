@@ -85,7 +85,9 @@ pub enum PerfCommand {
     /// Candidate changes to the cloth's (or rope's) dynamics against the unchanged scene, side
     /// by side from the same saved states with the same pulls: pulls/s, physics steps per pull,
     /// and how far the outcomes land from the unchanged scene's (vertex distance, mask IoU,
-    /// drift after the pull).
+    /// drift after the pull). `--save-reference FILE` keeps the unchanged scene's starts,
+    /// pulls and outcomes, and `--base v5 --reference FILE` in a build linking MuJoCo 4.2
+    /// measures another line's version against them.
     Dynamics(commands::perf::dynamics::PerfDynamicsArgs),
     /// The long fidelity run of a scene's dynamics: random episodes of a short task, checking
     /// after every pick-pull for divergence and for cloth layers passing through each other;
