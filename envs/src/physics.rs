@@ -534,6 +534,15 @@ impl Physics {
             .copy_from_slice(&motion.qacc_warmstart);
         self.data.mocap_pos_mut()[0] = motion.gripper;
         for (&eq, &on) in self.grasp_eq.iter().zip(&motion.grasps) {
+            if on {
+                // a grasp holds its vertex at the gripper with zero offset ([`Physics::grasp`])
+                // SAFETY: only the constraint's anchor values change; no size or index does.
+                unsafe {
+                    self.data.model_mut().eq_data_mut()[eq][..6]
+                        .iter_mut()
+                        .for_each(|x| *x = 0.0)
+                };
+            }
             self.data.eq_active_mut()[eq] = on;
         }
         self.restart_divergence_watch();

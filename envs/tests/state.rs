@@ -134,3 +134,65 @@ fn placed_reset_moves_and_turns_the_flat_object_exactly() {
         }
     }
 }
+
+#[test]
+fn a_saved_motion_puts_a_fresh_scene_where_the_first_was_mid_pull() {
+    // Mid-pull every part of a motion matters: the object moves, a vertex is grasped and the
+    // gripper is away from rest. The motion goes through JSON, as `drape perf dynamics
+    // --save-reference` carries it to another process.
+    use drape_envs::physics::{Motion, Physics};
+    use drape_envs::primitive::carry_vertex;
+    use drape_envs::scenes::SceneKind;
+    for kind in [SceneKind::Cloth, SceneKind::Rope] {
+        let mut first = Physics::new(kind.spec()).unwrap();
+        first.reset_flat();
+        let i = kind.spec().n_vertices() / 2;
+        // a pull, then a vertex held and the gripper jerked up and aside
+        carry_vertex(&mut first, i, [0.08, 0.03, 0.0], 0.05);
+        first.grasp(i);
+        let at = first.vertices()[i];
+        first.set_gripper([at[0] + 0.02, at[1], at[2] + 0.03]);
+        first.step(30);
+        let saved = first.motion();
+        assert!(
+            saved.grasps.iter().any(|&g| g),
+            "{kind:?}: the carry holds a vertex"
+        );
+        assert!(
+            saved.qvel.iter().any(|&v| v != 0.0),
+            "{kind:?}: the object moves"
+        );
+        let json = serde_json::to_string(&saved).unwrap();
+        let motion: Motion = serde_json::from_str(&json).unwrap();
+        let mut fresh = Physics::new(kind.spec()).unwrap();
+        fresh.reset_flat();
+        fresh.set_motion(&motion).unwrap();
+        assert_eq!(fresh.motion(), saved, "{kind:?}");
+        // and it moves on as the first does, to the bit
+        first.step(100);
+        fresh.step(100);
+        let gap = fresh
+            .vertices()
+            .iter()
+            .zip(first.vertices())
+            .flat_map(|(a, b)| (0..3).map(move |k| (a[k] - b[k]).abs()))
+            .fold(0.0, f64::max);
+        assert_eq!(
+            gap, 0.0,
+            "{kind:?}: 100 steps later the scenes are {gap} m apart"
+        );
+    }
+}
+
+#[test]
+fn a_motion_of_another_scene_is_refused() {
+    use drape_envs::physics::Physics;
+    use drape_envs::scenes::SceneKind;
+    let rope = Physics::new(SceneKind::Rope.spec()).unwrap();
+    let mut cloth = Physics::new(SceneKind::Cloth.spec()).unwrap();
+    let err = cloth.set_motion(&rope.motion()).unwrap_err().to_string();
+    assert!(
+        err.contains("the cloth scene has") && err.contains("the given motion"),
+        "{err}"
+    );
+}

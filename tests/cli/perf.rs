@@ -82,7 +82,10 @@ fn perf_dynamics_measures_a_version_against_outcomes_saved_by_another_run() {
     use drape_envs::scenes::{Dynamics, SceneKind};
     let reference = std::env::temp_dir().join(format!("drape-ref-{}.json", std::process::id()));
     let reference_arg = reference.to_str().unwrap();
-    let v4 = Dynamics::V4.change_names(SceneKind::Cloth).unwrap().join("+");
+    let v4 = Dynamics::V4
+        .change_names(SceneKind::Cloth)
+        .unwrap()
+        .join("+");
     let common = ["--states", "2", "--rest-steps", "20", "--fold-seeds", "1"];
     let together = perf_dynamics_report(
         &[
@@ -181,7 +184,10 @@ fn perf_dynamics_measures_a_version_against_outcomes_saved_by_another_run() {
     assert!(err.contains("--resets 0"), "{err}");
     std::fs::remove_file(&reference).unwrap();
     let err = refused(&["perf", "dynamics", "--scene", "rope", "--base", "v4"]);
-    assert!(err.contains("no dynamics v4") && err.contains("v0"), "{err}");
+    assert!(
+        err.contains("no dynamics v4") && err.contains("v0"),
+        "{err}"
+    );
 }
 
 #[test]

@@ -9,9 +9,9 @@ use std::time::{Duration, Instant};
 
 use anyhow::{Result, bail};
 use clap::Args;
+use drape_envs::metrics::iou_of;
 use drape_envs::physics::{Physics, PhysicsState};
 use drape_envs::primitive::pull_vertex;
-use drape_envs::metrics::iou_of;
 use drape_envs::scenes::changes::{CHANGES, DynamicsChange, change_names, parse_combination};
 use drape_envs::scenes::{Dynamics, SceneKind, SceneSpec};
 use drape_envs::tasks::{Goal, Start, TaskSpec, TrackingTask};
