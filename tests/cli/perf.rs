@@ -150,38 +150,26 @@ fn perf_dynamics_measures_a_version_against_outcomes_saved_by_another_run() {
             .starts_with("cloth v0 on MuJoCo 3.17.0"),
         "{as_base}"
     );
-    // a reference serves only its scene and as many states as it holds
-    let err = refused(&[
-        "perf",
-        "dynamics",
-        "--scene",
-        "rope",
-        "--reference",
-        reference_arg,
-    ]);
-    assert!(err.contains("--scene cloth"), "{err}");
-    let err = refused(&[
-        "perf",
-        "dynamics",
-        "--states",
-        "3",
-        "--reference",
-        reference_arg,
-    ]);
-    assert!(err.contains("--states 2 or fewer"), "{err}");
-    let err = refused(&[
-        "perf",
-        "dynamics",
-        "--states",
-        "2",
-        "--fold-seeds",
-        "1",
-        "--resets",
-        "1",
-        "--reference",
-        reference_arg,
-    ]);
-    assert!(err.contains("--resets 0"), "{err}");
+    // a reference serves only its scene and as many states as it holds, and brings the starts
+    let refusals: [(&[&str], &str); 3] = [
+        (&["--scene", "rope"], "--scene cloth"),
+        (&["--states", "3"], "--states 2 or fewer"),
+        (
+            &["--states", "2", "--fold-seeds", "1", "--resets", "1"],
+            "--resets 0",
+        ),
+    ];
+    for (args, fix) in refusals {
+        let err = refused(
+            &[
+                &["perf", "dynamics"][..],
+                args,
+                &["--reference", reference_arg],
+            ]
+            .concat(),
+        );
+        assert!(err.contains(fix), "{args:?}: {err}");
+    }
     std::fs::remove_file(&reference).unwrap();
     let err = refused(&["perf", "dynamics", "--scene", "rope", "--base", "v4"]);
     assert!(

@@ -54,7 +54,8 @@ pub enum Dynamics {
     V4,
     /// v4's cloth and v0's rope on MuJoCo 4.2 (a preview, in the build that links it:
     /// `bash scripts/build-mujoco4.sh`); 4.2 steps the -v4 cloth about 1.85× as fast
-    /// (docs/experiments/2026-12-25-mujoco4.md).
+    /// (docs/experiments/2026-12-25-mujoco4.md), but lets one layer through another after 8
+    /// of 10,000 random pulls where v4 lets none (docs/experiments/2026-12-25-v5-gates.md).
     V5,
 }
 
