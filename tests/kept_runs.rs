@@ -19,7 +19,7 @@ struct Claim {
     doc: (&'static str, &'static str),
 }
 
-const CLAIMS: [Claim; 5] = [
+const CLAIMS: [Claim; 6] = [
     Claim {
         file: "docs/perf-runs/2026-12-16-v1-cloth/stability-v0.jsonl",
         env: "drape/SmoothCloth-v0",
@@ -68,6 +68,16 @@ const CLAIMS: [Claim; 5] = [
         doc: (
             "docs/environments.md",
             "(0.932), and no divergence and no layer through another in 10,000 random pulls",
+        ),
+    },
+    Claim {
+        file: "docs/perf-runs/2026-12-25-v5-stability/stability-v5.jsonl",
+        env: "drape/SmoothCloth-v5",
+        actions: 10_000,
+        layer_crossings: 8,
+        doc: (
+            "docs/environments.md",
+            "no divergence in 10,000 random\n  pulls, yet one layer through another after 8 of them",
         ),
     },
 ];
