@@ -128,18 +128,7 @@ impl ManipulationEnv {
     /// Builds the environment of `task` (compiles its MuJoCo scene). A task on a dynamics
     /// version its scene does not have (the rope has only v0) is an error.
     pub fn new(task: TaskSpec, config: EnvConfig) -> Result<Self> {
-        if !task.dynamics.exists_for(task.scene) {
-            let have: Vec<String> = crate::scenes::Dynamics::of_scene(task.scene)
-                .iter()
-                .map(|d| d.to_string())
-                .collect();
-            return Err(EnvError::Config(format!(
-                "the {} scene has no dynamics {}; it has {}",
-                task.scene.name(),
-                task.dynamics,
-                have.join(", ")
-            )));
-        }
+        task.dynamics.require_for(task.scene)?;
         let scene = task.scene_spec();
         Self::with_scene(task, config, scene)
     }

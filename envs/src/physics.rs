@@ -433,14 +433,21 @@ impl Physics {
     pub fn grasp(&mut self, i: usize) {
         let p = self.data.flexvert_xpos()[i];
         self.set_gripper(p);
-        let eq = self.grasp_eq[i];
-        // SAFETY: only the constraint's anchor values change; no size or index does.
-        unsafe {
-            self.data.model_mut().eq_data_mut()[eq][..6]
-                .iter_mut()
-                .for_each(|x| *x = 0.0)
-        };
-        self.data.eq_active_mut()[eq] = true;
+        self.hold(self.grasp_eq[i], true);
+    }
+
+    /// Switches grasp constraint `eq` on, holding its vertex at the gripper with zero
+    /// offset, or off.
+    fn hold(&mut self, eq: usize, on: bool) {
+        if on {
+            // SAFETY: only the constraint's anchor values change; no size or index does.
+            unsafe {
+                self.data.model_mut().eq_data_mut()[eq][..6]
+                    .iter_mut()
+                    .for_each(|x| *x = 0.0)
+            };
+        }
+        self.data.eq_active_mut()[eq] = on;
     }
 
     /// Releases whatever the gripper holds.
@@ -533,17 +540,9 @@ impl Physics {
             .qacc_warmstart_mut()
             .copy_from_slice(&motion.qacc_warmstart);
         self.data.mocap_pos_mut()[0] = motion.gripper;
-        for (&eq, &on) in self.grasp_eq.iter().zip(&motion.grasps) {
-            if on {
-                // a grasp holds its vertex at the gripper with zero offset ([`Physics::grasp`])
-                // SAFETY: only the constraint's anchor values change; no size or index does.
-                unsafe {
-                    self.data.model_mut().eq_data_mut()[eq][..6]
-                        .iter_mut()
-                        .for_each(|x| *x = 0.0)
-                };
-            }
-            self.data.eq_active_mut()[eq] = on;
+        // a held vertex gets the grasp's zero offset, not the model's default anchor
+        for (k, &on) in motion.grasps.iter().enumerate() {
+            self.hold(self.grasp_eq[k], on);
         }
         self.restart_divergence_watch();
         self.data.forward();

@@ -166,6 +166,22 @@ impl Dynamics {
         self.changes(scene).is_some()
     }
 
+    /// Nothing where `scene` has this version; else an error naming the versions it has.
+    pub fn require_for(self, scene: SceneKind) -> crate::error::Result<()> {
+        if self.exists_for(scene) {
+            return Ok(());
+        }
+        let have: Vec<String> = Self::of_scene(scene)
+            .iter()
+            .map(|d| d.to_string())
+            .collect();
+        Err(crate::error::EnvError::Config(format!(
+            "the {} scene has no dynamics {self}; it has {}",
+            scene.name(),
+            have.join(", ")
+        )))
+    }
+
     /// The versions `scene` has, oldest first.
     pub fn of_scene(scene: SceneKind) -> Vec<Dynamics> {
         Self::ALL

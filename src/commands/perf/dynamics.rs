@@ -137,18 +137,7 @@ pub fn run(args: &PerfDynamicsArgs) -> Result<()> {
     if args.states == 0 && args.resets == 0 {
         bail!("--states 0 --resets 0 measures nothing; give at least 1 of either");
     }
-    if !args.base.exists_for(scene) {
-        bail!(
-            "the {} scene has no dynamics {}; it has {}",
-            scene.name(),
-            args.base,
-            Dynamics::of_scene(scene)
-                .iter()
-                .map(|d| d.to_string())
-                .collect::<Vec<_>>()
-                .join(", ")
-        );
-    }
+    args.base.require_for(scene)?;
     args.base
         .mujoco()
         .require_linked(format!("the {} scene's {}", scene.name(), args.base))?;
